@@ -1,0 +1,158 @@
+//! Results shared by the CLI and the workbench: a scenario resolved into its model, its
+//! linearization, its controller and the open- and closed-loop poles, and the tables that
+//! show them. Frequencies are in rad/s (nondimensional scenarios: units of w_d).
+
+use crate::design;
+use crate::error::ModelError;
+use crate::linalg::{self, C64};
+use crate::model::arm::ArmParams;
+use crate::model::twolink::{Linear, TwoLink};
+use crate::scenario::Scenario;
+use crate::table::{Cell, Table};
+use nalgebra::DMatrix;
+use serde::Serialize;
+
+/// Which loop a pole table shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Loop {
+    /// A.
+    Open,
+    /// A + B K.
+    Closed,
+}
+
+impl Loop {
+    /// "open" / "closed".
+    pub fn name(&self) -> &'static str {
+        match self {
+            Loop::Open => "open",
+            Loop::Closed => "closed",
+        }
+    }
+}
+
+/// One row of a pole table (spec/cli.md JSON shape).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Pole {
+    /// 1-based position in the sorted table.
+    pub index: usize,
+    /// Real part [rad/s].
+    pub re: f64,
+    /// Imaginary part [rad/s].
+    pub im: f64,
+    /// |λ| [rad/s].
+    pub magnitude: f64,
+    /// ζ = −re/|λ|; None at the origin.
+    pub damping: Option<f64>,
+}
+
+/// Rows for sorted eigenvalues.
+pub fn pole_rows(values: &[C64]) -> Vec<Pole> {
+    values
+        .iter()
+        .enumerate()
+        .map(|(i, z)| {
+            let mag = z.norm();
+            Pole {
+                index: i + 1,
+                re: z.re + 0.0,
+                im: z.im + 0.0,
+                magnitude: mag,
+                damping: if mag > 0.0 { Some(-z.re / mag + 0.0) } else { None },
+            }
+        })
+        .collect()
+}
+
+/// Indices (0-based) of the dominant poles: the two lowest-magnitude poles with positive
+/// imaginary part, and any real pole of smaller magnitude than the second of them.
+pub fn dominant(values: &[C64]) -> Vec<usize> {
+    let complex: Vec<usize> =
+        (0..values.len()).filter(|&i| values[i].im > 0.0).take(2).collect();
+    let limit = complex.last().map(|&i| values[i].norm()).unwrap_or(f64::INFINITY);
+    (0..values.len())
+        .filter(|&i| complex.contains(&i) || (values[i].im == 0.0 && values[i].norm() < limit))
+        .collect()
+}
+
+/// A scenario resolved into everything the pole views need.
+#[derive(Debug, Clone)]
+pub struct ArmAnalysis {
+    /// Resolved parameters.
+    pub params: ArmParams,
+    /// The model.
+    pub arm: TwoLink,
+    /// Linearization at the operating point.
+    pub linear: Linear,
+    /// Controller gains (internal units), if any.
+    pub gains: Option<DMatrix<f64>>,
+    /// Sorted open-loop eigenvalues.
+    pub open: Vec<C64>,
+    /// Sorted closed-loop eigenvalues, with a controller.
+    pub closed: Option<Vec<C64>>,
+}
+
+impl ArmAnalysis {
+    /// Build the model, linearize, design and compute the poles.
+    pub fn new(scenario: &Scenario) -> Result<ArmAnalysis, ModelError> {
+        let params = scenario.arm_params()?;
+        let arm = TwoLink::new(params.clone());
+        let linear = arm.linearize_at_operating_point()?;
+        let gains = design::controller(scenario, &arm)?;
+        let open = linalg::eigenvalues(&linear.a)?;
+        let closed = match &gains {
+            Some(k) => Some(linalg::eigenvalues(&(&linear.a + &linear.b * k))?),
+            None => None,
+        };
+        Ok(ArmAnalysis { params, arm, linear, gains, open, closed })
+    }
+
+    /// The poles of a loop; closed falls back to an error without a controller.
+    pub fn poles(&self, which: Loop) -> Result<&[C64], ModelError> {
+        match which {
+            Loop::Open => Ok(&self.open),
+            Loop::Closed => self.closed.as_deref().ok_or_else(|| {
+                ModelError::Missing(
+                    "the scenario has no controller: use --loop open or add a [control] section"
+                        .into(),
+                )
+            }),
+        }
+    }
+}
+
+/// The pole table: index, Re, Im, |λ|, ζ, and a mark on the dominant poles.
+pub fn pole_table(scenario: &Scenario, values: &[C64], which: Loop, formulation: &str) -> Table {
+    let unit = if scenario.units == crate::units::UnitSystem::Nondimensional {
+        "w_d"
+    } else {
+        "rad/s"
+    };
+    let mut t = Table::new(
+        format!(
+            "{} poles: {} ({}, {})",
+            which.name(),
+            scenario.name,
+            scenario.units.name(),
+            formulation
+        ),
+        &[("index", ""), ("re", unit), ("im", unit), ("magnitude", unit), ("damping", ""), ("dominant", "")],
+    );
+    let dom = dominant(values);
+    for (i, p) in pole_rows(values).into_iter().enumerate() {
+        t.rows.push(vec![
+            Cell::Int(p.index as i64),
+            Cell::Num(p.re),
+            Cell::Num(p.im),
+            Cell::Num(p.magnitude),
+            p.damping.map(Cell::Num).unwrap_or(Cell::Empty),
+            Cell::Text(if dom.contains(&i) { "*".into() } else { String::new() }),
+        ]);
+    }
+    t
+}
+
+/// A short name of the formulation for titles: the preset or "custom".
+pub fn formulation_label(params: &ArmParams) -> String {
+    params.formulation.preset_name().unwrap_or("custom formulation").to_string()
+}

@@ -1,0 +1,55 @@
+//! General rigid gains (Maizza-Neto 1974, sec. 3.4) and rigid gains without cross-joint
+//! feedback (sec. 3.5). The rigid double pendulum J(θ2) θ̈ + K_g θ = τ is given the closed-loop
+//! poles of two decoupled oscillators ω_i, ζ_i: K_T = K_g − J diag(ω²), K_TD = −J diag(2ζω)
+//! (without gravity, K_g = 0: the thesis's KT(1) = −W1²·J). The gains go into the θ and θ-rate
+//! columns of the flexible model's 2 × (4N+4) matrix. With `AngleFeedback::Rigid` the fed-back
+//! elbow angle is the encoder's θr = θ2 − u1E' (eq. 4.26-4.29), which puts −k·φ'1i(l1) on the
+//! link-1 modal columns. `diagonal` keeps only J's diagonal and K_g's diagonal (no cross-joint
+//! feedback).
+
+use crate::model::rigid::RigidArm;
+use crate::model::twolink::TwoLink;
+use crate::scenario::AngleFeedback;
+use nalgebra::{DMatrix, Matrix2};
+
+/// The 2 × (4N+4) gain matrix of the rigid design at elbow angle `theta2` [rad];
+/// ω in rad/s (or 1/T of the scenario's time unit), ζ dimensionless.
+pub fn rigid_gains(
+    arm: &TwoLink,
+    omega: [f64; 2],
+    zeta: [f64; 2],
+    theta2: f64,
+    diagonal: bool,
+    feedback: AngleFeedback,
+) -> DMatrix<f64> {
+    let rigid = RigidArm::of(arm, arm.params.theta1, theta2);
+    let (mut j, mut kg) = (rigid.inertia, rigid.gravity_stiffness);
+    if diagonal {
+        j = Matrix2::new(j[(0, 0)], 0.0, 0.0, j[(1, 1)]);
+        kg = Matrix2::new(kg[(0, 0)], 0.0, 0.0, kg[(1, 1)]);
+    }
+    let w2 = Matrix2::new(omega[0] * omega[0], 0.0, 0.0, omega[1] * omega[1]);
+    let dz = Matrix2::new(2.0 * zeta[0] * omega[0], 0.0, 0.0, 2.0 * zeta[1] * omega[1]);
+    let kt = kg - j * w2;
+    let ktd = -(j * dz);
+    let dof = arm.dof();
+    let mut k = DMatrix::zeros(2, 2 * dof);
+    // Row over ξ of each fed-back angle: θ1, and θ2 or θr.
+    let angle_rows = match feedback {
+        AngleFeedback::Flexible => {
+            let mut r2 = nalgebra::DVector::zeros(dof);
+            r2[1] = 1.0;
+            r2
+        }
+        AngleFeedback::Rigid => arm.encoder_row(),
+    };
+    for i in 0..2 {
+        k[(i, 0)] += kt[(i, 0)];
+        k[(i, dof)] += ktd[(i, 0)];
+        for c in 0..dof {
+            k[(i, c)] += kt[(i, 1)] * angle_rows[c];
+            k[(i, dof + c)] += ktd[(i, 1)] * angle_rows[c];
+        }
+    }
+    k
+}

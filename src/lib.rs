@@ -1,0 +1,24 @@
+//! flexarm: modelling and control of flexible robot arms, after Maizza-Neto (MIT 1974) and
+//! Girvin (Georgia Tech 1992). The library knows nothing of terminals; the `flexarm` binary's
+//! CLI and workbench (feature `tui`) are thin layers over it.
+//!
+//! - [`error`]: typed errors (scenario errors carry file, line, column and key path).
+//! - [`units`]: unit systems and the 1974 nondimensionalization (Tables 4.1/4.2).
+//! - [`scenario`]: the TOML scenario format: load, validate, override, save.
+//! - [`linalg`]: the one bridge to faer: sorted, normalized eigen-decompositions.
+//! - [`model`]: clamped-free modes, the two-link arm, the rigid pendulum, beams.
+//! - [`design`]: controllers (u = K x): explicit gains, general rigid gains.
+//! - [`analysis`]: pole tables and other results shared by CLI and workbench.
+//! - [`table`]: one table type rendered as aligned text, CSV and JSON.
+//! - [`plot`]: textplots charts as strings.
+#![forbid(unsafe_code)]
+
+pub mod analysis;
+pub mod design;
+pub mod error;
+pub mod linalg;
+pub mod model;
+pub mod plot;
+pub mod scenario;
+pub mod table;
+pub mod units;

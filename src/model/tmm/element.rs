@@ -1,0 +1,369 @@
+//! The numerical kernel of the transfer-matrix beam: Girvin (1992) eq. 3.4 in
+//! nondimensional, overflow-free form, and the two determinants the searches need.
+//!
+//! State vector (thesis eq. 3.3) u = (z, ψ, M, V) with z = −w, ψ = dz/dx, M = EI dψ/dx,
+//! V = dM/dx, dV/dx = μω²z. It is scaled by the whole beam's length L and a reference
+//! stiffness EI_ref: (z/L, ψ, M·L/EI_ref, V·L²/EI_ref), which makes every matrix entry a
+//! dimensionless function of ξ = l/L, e = EI/EI_ref and β⁴ = μω²l⁴/EI.
+//!
+//! Frequencies enter through the *phase* φ = R·√|ω| with R = Σ l_i (μ_i/EI_i)^¼, so that
+//! element i has |β_i| = ρ_i |φ| with ρ_i = l_i (μ_i/EI_i)^¼ / R (Σ ρ_i = 1). Poles use
+//! ω² = (φ/R)⁴, real-axis zeros use ω² = −s² = −(φ/R)⁴; complex φ is used only by the
+//! argument-principle certificate of the root search.
+//!
+//! The errata's cure for the thesis's loss of accuracy is applied throughout:
+//! - every element is split into pieces with |β| ≤ 1 (exact for a uniform element) and
+//!   C0..C3 are summed from their power series in β⁴ (real for real ω², no cancellation);
+//! - the 3×3 zero minor NUM is the (1,2) entry of the product in reversed order
+//!   (det B = 1 and B⁻¹ = D B D, D = diag(1, −1, 1, −1)), computed as one vector product;
+//! - 2×2 minors are propagated as 6-vectors through the second compound matrices
+//!   (Cauchy-Binet), so no product of growing terms is ever subtracted;
+//! - vectors are rescaled by exact powers of two, and the result is multiplied by the
+//!   smooth factor e^(−γ(φ)) (γ = the total growth rate), so values stay O(1) and continuous.
+
+use nalgebra::Complex;
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// A real or complex number as the kernel needs it.
+pub(crate) trait Scalar:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Neg<Output = Self>
+    + Mul<f64, Output = Self>
+{
+    /// The real number x.
+    fn real(x: f64) -> Self;
+    /// Real part.
+    fn re(self) -> f64;
+    /// Imaginary part (0 for reals).
+    fn im(self) -> f64;
+    /// A cheap norm, |re| + |im|.
+    fn mag(self) -> f64 {
+        self.re().abs() + self.im().abs()
+    }
+}
+
+impl Scalar for f64 {
+    fn real(x: f64) -> f64 {
+        x
+    }
+    fn re(self) -> f64 {
+        self
+    }
+    fn im(self) -> f64 {
+        0.0
+    }
+}
+
+impl Scalar for Complex<f64> {
+    fn real(x: f64) -> Self {
+        Complex::new(x, 0.0)
+    }
+    fn re(self) -> f64 {
+        self.re
+    }
+    fn im(self) -> f64 {
+        self.im
+    }
+}
+
+/// One beam element in scaled form.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Scaled {
+    /// Phase fraction ρ = l (μ/EI)^¼ / R.
+    pub rho: f64,
+    /// Length fraction ξ = l / L.
+    pub xi: f64,
+    /// Stiffness ratio e = EI / EI_ref.
+    pub e: f64,
+}
+
+/// The whole chain: hub rotary inertia, beam elements (base first), tip mass and inertia.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Chain {
+    /// Beam elements, base first.
+    pub elements: Vec<Scaled>,
+    /// Hub inertia J_h·L/(EI_ref R⁴): M jumps by −ω²J_h ψ across the hub.
+    pub hub: f64,
+    /// Tip mass m·L³/(EI_ref R⁴): V jumps by +ω²m z.
+    pub tip_mass: f64,
+    /// Tip rotary inertia J_t·L/(EI_ref R⁴).
+    pub tip_inertia: f64,
+}
+
+/// Inverse factorials 1/n!, n = 0..=27.
+const INV_FACT: [f64; 28] = {
+    let mut t = [1.0; 28];
+    let mut n = 1;
+    while n < 28 {
+        t[n] = t[n - 1] / n as f64;
+        n += 1;
+    }
+    t
+};
+
+/// C0..C3 of eq. 3.5-3.8 from C_j = Σ_k x^k/(4k+j)!, x = β⁴, for |x| ≤ 1.
+pub(crate) fn series<T: Scalar>(x: T) -> [T; 4] {
+    let m = x.mag();
+    // Highest power needed so that the first omitted term is below 1e-18 of the first.
+    let kmax = if m < 1e-17 {
+        0
+    } else if m < 1e-7 {
+        1
+    } else if m < 5e-4 {
+        2
+    } else if m < 1e-2 {
+        3
+    } else {
+        5
+    };
+    let mut c = [T::real(0.0); 4];
+    for (j, cj) in c.iter_mut().enumerate() {
+        let mut acc = T::real(INV_FACT[4 * kmax + j]);
+        for k in (0..kmax).rev() {
+            acc = acc * x + T::real(INV_FACT[4 * k + j]);
+        }
+        *cj = acc;
+    }
+    c
+}
+
+/// Number of pieces that element `el` is split into at phase magnitude |φ| (|β| ≤ 1).
+pub(crate) fn pieces(el: &Scaled, phi_mag: f64) -> usize {
+    let b = el.rho * phi_mag;
+    if b <= 1.0 { 1 } else { b.ceil().min(1e9) as usize }
+}
+
+/// Scaled transfer matrix (eq. 3.4) of one of `n` equal pieces of `el`, w4 = ω²R⁴ (= ±φ⁴).
+pub(crate) fn element_matrix<T: Scalar>(w4: T, el: &Scaled, n: usize) -> [[T; 4]; 4] {
+    let nf = n as f64;
+    let (rho, xi, e) = (el.rho / nf, el.xi / nf, el.e);
+    let r4 = rho * rho * rho * rho;
+    let [c0, c1, c2, c3] = series(w4 * r4);
+    let x1 = w4 * (r4 / xi);
+    let x2 = w4 * (r4 / (xi * xi));
+    let x3 = w4 * (r4 / (xi * xi * xi));
+    [
+        [c0, c1 * xi, c2 * (xi * xi / e), c3 * (xi * xi * xi / e)],
+        [x1 * c3, c0, c1 * (xi / e), c2 * (xi * xi / e)],
+        [x2 * c2 * e, x1 * c3 * e, c0, c1 * xi],
+        [x3 * c1 * e, x2 * c2 * e, x1 * c3, c0],
+    ]
+}
+
+/// Point mass (coefficient `m` = scaled mass) or rotary inertia (`j`) at one station.
+pub(crate) fn point_matrix<T: Scalar>(w4: T, m: f64, j: f64) -> [[T; 4]; 4] {
+    let (o, z) = (T::real(1.0), T::real(0.0));
+    let mut p = [[z; 4]; 4];
+    for (i, row) in p.iter_mut().enumerate() {
+        row[i] = o;
+    }
+    p[3][0] = w4 * m;
+    p[2][1] = -(w4 * j);
+    p
+}
+
+/// Index pairs of the second compound, in lexicographic order.
+pub(crate) const PAIRS: [(usize, usize); 6] = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
+
+/// Position of the pair (i, j), i < j, in [`PAIRS`].
+pub(crate) fn pair_index(i: usize, j: usize) -> usize {
+    PAIRS.iter().position(|&p| p == (i.min(j), i.max(j))).unwrap_or(0)
+}
+
+/// Second compound matrix: all 2×2 minors of `b`.
+pub(crate) fn compound<T: Scalar>(b: &[[T; 4]; 4]) -> [[T; 6]; 6] {
+    let mut c = [[T::real(0.0); 6]; 6];
+    for (p, &(i, j)) in PAIRS.iter().enumerate() {
+        for (q, &(k, l)) in PAIRS.iter().enumerate() {
+            c[p][q] = b[i][k] * b[j][l] - b[i][l] * b[j][k];
+        }
+    }
+    c
+}
+
+fn apply<T: Scalar, const N: usize>(m: &[[T; N]; N], v: &[T; N]) -> [T; N] {
+    let mut out = [T::real(0.0); N];
+    for (o, row) in out.iter_mut().zip(m) {
+        let mut acc = T::real(0.0);
+        for (a, b) in row.iter().zip(v) {
+            acc = acc + *a * *b;
+        }
+        *o = acc;
+    }
+    out
+}
+
+/// Keeps `v` within 2^±100 by exact power-of-two scaling; `exp2` accumulates the exponent.
+fn renormalize<T: Scalar, const N: usize>(v: &mut [T; N], exp2: &mut i64) {
+    const BIG: f64 = 1.267_650_600_228_229_4e30; // 2^100
+    loop {
+        let m = v.iter().fold(0.0f64, |a, x| a.max(x.mag()));
+        if !m.is_finite() || m == 0.0 {
+            return;
+        }
+        let (f, d) = if m > BIG {
+            (1.0 / BIG, 100)
+        } else if m < 1.0 / BIG {
+            (BIG, -100)
+        } else {
+            return;
+        };
+        for x in v.iter_mut() {
+            *x = *x * f;
+        }
+        *exp2 += d;
+    }
+}
+
+/// Which determinant of the overall transfer matrix T is evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Det {
+    /// det T[rows, cols] (2×2): the base state has free components `cols`, the tip must
+    /// have zero components `rows`.
+    Minor2 { cols: (usize, usize), rows: (usize, usize) },
+    /// The 3×3 minor T[{z, M, V}, {ψ, M, V}] (thesis eq. 3.16 NUM).
+    ZeroNum,
+}
+
+/// The chain's determinant at w4 = ω²R⁴ as (mantissa, base-2 exponent), unscaled by γ.
+/// `phi_mag` = |w4|^¼ fixes the piece count.
+pub(crate) fn determinant<T: Scalar>(chain: &Chain, det: Det, w4: T, phi_mag: f64) -> (T, i64) {
+    let mut exp2 = 0i64;
+    let hub = point_matrix(w4, 0.0, chain.hub);
+    let tip = point_matrix(w4, chain.tip_mass, chain.tip_inertia);
+    match det {
+        Det::ZeroNum => {
+            // NUM = e1ᵀ P_hub B_1 ⋯ B_n P_tip e2: apply from the tip backwards.
+            let mut v = [T::real(0.0); 4];
+            v[1] = T::real(1.0);
+            v = apply(&tip, &v);
+            let mut cache: Option<(Scaled, usize, [[T; 4]; 4])> = None;
+            for el in chain.elements.iter().rev() {
+                let n = pieces(el, phi_mag);
+                let m = match &cache {
+                    Some((c, cn, m)) if c == el && *cn == n => *m,
+                    _ => {
+                        let m = element_matrix(w4, el, n);
+                        cache = Some((*el, n, m));
+                        m
+                    }
+                };
+                for _ in 0..n {
+                    v = apply(&m, &v);
+                    renormalize(&mut v, &mut exp2);
+                }
+            }
+            v = apply(&hub, &v);
+            (v[0], exp2)
+        }
+        Det::Minor2 { cols, rows } => {
+            let mut w = [T::real(0.0); 6];
+            // e_a ∧ e_b with a < b has coordinate +1 at (a, b).
+            let sign = if cols.0 < cols.1 { 1.0 } else { -1.0 };
+            w[pair_index(cols.0, cols.1)] = T::real(sign);
+            w = apply(&compound(&hub), &w);
+            let mut cache: Option<(Scaled, usize, [[T; 6]; 6])> = None;
+            for el in &chain.elements {
+                let n = pieces(el, phi_mag);
+                let c = match &cache {
+                    Some((c, cn, m)) if c == el && *cn == n => *m,
+                    _ => {
+                        let m = compound(&element_matrix(w4, el, n));
+                        cache = Some((*el, n, m));
+                        m
+                    }
+                };
+                for _ in 0..n {
+                    w = apply(&c, &w);
+                    renormalize(&mut w, &mut exp2);
+                }
+            }
+            w = apply(&compound(&tip), &w);
+            let s = if rows.0 < rows.1 { 1.0 } else { -1.0 };
+            (w[pair_index(rows.0, rows.1)] * s, exp2)
+        }
+    }
+}
+
+/// The search function at phase φ: det · e^(−γ(φ)), continuous and O(1).
+/// `zeros_axis` selects ω² = −(φ/R)⁴ (real-s zeros) instead of ω² = (φ/R)⁴.
+pub(crate) fn scaled<T: Scalar>(chain: &Chain, det: Det, zeros_axis: bool, phi: T) -> T {
+    let p2 = phi * phi;
+    let p4 = p2 * p2;
+    let w4 = if zeros_axis { -p4 } else { p4 };
+    let (a, b) = (phi.re().abs(), phi.im().abs());
+    let phi_mag = a.hypot(b);
+    // Largest growth rate of the propagated object per unit phase (module doc).
+    let gamma = match det {
+        Det::ZeroNum => (a + b) * std::f64::consts::FRAC_1_SQRT_2,
+        Det::Minor2 { .. } => {
+            if zeros_axis {
+                (a + b) * std::f64::consts::SQRT_2
+            } else {
+                a + b
+            }
+        }
+    };
+    let (v, exp2) = determinant(chain, det, w4, phi_mag);
+    v * (exp2 as f64 * std::f64::consts::LN_2 - gamma).exp()
+}
+
+/// Multiplies two 4×4 matrices (a·b).
+pub(crate) fn matmul4(a: &[[f64; 4]; 4], b: &[[f64; 4]; 4]) -> [[f64; 4]; 4] {
+    let mut c = [[0.0; 4]; 4];
+    for (i, row) in c.iter_mut().enumerate() {
+        for (j, cij) in row.iter_mut().enumerate() {
+            *cij = (0..4).map(|k| a[i][k] * b[k][j]).sum();
+        }
+    }
+    c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The series agree with the closed forms (eq. 3.5-3.8) where those are accurate.
+    #[test]
+    fn series_match_closed_forms() {
+        for &b in &[0.3f64, 0.7, 1.0] {
+            let c = series(b.powi(4));
+            let want = [
+                0.5 * (b.cosh() + b.cos()),
+                0.5 * (b.sinh() + b.sin()) / b,
+                0.5 * (b.cosh() - b.cos()) / (b * b),
+                0.5 * (b.sinh() - b.sin()) / (b * b * b),
+            ];
+            for (g, w) in c.iter().zip(want) {
+                // Closed forms lose ~ε/β⁴ to cancellation in C2, C3: 1e-12 covers β = 0.3.
+                assert!((g - w).abs() < 1e-12 * w.abs(), "{g} vs {w}");
+            }
+        }
+    }
+
+    /// det B = 1 and B⁻¹ = D B D for an element at real and negative ω².
+    #[test]
+    fn element_inverse_identity() {
+        let el = Scaled { rho: 0.7, xi: 0.4, e: 0.3 };
+        for &w4 in &[1.7f64, -1.7] {
+            let b = element_matrix(w4, &el, 1);
+            let mut dbd = b;
+            for (i, row) in dbd.iter_mut().enumerate() {
+                for (j, x) in row.iter_mut().enumerate() {
+                    let s = if (i + j) % 2 == 0 { 1.0 } else { -1.0 };
+                    *x *= s;
+                }
+            }
+            let p = matmul4(&b, &dbd);
+            for (i, row) in p.iter().enumerate() {
+                for (j, x) in row.iter().enumerate() {
+                    let want = if i == j { 1.0 } else { 0.0 };
+                    assert!((x - want).abs() < 1e-14, "({i},{j}) = {x}");
+                }
+            }
+        }
+    }
+}

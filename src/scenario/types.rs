@@ -1,0 +1,472 @@
+//! The serde types of a scenario file; field names are the contract of spec/scenario.md.
+
+use crate::model::arm::{KineticEnergy, ModeRoots};
+use crate::units::{Dim, UnitSystem};
+use serde::{Deserialize, Serialize};
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
+}
+fn default_modes() -> usize {
+    2
+}
+
+/// A whole scenario: a two-link arm or a beam, optionally a controller and a simulation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Required display name.
+    pub name: String,
+    /// Free text, e.g. the thesis table the numbers come from.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+    /// How to read the numbers.
+    pub units: UnitSystem,
+    /// The two-link arm.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub arm: Option<ArmSpec>,
+    /// The single transfer-matrix beam.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub beam: Option<BeamSpec>,
+    /// The controller.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub control: Option<ControlSpec>,
+    /// The time simulation.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub simulation: Option<SimulationSpec>,
+}
+
+/// `[arm]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ArmSpec {
+    /// Assumed clamped-free modes per link, 1..=8.
+    #[serde(default = "default_modes")]
+    pub modes_per_link: usize,
+    /// Lumped elbow mass, >= 0.
+    #[serde(default)]
+    pub joint_mass: f64,
+    /// Shoulder motor rotor inertia, >= 0.
+    #[serde(default)]
+    pub motor_inertia: f64,
+    /// Gravity along inertial X, >= 0.
+    #[serde(default)]
+    pub gravity: f64,
+    /// Operating point θ1 [deg].
+    #[serde(default)]
+    pub theta1: f64,
+    /// Operating point θ2 [deg] from the root tangent of link 1.
+    #[serde(default)]
+    pub theta2: f64,
+    /// Modal damping ratios (flexarm extension): link 1's modes then link 2's; missing
+    /// entries are 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub modal_damping: Option<Vec<f64>>,
+    /// The model switches.
+    #[serde(default)]
+    pub formulation: FormulationSpec,
+    /// Payload at the tip of link 2.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub payload: Option<PayloadSpec>,
+    /// Exactly two links, shoulder first.
+    pub links: Vec<LinkSpec>,
+}
+
+/// `[arm.formulation]`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FormulationSpec {
+    /// Preset the switches below override.
+    #[serde(default)]
+    pub preset: Preset,
+    /// Override: mode roots.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mode_roots: Option<RootsSpec>,
+    /// Override: elbow reaction on link 1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub elbow_reaction: Option<bool>,
+    /// Override: kinetic energy variant.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kinetic_energy: Option<EnergySpec>,
+}
+
+impl Default for FormulationSpec {
+    fn default() -> Self {
+        FormulationSpec {
+            preset: Preset::Consistent,
+            mode_roots: None,
+            elbow_reaction: None,
+            kinetic_energy: None,
+        }
+    }
+}
+
+/// Formulation presets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Preset {
+    /// Thesis roots, no elbow reaction, thesis kinetic energy.
+    #[serde(rename = "maizza-neto-1974")]
+    MaizzaNeto1974,
+    /// Exact roots, elbow reaction, full kinetic energy.
+    #[default]
+    Consistent,
+}
+
+/// `mode_roots` values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum RootsSpec {
+    /// Roots of 1 + cos x cosh x = 0.
+    Exact,
+    /// The 1974 program's values.
+    Thesis,
+}
+
+impl From<RootsSpec> for ModeRoots {
+    fn from(r: RootsSpec) -> Self {
+        match r {
+            RootsSpec::Exact => ModeRoots::Exact,
+            RootsSpec::Thesis => ModeRoots::Thesis,
+        }
+    }
+}
+
+/// `kinetic_energy` values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum EnergySpec {
+    /// Exact kinetic energy.
+    Full,
+    /// Eq. 2.23 as printed.
+    Thesis,
+}
+
+impl From<EnergySpec> for KineticEnergy {
+    fn from(k: EnergySpec) -> Self {
+        match k {
+            EnergySpec::Full => KineticEnergy::Full,
+            EnergySpec::Thesis => KineticEnergy::Thesis,
+        }
+    }
+}
+
+/// `[arm.payload]`, all >= 0.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct PayloadSpec {
+    /// Mass.
+    #[serde(default)]
+    pub mass: f64,
+    /// Rotary inertia about its centre of mass.
+    #[serde(default)]
+    pub inertia: f64,
+    /// Length along link 2 (centre of mass at length/2 beyond the tip).
+    #[serde(default)]
+    pub length: f64,
+}
+
+/// `[[arm.links]]`: direct properties or material + hollow circular section.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LinkSpec {
+    /// Length > 0.
+    pub length: f64,
+    /// Bending stiffness E I.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ei: Option<f64>,
+    /// Mass per length.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass_per_length: Option<f64>,
+    /// Young's modulus (with density and diameters).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub youngs_modulus: Option<f64>,
+    /// Density, mass per volume.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub density: Option<f64>,
+    /// Outer diameter.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub outer_diameter: Option<f64>,
+    /// Inner diameter (0 for a solid section).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inner_diameter: Option<f64>,
+}
+
+impl LinkSpec {
+    /// (EI, μ) in the internal units: given directly, or E π (d_o⁴ − d_i⁴)/64 and
+    /// ρ π (d_o² − d_i²)/4. Assumes a validated spec.
+    pub fn ei_and_mass(&self, units: UnitSystem) -> (f64, f64) {
+        let f = |d: Dim| super::to_internal(units, d);
+        match (self.ei, self.mass_per_length) {
+            (Some(ei), Some(mu)) => (ei * f(Dim::Stiffness), mu * f(Dim::MassPerLength)),
+            _ => {
+                let o = self.outer_diameter.unwrap_or(0.0) * f(Dim::Length);
+                let i = self.inner_diameter.unwrap_or(0.0) * f(Dim::Length);
+                let e = self.youngs_modulus.unwrap_or(0.0) * f(Dim::Stress);
+                let rho = self.density.unwrap_or(0.0) * f(Dim::Density);
+                let pi = std::f64::consts::PI;
+                (e * pi * (o.powi(4) - i.powi(4)) / 64.0, rho * pi * (o * o - i * i) / 4.0)
+            }
+        }
+    }
+}
+
+/// `[control]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControlSpec {
+    /// The design method.
+    pub method: Method,
+    /// grg / rigid-diagonal: rigid-model frequencies ω1, ω2.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub omega: Option<Vec<f64>>,
+    /// grg / rigid-diagonal: damping ratios ζ1, ζ2.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub zeta: Option<Vec<f64>>,
+    /// Elbow angle [deg] of the rigid design model; default arm.theta2.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub design_theta2: Option<f64>,
+    /// Which elbow angle is fed back.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angle_feedback: Option<AngleFeedback>,
+    /// method "gains": explicit 2 × n matrix, u = K x.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gains: Option<Vec<Vec<f64>>>,
+    /// simon-mitter: the controller the shifts start from.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub base: Option<Base>,
+    /// simon-mitter: the pole shifts, in order.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub shift: Vec<ShiftSpec>,
+    /// robust: closed-loop poles, complex ones once as [re, im] with im > 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub targets: Option<Vec<Vec<f64>>>,
+    /// lqr: state weight, "identity" or the diagonal.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub q: Option<QWeight>,
+    /// lqr: input weight diagonal.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub r: Option<Vec<f64>>,
+}
+
+/// Control design methods.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Method {
+    /// Open loop.
+    None,
+    /// General rigid gains with cross-joint feedback (thesis 3.4).
+    Grg,
+    /// Independent joint PD on the diagonal of J (thesis 3.5).
+    RigidDiagonal,
+    /// Simon-Mitter pole shifting (thesis 3.3).
+    SimonMitter,
+    /// Robust multi-input pole placement.
+    Robust,
+    /// Linear-quadratic regulator.
+    Lqr,
+    /// An explicit gain matrix.
+    Gains,
+}
+
+impl Method {
+    /// The name used in files.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Method::None => "none",
+            Method::Grg => "grg",
+            Method::RigidDiagonal => "rigid-diagonal",
+            Method::SimonMitter => "simon-mitter",
+            Method::Robust => "robust",
+            Method::Lqr => "lqr",
+            Method::Gains => "gains",
+        }
+    }
+}
+
+/// The elbow angle a rigid design feeds back.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum AngleFeedback {
+    /// θ2 as defined in the model.
+    Flexible,
+    /// The encoder angle θr = θ2 − u1E'.
+    Rigid,
+}
+
+/// Simon-Mitter base controller.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Base {
+    /// Start from the open loop.
+    None,
+    /// Start from general rigid gains.
+    Grg,
+    /// Start from the explicit gains.
+    Gains,
+}
+
+/// One Simon-Mitter shift: a complex pair (from/to) or a real pair (from_real/to_real).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShiftSpec {
+    /// [re, im] of the complex pole to move.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub from: Option<Vec<f64>>,
+    /// [re, im] target.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub to: Option<Vec<f64>>,
+    /// The two real poles to move.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub from_real: Option<Vec<f64>>,
+    /// The two real targets.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub to_real: Option<Vec<f64>>,
+}
+
+/// LQR state weight.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum QWeight {
+    /// "identity".
+    Named(String),
+    /// Diagonal entries.
+    Diagonal(Vec<f64>),
+}
+
+/// `[simulation]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimulationSpec {
+    /// "nonlinear" or "linear".
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub model: Option<String>,
+    /// End time in the scenario's time unit.
+    pub t_end: f64,
+    /// "rk4" or "dopri5".
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub integrator: Option<String>,
+    /// RK4 step, or output interval.
+    pub dt: f64,
+    /// dopri5 relative tolerance.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rtol: Option<f64>,
+    /// dopri5 absolute tolerance.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub atol: Option<f64>,
+    /// The input.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub input: Option<InputSpec>,
+}
+
+/// `[simulation.input]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InputSpec {
+    /// "impulse" | "step" | "double-parabola" | "initial".
+    pub kind: String,
+    /// "shoulder" | "elbow".
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joint: Option<String>,
+    /// Impulse angular momentum, step torque, or final angle [deg].
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub magnitude: f64,
+    /// Double parabola: manoeuvre time.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub duration: Option<f64>,
+    /// Double parabola: start angle [deg].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<f64>,
+    /// Initial state (n values).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub state: Option<Vec<f64>>,
+}
+
+/// `[beam]`: a single link as a chain of uniform elements.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BeamSpec {
+    /// "pinned-free" | "clamped-free" | "pinned-pinned" | "free-free".
+    pub boundary: String,
+    /// Rotary inertia at the base, >= 0.
+    #[serde(default)]
+    pub hub_inertia: f64,
+    /// Tip point mass, >= 0.
+    #[serde(default)]
+    pub tip_mass: f64,
+    /// Tip rotary inertia, >= 0.
+    #[serde(default)]
+    pub tip_inertia: f64,
+    /// Explicit element chain, base first.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub elements: Vec<ElementSpec>,
+    /// Generated linear taper.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub taper: Option<TaperSpec>,
+    /// Search ranges.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub search: Option<SearchSpec>,
+}
+
+/// `[[beam.elements]]`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ElementSpec {
+    /// Element length > 0.
+    pub length: f64,
+    /// Mass per length > 0.
+    pub mass_per_length: f64,
+    /// Bending stiffness (or area_moment + youngs_modulus).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ei: Option<f64>,
+    /// Second moment of area.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub area_moment: Option<f64>,
+    /// Young's modulus.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub youngs_modulus: Option<f64>,
+}
+
+/// `[beam.taper]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TaperSpec {
+    /// Total length.
+    pub length: f64,
+    /// Width at the base (in the plane of bending).
+    pub base_width: f64,
+    /// Width at the tip.
+    pub tip_width: f64,
+    /// Height, constant.
+    pub height: f64,
+    /// Young's modulus.
+    pub youngs_modulus: f64,
+    /// Mass per unit volume.
+    pub density: f64,
+    /// Number of elements.
+    pub elements: usize,
+    /// "half-end" (Method 2) or "equal" (Method 1).
+    pub discretization: String,
+}
+
+/// `[beam.search]`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SearchSpec {
+    /// Pole range [rad/s].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub poles: Option<RangeSpec>,
+    /// Zero range (s on the real axis).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub zeros: Option<RangeSpec>,
+}
+
+/// `{ from = .., to = .. }`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RangeSpec {
+    /// Lower bound.
+    pub from: f64,
+    /// Upper bound.
+    pub to: f64,
+}
