@@ -14,6 +14,7 @@
 #![forbid(unsafe_code)]
 
 pub mod analysis;
+pub mod cli;
 pub mod design;
 pub mod error;
 pub mod linalg;
@@ -21,4 +22,6 @@ pub mod model;
 pub mod plot;
 pub mod scenario;
 pub mod table;
+#[cfg(feature = "tui")]
+pub mod tui;
 pub mod units;

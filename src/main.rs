@@ -1,1 +1,54 @@
-fn main(){}
+//! The `flexarm` binary: parse the command line, dispatch, print errors as plain lines and
+//! exit with 0 (success), 1 (a computation could not be done) or 2 (bad input).
+
+use clap::Parser;
+use flexarm::cli::{self, Cli, Command};
+use std::io::Write;
+
+fn main() {
+    let cli = Cli::parse();
+    std::process::exit(run(cli));
+}
+
+fn run(cli: Cli) -> i32 {
+    let scenario = match &cli.command {
+        None => Some(cli.scenario.clone()),
+        Some(Command::Tui { scenario }) => Some(scenario.clone()),
+        Some(_) => None,
+    };
+    if let Some(path) = scenario {
+        return workbench(path, cli.ascii);
+    }
+    let Some(cmd) = &cli.command else { return 2 };
+    match cli::execute(cmd) {
+        Ok((text, None)) => {
+            let mut out = std::io::stdout().lock();
+            // A closed pipe (`| head`) is not an error worth reporting.
+            let _ = out.write_all(text.as_bytes());
+            0
+        }
+        Ok((text, Some(path))) => match cli::write_atomic(&path, &text) {
+            Ok(()) => 0,
+            Err(e) => report(&e.to_string(), e.exit_code()),
+        },
+        Err(e) => report(&e.to_string(), e.exit_code()),
+    }
+}
+
+fn report(msg: &str, code: i32) -> i32 {
+    eprintln!("flexarm: {msg}");
+    code
+}
+
+#[cfg(feature = "tui")]
+fn workbench(path: Option<std::path::PathBuf>, ascii: bool) -> i32 {
+    match flexarm::tui::run(path.as_deref(), ascii) {
+        Ok(()) => 0,
+        Err(e) => report(&format!("{e:#}"), e.exit_code()),
+    }
+}
+
+#[cfg(not(feature = "tui"))]
+fn workbench(_path: Option<std::path::PathBuf>, _ascii: bool) -> i32 {
+    report("this build has no workbench (feature \"tui\" is off); use a subcommand", 2)
+}

@@ -1,1 +1,459 @@
-//! (being written)
+//! Transfer-matrix model of one flexible link (Girvin 1992, chapter 3 and appendices A-B):
+//! a chain of uniform Euler-Bernoulli elements (eq. 3.4), a hub rotary inertia at the base,
+//! a tip mass and a tip rotary inertia, and one of four boundary conditions.
+//!
+//! Computed, in the beam's own consistent units (frequencies in rad/s):
+//! - poles: natural frequencies ω > 0 (the rigid-body poles at 0 excluded), eq. 3.20-3.21
+//!   generalized to all four boundary conditions;
+//! - zeros: the non-collocated zeros of tip displacement / base torque (pinned-free, eq.
+//!   3.16 NUM) or tip displacement / prescribed base rotation (clamped-free; the same NUM),
+//!   as the positive real s of each ±s pair;
+//! - collocated zeros: of base angle / base torque (pinned-free: the clamped-free natural
+//!   frequencies) or base torque / base rotation (clamped-free: the pinned-free natural
+//!   frequencies with the hub), on the imaginary axis, rad/s;
+//! - mode shapes at the poles (displacement, slope, moment, shear).
+//!
+//! Point elements: across a point mass m the shear jumps by ω²m z, across a rotary
+//! inertia J the moment jumps by −ω²J ψ (z = −w, ψ = dz/dx; from the variational
+//! boundary terms), so the hub is the base torque's point of application: M(0⁺) = τ − ω²J_h ψ.
+//!
+//! The thesis's NUM/DEN formulas lose accuracy from the 5th zero (notes/errata.md); the
+//! kernel ([`element`]) and the certified search ([`search`]) avoid that. Mode shapes
+//! ([`shapes`]) use orthonormalized marching, stable at any frequency.
+
+mod element;
+mod search;
+mod shapes;
+
+pub use shapes::{ModeShape, ShapePoint};
+
+use element::{Chain, Det, Scaled};
+use nalgebra::Complex;
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// Errors of the beam models (transfer matrices, tapers, assumed modes).
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum BeamError {
+    /// A beam needs at least one element.
+    #[error("the beam has no elements; give at least one element or a taper")]
+    NoElements,
+    /// An element property is not finite and positive.
+    #[error("element {index}: {field} must be finite and > 0 (got {value})")]
+    InvalidElement { index: usize, field: &'static str, value: f64 },
+    /// A hub or tip property is not finite and non-negative.
+    #[error("{field} must be finite and >= 0 (got {value})")]
+    InvalidPointElement { field: &'static str, value: f64 },
+    /// A search range is not 0 <= from < to, finite.
+    #[error("search range must satisfy 0 <= from < to, both finite (got from = {from}, to = {to})")]
+    InvalidRange { from: f64, to: f64 },
+    /// The root search could not prove that it bracketed every root.
+    #[error(
+        "could not certify the {kind} between {from:.6} and {to:.6} rad/s: the argument \
+         principle counts {counted} roots but {bracketed} sign changes were found (a double \
+         or near-double root?); try a slightly different range"
+    )]
+    Uncertified { kind: RootKind, from: f64, to: f64, counted: i64, bracketed: usize },
+    /// A taper or design parameter is out of its domain.
+    #[error("{field}: {reason} (got {value})")]
+    InvalidParameter { field: &'static str, value: f64, reason: &'static str },
+    /// No taper ratio in the allowed range gives the wanted first-zero/first-pole ratio.
+    #[error(
+        "zero/pole ratio {target} is out of reach: taper ratios R = A/B from {r_min} to {r_max} \
+         give {min:.6} to {max:.6}"
+    )]
+    RatioOutOfReach { target: f64, min: f64, max: f64, r_min: f64, r_max: f64 },
+    /// A beam has no first pole or zero where one was needed.
+    #[error("{0}")]
+    Missing(String),
+    /// The assumed-modes model needs a uniform link.
+    #[error("the assumed-modes model needs a uniform link (element {index} differs from element 0)")]
+    NotUniform { index: usize },
+    /// A linear-algebra failure.
+    #[error(transparent)]
+    Linalg(#[from] crate::linalg::LinalgError),
+}
+
+/// One uniform Euler-Bernoulli element: length, mass per length μ, bending stiffness EI.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Element {
+    /// Length l.
+    pub length: f64,
+    /// Mass per unit length μ.
+    pub mass_per_length: f64,
+    /// Bending stiffness E·I.
+    pub ei: f64,
+}
+
+/// Boundary conditions at base and tip (thesis Figure 3.4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Boundary {
+    /// Base pinned (w = 0, M = torque), tip free: the thesis's choice.
+    PinnedFree,
+    /// Base clamped (w = 0, slope prescribed), tip free.
+    ClampedFree,
+    /// Both ends pinned (Appendix D).
+    PinnedPinned,
+    /// Both ends free.
+    FreeFree,
+}
+
+impl Boundary {
+    /// The scenario name: "pinned-free", "clamped-free", "pinned-pinned", "free-free".
+    pub fn name(self) -> &'static str {
+        match self {
+            Boundary::PinnedFree => "pinned-free",
+            Boundary::ClampedFree => "clamped-free",
+            Boundary::PinnedPinned => "pinned-pinned",
+            Boundary::FreeFree => "free-free",
+        }
+    }
+
+    /// Base free state components and tip zero components (0 = z, 1 = ψ, 2 = M, 3 = V).
+    fn pole_det(self) -> Det {
+        let (cols, rows) = match self {
+            Boundary::PinnedFree => ((1, 3), (2, 3)),
+            Boundary::ClampedFree => ((2, 3), (2, 3)),
+            Boundary::PinnedPinned => ((1, 3), (0, 2)),
+            Boundary::FreeFree => ((0, 1), (2, 3)),
+        };
+        Det::Minor2 { cols, rows }
+    }
+}
+
+/// What a root search looks for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum RootKind {
+    /// Natural frequencies ω (rad/s), poles at ±iω.
+    Poles,
+    /// Non-collocated zeros: real s > 0 (rad/s), zeros at ±s.
+    Zeros,
+    /// Collocated zeros ω (rad/s) on the imaginary axis.
+    CollocatedZeros,
+}
+
+impl std::fmt::Display for RootKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            RootKind::Poles => "poles",
+            RootKind::Zeros => "zeros",
+            RootKind::CollocatedZeros => "collocated zeros",
+        })
+    }
+}
+
+/// The roots found in a range, with the proof's bookkeeping.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RootSet {
+    /// What was searched for.
+    pub kind: RootKind,
+    /// Roots in rad/s, ascending (ω for poles and collocated zeros, s for zeros).
+    pub roots: Vec<f64>,
+    /// Lower end actually searched (rad/s): the requested one, or the smallest frequency the
+    /// search resolves (phase 0.05) when 0 was asked, which excludes the rigid-body poles.
+    pub from: f64,
+    /// Upper end searched (rad/s).
+    pub to: f64,
+    /// Number of roots found (= roots.len()), proved complete by the argument principle.
+    pub count: usize,
+    /// Roots of the analytic continuation found near, but off, the searched axis (not roots).
+    pub off_axis: usize,
+    /// Function evaluations used.
+    pub evaluations: usize,
+}
+
+/// Smallest phase searched (|β| summed over the beam): 0.05 ≈ 1e-4 of the first root.
+const PHI_MIN: f64 = 0.05;
+
+/// A single flexible link as a transfer-matrix chain, validated and ready to search.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Beam {
+    elements: Vec<Element>,
+    boundary: Boundary,
+    hub_inertia: f64,
+    tip_mass: f64,
+    tip_inertia: f64,
+    /// Σ l_i (μ_i/EI_i)^¼: phase φ = R √ω.
+    phase_coefficient: f64,
+    length: f64,
+    ei_ref: f64,
+    chain: Chain,
+}
+
+fn check_point(field: &'static str, value: f64) -> Result<f64, BeamError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(BeamError::InvalidPointElement { field, value })
+    }
+}
+
+impl Beam {
+    /// A beam from its elements (base first) and boundary conditions, no point elements.
+    pub fn new(elements: Vec<Element>, boundary: Boundary) -> Result<Beam, BeamError> {
+        if elements.is_empty() {
+            return Err(BeamError::NoElements);
+        }
+        for (index, el) in elements.iter().enumerate() {
+            for (field, value) in
+                [("length", el.length), ("mass_per_length", el.mass_per_length), ("ei", el.ei)]
+            {
+                if !(value.is_finite() && value > 0.0) {
+                    return Err(BeamError::InvalidElement { index, field, value });
+                }
+            }
+        }
+        let length: f64 = elements.iter().map(|e| e.length).sum();
+        let ei_ref = elements.iter().fold(0.0f64, |m, e| m.max(e.ei));
+        let r: Vec<f64> =
+            elements.iter().map(|e| e.length * (e.mass_per_length / e.ei).powf(0.25)).collect();
+        let phase_coefficient: f64 = r.iter().sum();
+        let scaled = elements
+            .iter()
+            .zip(&r)
+            .map(|(e, ri)| Scaled {
+                rho: ri / phase_coefficient,
+                xi: e.length / length,
+                e: e.ei / ei_ref,
+            })
+            .collect();
+        let chain = Chain { elements: scaled, hub: 0.0, tip_mass: 0.0, tip_inertia: 0.0 };
+        Ok(Beam {
+            elements,
+            boundary,
+            hub_inertia: 0.0,
+            tip_mass: 0.0,
+            tip_inertia: 0.0,
+            phase_coefficient,
+            length,
+            ei_ref,
+            chain,
+        })
+    }
+
+    /// A uniform beam (length, μ, EI) split into `n` equal elements.
+    pub fn uniform(
+        length: f64,
+        mass_per_length: f64,
+        ei: f64,
+        n: usize,
+        boundary: Boundary,
+    ) -> Result<Beam, BeamError> {
+        let el = Element { length: length / n as f64, mass_per_length, ei };
+        Beam::new(vec![el; n], boundary)
+    }
+
+    /// The same beam with a hub rotary inertia, a tip mass and a tip rotary inertia (>= 0).
+    pub fn with_point_elements(
+        mut self,
+        hub_inertia: f64,
+        tip_mass: f64,
+        tip_inertia: f64,
+    ) -> Result<Beam, BeamError> {
+        self.hub_inertia = check_point("hub_inertia", hub_inertia)?;
+        self.tip_mass = check_point("tip_mass", tip_mass)?;
+        self.tip_inertia = check_point("tip_inertia", tip_inertia)?;
+        let r4 = self.phase_coefficient.powi(4);
+        self.chain.hub = hub_inertia * self.length / (self.ei_ref * r4);
+        self.chain.tip_mass = tip_mass * self.length.powi(3) / (self.ei_ref * r4);
+        self.chain.tip_inertia = tip_inertia * self.length / (self.ei_ref * r4);
+        Ok(self)
+    }
+
+    /// The elements, base first.
+    pub fn elements(&self) -> &[Element] {
+        &self.elements
+    }
+
+    /// The boundary conditions.
+    pub fn boundary(&self) -> Boundary {
+        self.boundary
+    }
+
+    /// Hub rotary inertia, tip mass, tip rotary inertia.
+    pub fn point_elements(&self) -> (f64, f64, f64) {
+        (self.hub_inertia, self.tip_mass, self.tip_inertia)
+    }
+
+    /// Total length.
+    pub fn length(&self) -> f64 {
+        self.length
+    }
+
+    /// Total mass Σ μ_i l_i (without the tip mass).
+    pub fn mass(&self) -> f64 {
+        self.elements.iter().map(|e| e.mass_per_length * e.length).sum()
+    }
+
+    /// R = Σ l_i (μ_i/EI_i)^¼ [s^½]: the total wave phase at ω (or s) is R·√ω.
+    pub fn phase_coefficient(&self) -> f64 {
+        self.phase_coefficient
+    }
+
+    fn det_for(&self, kind: RootKind) -> Option<(Det, bool)> {
+        match (kind, self.boundary) {
+            (RootKind::Poles, b) => Some((b.pole_det(), false)),
+            (RootKind::Zeros, Boundary::PinnedFree | Boundary::ClampedFree) => {
+                Some((Det::ZeroNum, true))
+            }
+            (RootKind::CollocatedZeros, Boundary::PinnedFree) => {
+                Some((Boundary::ClampedFree.pole_det(), false))
+            }
+            (RootKind::CollocatedZeros, Boundary::ClampedFree) => {
+                Some((Boundary::PinnedFree.pole_det(), false))
+            }
+            _ => None,
+        }
+    }
+
+    /// The scaled characteristic function of a search at a frequency (rad/s): the pole
+    /// determinant, NUM of eq. 3.16 at ω = −i·value, or the collocated-zero determinant,
+    /// times a positive factor e^(−γ) that keeps it O(1). Its roots are the roots of the
+    /// search; 0.0 for a kind the boundary conditions do not define.
+    pub fn characteristic(&self, kind: RootKind, value: f64) -> f64 {
+        match self.det_for(kind) {
+            Some((det, zeros_axis)) => {
+                let phi = self.phase_coefficient * value.abs().sqrt();
+                element::scaled(&self.chain, det, zeros_axis, phi)
+            }
+            None => 0.0,
+        }
+    }
+
+    /// Every root of one kind in [from, to] (rad/s), certified complete (module doc of
+    /// `search`). Zeros of a pinned-pinned or free-free beam are not defined: empty set.
+    pub fn roots(&self, kind: RootKind, from: f64, to: f64) -> Result<RootSet, BeamError> {
+        if !(from.is_finite() && to.is_finite() && from >= 0.0 && from < to) {
+            return Err(BeamError::InvalidRange { from, to });
+        }
+        let r = self.phase_coefficient;
+        let lo = (r * from.sqrt()).max(PHI_MIN);
+        let hi = r * to.sqrt();
+        let eff_from = (lo / r).powi(2).max(from);
+        let empty = |evaluations| RootSet {
+            kind,
+            roots: Vec::new(),
+            from: eff_from,
+            to,
+            count: 0,
+            off_axis: 0,
+            evaluations,
+        };
+        let Some((det, zeros_axis)) = self.det_for(kind) else {
+            return Ok(empty(0));
+        };
+        if hi <= lo {
+            return Ok(empty(0));
+        }
+        let f = Searched { chain: &self.chain, det, zeros_axis };
+        let found = search::find(&f, lo, hi).map_err(|e| BeamError::Uncertified {
+            kind,
+            from: (e.lo / r).powi(2),
+            to: (e.hi / r).powi(2),
+            counted: e.counted,
+            bracketed: e.bracketed,
+        })?;
+        let roots: Vec<f64> = found.roots.iter().map(|p| (p / r).powi(2)).collect();
+        Ok(RootSet {
+            kind,
+            count: roots.len(),
+            roots,
+            from: eff_from,
+            to,
+            off_axis: found.off_axis,
+            evaluations: found.evaluations,
+        })
+    }
+
+    /// Natural frequencies ω (rad/s) in [from, to], rigid-body poles excluded.
+    pub fn poles(&self, from: f64, to: f64) -> Result<RootSet, BeamError> {
+        self.roots(RootKind::Poles, from, to)
+    }
+
+    /// Non-collocated zeros s (rad/s, each a ±s pair) in [from, to].
+    pub fn zeros(&self, from: f64, to: f64) -> Result<RootSet, BeamError> {
+        self.roots(RootKind::Zeros, from, to)
+    }
+
+    /// Collocated zeros ω (rad/s, each a ±iω pair) in [from, to].
+    pub fn collocated_zeros(&self, from: f64, to: f64) -> Result<RootSet, BeamError> {
+        self.roots(RootKind::CollocatedZeros, from, to)
+    }
+
+    /// The overall transfer matrix (physical units, state (−w, ψ, M, V), eq. 3.15) at a real
+    /// ω² (negative for real s: ω² = −s²), hub and tip point elements included. A plain
+    /// product, as the thesis's BUILD computes it: for tests and small frequencies only.
+    pub fn transfer_matrix(&self, omega_sq: f64) -> [[f64; 4]; 4] {
+        let r4 = self.phase_coefficient.powi(4);
+        let w4 = omega_sq * r4;
+        let phi_mag = w4.abs().powf(0.25);
+        let (l, e) = (self.length, self.ei_ref);
+        // Physical = S⁻¹ · scaled · S with S = diag(1/L, 1, L/EI, L²/EI).
+        let s = [1.0 / l, 1.0, l / e, l * l / e];
+        let unscale = |m: [[f64; 4]; 4]| {
+            let mut p = m;
+            for (i, row) in p.iter_mut().enumerate() {
+                for (j, x) in row.iter_mut().enumerate() {
+                    *x *= s[j] / s[i];
+                }
+            }
+            p
+        };
+        let c = &self.chain;
+        let mut t = unscale(element::point_matrix(w4, 0.0, c.hub));
+        for el in &c.elements {
+            let n = element::pieces(el, phi_mag);
+            let b = unscale(element::element_matrix(w4, el, n));
+            for _ in 0..n {
+                t = element::matmul4(&b, &t);
+            }
+        }
+        element::matmul4(&unscale(element::point_matrix(w4, c.tip_mass, c.tip_inertia)), &t)
+    }
+
+    /// The mode shape at a natural frequency ω (rad/s): states at every element end and at
+    /// `interior` equally spaced points inside each element (see [`ModeShape`]).
+    pub fn mode_shape(&self, omega: f64, interior: usize) -> Result<ModeShape, BeamError> {
+        if !(omega.is_finite() && omega > 0.0) {
+            return Err(BeamError::InvalidParameter {
+                field: "omega",
+                value: omega,
+                reason: "a natural frequency must be finite and > 0",
+            });
+        }
+        let (cols, rows) = match self.boundary.pole_det() {
+            Det::Minor2 { cols, rows } => (cols, rows),
+            Det::ZeroNum => ((1, 3), (2, 3)),
+        };
+        let phi = self.phase_coefficient * omega.sqrt();
+        let scale = [self.length, 1.0, self.ei_ref / self.length, self.ei_ref / self.length.powi(2)];
+        Ok(shapes::mode_shape(
+            &self.chain,
+            &self.elements,
+            shapes::Setup { omega, phi, cols, rows, scale },
+            interior,
+        ))
+    }
+
+    /// Mode shapes at each root of a pole set.
+    pub fn mode_shapes(&self, poles: &RootSet, interior: usize) -> Result<Vec<ModeShape>, BeamError> {
+        poles.roots.iter().map(|&w| self.mode_shape(w, interior)).collect()
+    }
+}
+
+struct Searched<'a> {
+    chain: &'a Chain,
+    det: Det,
+    zeros_axis: bool,
+}
+
+impl search::PhaseFunction for Searched<'_> {
+    fn real(&self, phi: f64) -> f64 {
+        element::scaled(self.chain, self.det, self.zeros_axis, phi)
+    }
+    fn complex(&self, phi: Complex<f64>) -> Complex<f64> {
+        element::scaled(self.chain, self.det, self.zeros_axis, phi)
+    }
+}

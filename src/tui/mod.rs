@@ -1,0 +1,76 @@
+//! The interactive workbench (feature `tui`), in The Elm Architecture: [`app::App`] holds
+//! the state, [`action`] maps keys to [`action::Action`]s, [`update::update`] is the only
+//! mutator, [`view::render`] draws `&App` and computes nothing. The event loop blocks on
+//! input (no busy loop: idle CPU ≈ 0) and redraws only after an event.
+
+pub mod action;
+pub mod app;
+pub mod panes;
+pub mod update;
+pub mod view;
+
+use std::io::IsTerminal;
+use std::path::Path;
+
+/// Why the workbench could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum TuiError {
+    /// stdin or stdout is not a terminal.
+    #[error(
+        "no terminal: the workbench needs an interactive terminal (over SSH use `ssh -t`); \
+         for scripts use a subcommand such as `flexarm poles FILE`"
+    )]
+    NoTerminal,
+    /// The scenario could not be loaded.
+    #[error("{0}")]
+    Scenario(#[from] crate::error::ScenarioError),
+    /// Terminal I/O failed.
+    #[error("terminal: {0}")]
+    Io(#[from] std::io::Error),
+}
+
+impl TuiError {
+    /// Exit code: 2 for bad input or no terminal, 1 for I/O failures.
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            TuiError::NoTerminal | TuiError::Scenario(_) => 2,
+            TuiError::Io(_) => 1,
+        }
+    }
+}
+
+/// Open the workbench on a scenario file (or the embedded default) and run until quit.
+/// The terminal is restored on return, on error and on panic (ratatui's hook).
+pub fn run(path: Option<&Path>, ascii: bool) -> Result<(), TuiError> {
+    if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
+        return Err(TuiError::NoTerminal);
+    }
+    let mut app = match path {
+        Some(p) => app::App::open(p)?,
+        None => app::App::new(crate::scenario::Scenario::default_scenario(), None),
+    };
+    app.ascii = ascii;
+    app.color = std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty());
+    let mut terminal = ratatui::try_init()?;
+    let result = event_loop(&mut terminal, &mut app);
+    ratatui::restore();
+    result
+}
+
+fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut app::App) -> Result<(), TuiError> {
+    use crossterm::event::{self, Event, KeyEventKind};
+    terminal.draw(|f| view::render(app, f))?;
+    while !app.quit {
+        match event::read()? {
+            Event::Key(k) if k.kind != KeyEventKind::Release => {
+                if let Some(a) = action::map_key(app, k) {
+                    update::update(app, a);
+                }
+            }
+            Event::Resize(_, _) => {}
+            _ => continue,
+        }
+        terminal.draw(|f| view::render(app, f))?;
+    }
+    Ok(())
+}

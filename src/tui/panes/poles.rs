@@ -1,0 +1,54 @@
+//! Poles pane: the open- or closed-loop pole table (index, Re, Im, |λ|, ζ), dominant
+//! poles marked with *, the formulation in the title.
+
+use crate::tui::app::App;
+use crate::tui::view::{app_style, block};
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Rect};
+use ratatui::style::{Modifier, Style};
+use ratatui::widgets::{Cell, Paragraph, Row, Table, TableState, Wrap};
+
+/// Draw the pole table, or why there is none.
+pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
+    let Some(t) = app.pole_table() else {
+        let msg = app.results.as_ref().err().cloned().unwrap_or_default();
+        f.render_widget(Paragraph::new(msg).wrap(Wrap { trim: true }).block(block(app, "2 Poles".into(), focused)), area);
+        return;
+    };
+    let widths = [
+        Constraint::Length(5),
+        Constraint::Length(12),
+        Constraint::Length(12),
+        Constraint::Length(12),
+        Constraint::Length(9),
+        Constraint::Length(3),
+    ];
+    let header = Row::new(vec!["#", "Re", "Im", "|lambda|", "zeta", "dom"])
+        .style(Style::new().add_modifier(Modifier::BOLD));
+    let rows: Vec<Row> = t
+        .rows
+        .iter()
+        .map(|r| {
+            let cells: Vec<Cell> = r
+                .iter()
+                .enumerate()
+                .map(|(j, c)| {
+                    let s = c.display();
+                    let s = if j == 4 && s != "-" { s.chars().take(8).collect() } else { s };
+                    Cell::from(format!("{s:>w$}", w = if j == 0 { 4 } else if j == 5 { 2 } else { 11 }))
+                })
+                .collect();
+            Row::new(cells)
+        })
+        .collect();
+    let title = format!("2 Poles - {}", t.title);
+    let table = Table::new(rows, widths)
+        .header(header)
+        .block(block(app, title, focused))
+        .row_highlight_style(app_style(app, Style::new().add_modifier(Modifier::REVERSED)));
+    let mut state = TableState::default();
+    if focused {
+        state.select(Some(app.pole_sel));
+    }
+    f.render_stateful_widget(table, area, &mut state);
+}

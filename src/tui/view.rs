@@ -1,0 +1,140 @@
+//! Drawing: takes `&App`, computes nothing, lays out the panes for the terminal size.
+//! Below 60x16 it says "terminal too small" instead of drawing garbage.
+
+use super::action::KEYS;
+use super::app::{App, Mode, Pane};
+use super::panes;
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::symbols::border;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Clear, Paragraph, Wrap};
+
+/// Minimum usable size.
+pub const MIN_SIZE: (u16, u16) = (60, 16);
+
+/// ASCII border glyphs for `--ascii`.
+pub const ASCII_BORDER: border::Set = border::Set {
+    top_left: "+",
+    top_right: "+",
+    bottom_left: "+",
+    bottom_right: "+",
+    vertical_left: "|",
+    vertical_right: "|",
+    horizontal_top: "-",
+    horizontal_bottom: "-",
+};
+
+/// A bordered block in the app's glyph set, highlighted when focused.
+pub fn block<'a>(app: &App, title: String, focused: bool) -> Block<'a> {
+    let mut b = Block::bordered().title(Line::from(format!(" {title} ")));
+    if app.ascii {
+        b = b.border_set(ASCII_BORDER);
+    }
+    if focused {
+        b = b.border_style(app_style(app, Style::new().fg(Color::Cyan).add_modifier(Modifier::BOLD)));
+    }
+    b
+}
+
+/// The style, or plain text when NO_COLOR is set (bold and reverse stay).
+pub fn app_style(app: &App, s: Style) -> Style {
+    if app.color { s } else { Style::new().add_modifier(s.add_modifier) }
+}
+
+/// Draw the whole screen.
+pub fn render(app: &App, f: &mut Frame) {
+    let area = f.area();
+    if area.width < MIN_SIZE.0 || area.height < MIN_SIZE.1 {
+        let msg = format!(
+            "terminal too small ({}x{}): flexarm needs at least {}x{}",
+            area.width, area.height, MIN_SIZE.0, MIN_SIZE.1
+        );
+        f.render_widget(Paragraph::new(msg).wrap(Wrap { trim: true }), area);
+        return;
+    }
+    let [title, main, status, keys] = Layout::vertical([
+        Constraint::Length(1),
+        Constraint::Min(0),
+        Constraint::Length(1),
+        Constraint::Length(1),
+    ])
+    .areas(area);
+    render_title(app, f, title);
+    if area.width >= 110 {
+        let [left, right] =
+            Layout::horizontal([Constraint::Percentage(45), Constraint::Percentage(55)]).areas(main);
+        panes::params::render(app, f, left, app.focus == Pane::Parameters);
+        panes::poles::render(app, f, right, app.focus == Pane::Poles);
+    } else {
+        match app.focus {
+            Pane::Parameters => panes::params::render(app, f, main, true),
+            Pane::Poles => panes::poles::render(app, f, main, true),
+        }
+    }
+    let status_style = if app.status.starts_with("refused") || app.status.starts_with("not saved") {
+        app_style(app, Style::new().fg(Color::Red))
+    } else {
+        Style::new()
+    };
+    f.render_widget(Paragraph::new(Span::styled(app.status.clone(), status_style)), status);
+    f.render_widget(Paragraph::new(key_hints(app)).style(app_style(app, Style::new().fg(Color::DarkGray))), keys);
+    if app.mode == Mode::Help {
+        render_help(app, f, main);
+    }
+}
+
+fn render_title(app: &App, f: &mut Frame, area: Rect) {
+    let s = &app.scenario;
+    let formulation = match &app.results {
+        Ok(a) => crate::analysis::formulation_label(&a.params),
+        Err(_) => String::new(),
+    };
+    let tabs: Vec<String> = Pane::ALL
+        .iter()
+        .enumerate()
+        .map(|(i, p)| if *p == app.focus { format!("[{} {}]", i + 1, p.title()) } else { format!(" {} {} ", i + 1, p.title()) })
+        .collect();
+    let dirty = if app.dirty() { " *modified" } else { "" };
+    let text = format!(
+        "flexarm | {} | {} {}{} | {}",
+        s.name,
+        s.units.name(),
+        formulation,
+        dirty,
+        tabs.join("")
+    );
+    f.render_widget(
+        Paragraph::new(text).style(app_style(app, Style::new().add_modifier(Modifier::BOLD))),
+        area,
+    );
+}
+
+/// The key hints for the current mode (from the same keymap as the help).
+pub fn key_hints(app: &App) -> String {
+    match app.mode {
+        Mode::Editing { .. } => "Enter apply  Esc cancel  Backspace delete".into(),
+        Mode::Help => "Esc / ? close help".into(),
+        Mode::ConfirmQuit => "y / q quit without saving  any other key: stay".into(),
+        Mode::Normal => {
+            let pane = match app.focus {
+                Pane::Parameters => "Enter edit",
+                Pane::Poles => "o open/closed",
+            };
+            format!("q quit  ? help  Tab pane  j/k move  {pane}  u undo  w save")
+        }
+    }
+}
+
+fn render_help(app: &App, f: &mut Frame, area: Rect) {
+    let w = area.width.min(70);
+    let h = area.height.min(KEYS.len() as u16 + 4);
+    let r = Rect { x: area.x + (area.width - w) / 2, y: area.y + (area.height - h) / 2, width: w, height: h };
+    let lines: Vec<Line> = KEYS
+        .iter()
+        .map(|(k, d)| Line::from(vec![Span::styled(format!("{k:<18}"), Style::new().add_modifier(Modifier::BOLD)), Span::raw(*d)]))
+        .collect();
+    f.render_widget(Clear, r);
+    f.render_widget(Paragraph::new(lines).block(block(app, "Help - keys".into(), true)), r);
+}
