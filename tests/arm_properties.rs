@@ -32,7 +32,12 @@ fn example3_link() -> LinkParams {
 
 /// A second, non-uniform-looking link so that the two links are not interchangeable.
 fn other_link() -> LinkParams {
-    LinkParams { length: 0.4, ei: 0.7, mass_per_length: 1.3, section_radius2: 1.1e-3 }
+    LinkParams {
+        length: 0.4,
+        ei: 0.7,
+        mass_per_length: 1.3,
+        section_radius2: 1.1e-3,
+    }
 }
 
 fn params(
@@ -57,7 +62,11 @@ fn params(
 }
 
 fn payload() -> PayloadParams {
-    PayloadParams { mass: 0.3, inertia: 0.02, length: 0.12 }
+    PayloadParams {
+        mass: 0.3,
+        inertia: 0.02,
+        length: 0.12,
+    }
 }
 
 /// Simple 64-bit LCG (Knuth's MMIX constants), fixed seed: uniform in [-1, 1).
@@ -65,7 +74,10 @@ struct Lcg(u64);
 
 impl Lcg {
     fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
     }
 }
@@ -143,7 +155,12 @@ impl Kinematics {
         });
         let tip = [0, 1].map(|k| ms[k].iter().map(|m| m.eval(p.links[k].length)[0]).collect());
         let slope = [0, 1].map(|k| ms[k].iter().map(|m| m.eval(p.links[k].length)[1]).collect());
-        Kinematics { p: p.clone(), quad, tip, slope }
+        Kinematics {
+            p: p.clone(),
+            quad,
+            tip,
+            slope,
+        }
     }
 
     fn rot(a: C, x: C, y: C) -> [C; 2] {
@@ -160,7 +177,11 @@ impl Kinematics {
     fn kinetic_energy(&self, xi: &[f64], xi_dot: &[f64]) -> f64 {
         let p = &self.p;
         let n = p.modes_per_link;
-        let z: Vec<C> = xi.iter().zip(xi_dot).map(|(a, b)| C::new(*a, H * b)).collect();
+        let z: Vec<C> = xi
+            .iter()
+            .zip(xi_dot)
+            .map(|(a, b)| C::new(*a, H * b))
+            .collect();
         let (th1, psi) = (z[0], z[0] + z[1]);
         let (q1, q2) = (&z[2..2 + n], &z[2 + n..2 + 2 * n]);
         let vel = |r: [C; 2]| [r[0].im / H, r[1].im / H];
@@ -227,7 +248,9 @@ impl Kinematics {
         let [lk1, lk2] = p.links;
         let mut gx = 0.0;
         for (x, w, phi) in &self.quad[0] {
-            gx += w * lk1.mass_per_length * Self::rot(th1, C::new(*x, 0.0), Self::comb(phi, q1))[0].re;
+            gx += w
+                * lk1.mass_per_length
+                * Self::rot(th1, C::new(*x, 0.0), Self::comb(phi, q1))[0].re;
         }
         let e = Self::rot(th1, C::new(lk1.length, 0.0), Self::comb(&self.tip[0], q1));
         gx += p.joint_mass * e[0].re;
@@ -266,7 +289,10 @@ fn mass_matrix_is_symmetric_positive_definite() {
                         let asym = max_abs(&(&m - m.transpose()));
                         assert!(asym <= 1e-15 * max_abs(&m), "asymmetry {asym}");
                         let (lo, hi) = min_max_eig(&m);
-                        assert!(lo > 1e-9 * hi, "{formulation:?} n={n} {deg}° {xi:?}: {lo} / {hi}");
+                        assert!(
+                            lo > 1e-9 * hi,
+                            "{formulation:?} n={n} {deg}° {xi:?}: {lo} / {hi}"
+                        );
                         worst = worst.min(lo / hi);
                     }
                 }
@@ -307,7 +333,10 @@ fn mass_matrix_is_hessian_of_full_kinetic_energy() {
                 let rates: Vec<f64> = (0..xi.len()).map(|_| rng.next()).collect();
                 let t_own = kin.kinetic_energy(&xi, &rates);
                 let t_arm = arm.kinetic_energy(&xi, &rates);
-                assert!((t_own - t_arm).abs() < 1e-10 * t_own.abs(), "{t_own} vs {t_arm}");
+                assert!(
+                    (t_own - t_arm).abs() < 1e-10 * t_own.abs(),
+                    "{t_own} vs {t_arm}"
+                );
             }
         }
     }
@@ -331,7 +360,12 @@ fn thesis_linear_mass(p: &ArmParams, theta2: f64) -> DMatrix<f64> {
     let [lk1, lk2] = p.links;
     let (l1, l2) = (lk1.length, lk2.length);
     let (m1, m2) = (lk1.mass(), lk2.mass());
-    let (mp, mj, lp, jxxp) = (p.payload.mass, p.joint_mass, p.payload.length, p.payload.inertia);
+    let (mp, mj, lp, jxxp) = (
+        p.payload.mass,
+        p.joint_mass,
+        p.payload.length,
+        p.payload.inertia,
+    );
     let c2 = theta2.cos();
     let mode = |k: usize, r: usize| Mode::new(THESIS_ROOTS[r], p.links[k].length);
     let nw = |k: usize, r: usize| {
@@ -353,7 +387,8 @@ fn thesis_linear_mass(p: &ArmParams, theta2: f64) -> DMatrix<f64> {
 
     let dof = 2 * n + 2;
     let mut m = DMatrix::zeros(dof, dof);
-    m[(0, 0)] = j0 + mj * l1 * l1 + (m2 + mp) * l1 * l1 + j01 + jpom + (m2 + 2.0 * mp) * l1 * l2 * c2;
+    m[(0, 0)] =
+        j0 + mj * l1 * l1 + (m2 + mp) * l1 * l1 + j01 + jpom + (m2 + 2.0 * mp) * l1 * l2 * c2;
     m[(0, 1)] = j01 + jpom + (m2 + 2.0 * mp) * l1 * l2 / 2.0 * c2;
     m[(1, 1)] = j01 + jpom;
     for i in 0..n {
@@ -409,10 +444,17 @@ fn thesis_linear_mass_matrix_eq_2_40() {
 /// to 1e-12 absolute.
 #[test]
 fn full_minus_thesis_is_payload_rotary_cross_term() {
-    let pay = PayloadParams { mass: 0.3, inertia: 0.02, length: 0.0 };
+    let pay = PayloadParams {
+        mass: 0.3,
+        inertia: 0.02,
+        length: 0.0,
+    };
     let thesis = params(2, Formulation::MAIZZA_NETO_1974, pay, 0.15, 0.01);
     let mut full = thesis.clone();
-    full.formulation = Formulation { kinetic_energy: KineticEnergy::Full, ..thesis.formulation };
+    full.formulation = Formulation {
+        kinetic_energy: KineticEnergy::Full,
+        ..thesis.formulation
+    };
     let (at, af) = (TwoLink::new(thesis.clone()), TwoLink::new(full));
     for deg in [0.0, 30.0, 90.0, 150.0, 180.0f64] {
         let xi = [-0.2, deg.to_radians(), 0.0, 0.0, 0.0, 0.0];
@@ -452,7 +494,12 @@ fn printed_m12_mass(arm: &TwoLink, xi: &[f64]) -> DMatrix<f64> {
     let p = &arm.params;
     let (m2, mp, l2) = (p.links[1].mass(), p.payload.mass, p.links[1].length);
     let n = p.modes_per_link;
-    let u1e: f64 = arm.links[0].tip.iter().zip(&xi[2..2 + n]).map(|(a, b)| a * b).sum();
+    let u1e: f64 = arm.links[0]
+        .tip
+        .iter()
+        .zip(&xi[2..2 + n])
+        .map(|(a, b)| a * b)
+        .sum();
     let mut m = arm.mass_matrix(xi);
     let delta = (m2 + 2.0 * mp) * u1e * xi[1].sin() * (1.0 - l2 / 2.0);
     m[(0, 1)] += delta;
@@ -482,7 +529,11 @@ fn threshold(f: impl Fn(f64) -> DMatrix<f64>, s: f64, hi: f64) -> f64 {
 #[test]
 fn printed_m12_makes_mass_matrix_indefinite() {
     // Sign convention.
-    let pay = PayloadParams { mass: 0.3, inertia: 0.02, length: 0.0 };
+    let pay = PayloadParams {
+        mass: 0.3,
+        inertia: 0.02,
+        length: 0.0,
+    };
     let mut p = params(2, Formulation::CONSISTENT, pay, 0.15, 0.01);
     p.links = [example3_link(), example3_link()];
     let (kin, arm) = (Kinematics::new(&p), TwoLink::new(p.clone()));
@@ -493,8 +544,14 @@ fn printed_m12_makes_mass_matrix_indefinite() {
     let expect = (m2 + 2.0 * mp) * (l2 / 2.0) * arm.links[0].tip[0] * eps;
     let own = kin.mass_matrix(&x1)[(0, 1)] - kin.mass_matrix(&x0)[(0, 1)];
     let theirs = arm.mass_matrix(&x1)[(0, 1)] - arm.mass_matrix(&x0)[(0, 1)];
-    assert!((own - expect).abs() < 1e-10 * expect.abs(), "{own} vs {expect}");
-    assert!((theirs - expect).abs() < 1e-10 * expect.abs(), "{theirs} vs {expect}");
+    assert!(
+        (own - expect).abs() < 1e-10 * expect.abs(),
+        "{own} vs {expect}"
+    );
+    assert!(
+        (theirs - expect).abs() < 1e-10 * expect.abs(),
+        "{theirs} vs {expect}"
+    );
 
     for formulation in [Formulation::MAIZZA_NETO_1974, Formulation::CONSISTENT] {
         let arm = example3(formulation);
@@ -503,7 +560,11 @@ fn printed_m12_makes_mass_matrix_indefinite() {
         let mut lo_corr = f64::INFINITY;
         for k in -100..=100 {
             let (lo, hi) = min_max_eig(&arm.mass_matrix(&xi(1e-4 * k as f64)));
-            assert!(lo > 1e-6 * hi, "{formulation:?} corrected q11 = {}: {lo}", 1e-4 * k as f64);
+            assert!(
+                lo > 1e-6 * hi,
+                "{formulation:?} corrected q11 = {}: {lo}",
+                1e-4 * k as f64
+            );
             lo_corr = lo_corr.min(lo);
         }
         // Printed: indefinite by q11 = ±1e-2, and the threshold is of order 5e-4.
@@ -514,9 +575,21 @@ fn printed_m12_makes_mass_matrix_indefinite() {
             "{formulation:?}: corrected λmin ≥ {lo_corr:.4e}; printed M12 indefinite for \
              q11 > {plus:.4e} and q11 < -{minus:.4e}; λmin(printed, q11 = 1e-2) = {lo_p:.4e}"
         );
-        for t in [plus, minus] {
-            assert!(t > 2e-4 && t < 1.5e-3, "threshold {t}");
+        // A single crossing: on a 2e-5 grid to 1e-2, λmin > 0 exactly below the threshold.
+        for (s, t) in [(1.0, plus), (-1.0, minus)] {
+            for k in 1..=500 {
+                let q = 2e-5 * k as f64;
+                if (q - t).abs() > 1e-9 {
+                    let lo = min_max_eig(&printed_m12_mass(&arm, &xi(s * q))).0;
+                    assert_eq!(lo > 0.0, q < t, "q11 = {}: λmin = {lo}", s * q);
+                }
+            }
         }
+        // Of order 5e-4 (errata item 1) for q11 > 0: about 4.3e-4 here (φ11E ≈ +2, so the
+        // printed excess raises M12 = J01 + …, already close to sqrt(M11 M22)); for q11 < 0
+        // the excess lowers M12 and M survives about 5.6x more (≈ 2.4e-3).
+        assert!(plus > 3e-4 && plus < 6e-4, "threshold {plus}");
+        assert!(minus > 1e-3 && minus < 5e-3, "threshold {minus}");
     }
 }
 
@@ -541,7 +614,9 @@ fn potential_gradient_and_hessian() {
             let arm = TwoLink::new(p.clone());
             let kin = Kinematics::new(&p);
             let kmat = arm.stiffness();
-            let scale = p.gravity * (p.links[0].mass() + p.links[1].mass() + 0.45) * 0.9;
+            // m g l: total mass × g × reach, the size of the gravity potential.
+            let mass = p.links[0].mass() + p.links[1].mass() + p.joint_mass + p.payload.mass;
+            let scale = p.gravity * mass * (p.links[0].length + p.links[1].length);
             let vg = |xi: &[f64]| {
                 let x = DVector::from_column_slice(xi);
                 arm.potential_energy(xi) - 0.5 * x.dot(&(&kmat * &x))
@@ -551,7 +626,11 @@ fn potential_gradient_and_hessian() {
                 let dof = xi.len();
                 // Independent gravity potential.
                 let own = kin.gravity_potential(&xi);
-                assert!((vg(&xi) - own).abs() < 1e-12 * scale, "{} vs {own}", vg(&xi));
+                assert!(
+                    (vg(&xi) - own).abs() < 1e-12 * scale,
+                    "{} vs {own}",
+                    vg(&xi)
+                );
                 // Independent elastic energy (exact roots: orthogonal φ'').
                 if formulation.mode_roots == ModeRoots::Exact {
                     let x = DVector::from_column_slice(&xi);
@@ -560,8 +639,9 @@ fn potential_gradient_and_hessian() {
                     for k in 0..2 {
                         let lk = p.links[k];
                         let q = &xi[2 + k * n..2 + (k + 1) * n];
-                        let ms: Vec<Mode> =
-                            (1..=n).map(|r| Mode::new(exact_root(r), lk.length)).collect();
+                        let ms: Vec<Mode> = (1..=n)
+                            .map(|r| Mode::new(exact_root(r), lk.length))
+                            .collect();
                         let curv = |x: f64| -> f64 {
                             ms.iter().zip(q).map(|(m, qi)| m.eval(x)[2] * qi).sum()
                         };
@@ -580,7 +660,11 @@ fn potential_gradient_and_hessian() {
                     xp[i] += h;
                     xm[i] -= h;
                     let fd = (vg(&xp) - vg(&xm)) / (2.0 * h);
-                    assert!((fd - grad[i]).abs() < 1e-7 * gscale, "∂V/∂ξ{i}: {fd} vs {}", grad[i]);
+                    assert!(
+                        (fd - grad[i]).abs() < 1e-7 * gscale,
+                        "∂V/∂ξ{i}: {fd} vs {}",
+                        grad[i]
+                    );
                     let col = (arm.gravity_gradient(&xp) - arm.gravity_gradient(&xm)) / (2.0 * h);
                     for j in 0..dof {
                         assert!(

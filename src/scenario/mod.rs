@@ -184,7 +184,9 @@ fn toml_error(text: &str, origin: &str, path: &str, e: toml::de::Error) -> Scena
     if let Some(rest) = message.strip_prefix("unknown field `")
         && let Some(name) = rest.split('`').next()
     {
-        key = if key.is_empty() { name.to_string() } else { format!("{key}.{name}") };
+        if !(key == name || key.ends_with(&format!(".{name}"))) {
+            key = if key.is_empty() { name.to_string() } else { format!("{key}.{name}") };
+        }
     }
     if key.is_empty() {
         key = "(file)".into();

@@ -203,6 +203,8 @@ pub fn fields(s: &Scenario) -> Vec<Field> {
     let mut out = Vec::new();
     let Ok(tree) = toml::from_str::<toml::Value>(&s.to_toml_string()) else { return out };
     walk(&tree, "", s.units, &mut out);
+    // Top-level values (name, description, units) first, then the sections.
+    out.sort_by_key(|f| f.key.contains('.'));
     out
 }
 

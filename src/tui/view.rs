@@ -64,7 +64,7 @@ pub fn render(app: &App, f: &mut Frame) {
     render_title(app, f, title);
     if area.width >= 110 {
         let [left, right] =
-            Layout::horizontal([Constraint::Percentage(45), Constraint::Percentage(55)]).areas(main);
+            Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(main);
         panes::params::render(app, f, left, app.focus == Pane::Parameters);
         panes::poles::render(app, f, right, app.focus == Pane::Poles);
     } else {
@@ -91,24 +91,48 @@ fn render_title(app: &App, f: &mut Frame, area: Rect) {
         Ok(a) => crate::analysis::formulation_label(&a.params),
         Err(_) => String::new(),
     };
-    let tabs: Vec<String> = Pane::ALL
+    let tabs: String = Pane::ALL
         .iter()
         .enumerate()
-        .map(|(i, p)| if *p == app.focus { format!("[{} {}]", i + 1, p.title()) } else { format!(" {} {} ", i + 1, p.title()) })
+        .map(|(i, p)| {
+            if *p == app.focus { format!("[{} {}]", i + 1, p.title()) } else { format!(" {} {} ", i + 1, p.title()) }
+        })
         .collect();
     let dirty = if app.dirty() { " *modified" } else { "" };
-    let text = format!(
-        "flexarm | {} | {} {}{} | {}",
-        s.name,
-        s.units.name(),
-        formulation,
-        dirty,
-        tabs.join("")
-    );
+    let left = format!("flexarm {tabs}");
+    let right = format!("{}, {}{} | {}", s.units.name(), formulation, dirty, s.name);
+    let room = (area.width as usize).saturating_sub(left.chars().count() + 3);
+    let text = format!("{left} | {}", fit(&right, room));
     f.render_widget(
         Paragraph::new(text).style(app_style(app, Style::new().add_modifier(Modifier::BOLD))),
         area,
     );
+}
+
+/// Shorten text to `width` characters at a word boundary, marking the cut with "..".
+pub fn fit(text: &str, width: usize) -> String {
+    if text.chars().count() <= width {
+        return text.to_string();
+    }
+    if width < 3 {
+        return String::new();
+    }
+    let mut out = String::new();
+    for word in text.split(' ') {
+        let extra = if out.is_empty() { 0 } else { 1 };
+        if out.chars().count() + extra + word.chars().count() + 2 > width {
+            break;
+        }
+        if extra == 1 {
+            out.push(' ');
+        }
+        out.push_str(word);
+    }
+    if out.is_empty() {
+        out = text.chars().take(width - 2).collect();
+    }
+    out.push_str("..");
+    out
 }
 
 /// The key hints for the current mode (from the same keymap as the help).

@@ -10,7 +10,8 @@ use ratatui::widgets::{Cell, Row, Table, TableState};
 /// Draw the parameter list.
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     let key_w = app.fields.iter().map(|x| x.key.len()).max().unwrap_or(10).min(30) as u16;
-    let unit_w = 9u16;
+    let unit_w = 7u16;
+    let value_w = (area.width as usize).saturating_sub(key_w as usize + unit_w as usize + 4);
     let rows: Vec<Row> = app
         .fields
         .iter()
@@ -18,7 +19,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         .map(|(i, fld)| {
             let value = match (&app.mode, i == app.param_sel) {
                 (Mode::Editing { buffer }, true) => format!("{buffer}_"),
-                _ => fld.value.clone(),
+                _ => crate::tui::view::fit(&fld.value, value_w),
             };
             Row::new(vec![Cell::from(fld.key.clone()), Cell::from(value), Cell::from(fld.unit.clone())])
         })

@@ -41,7 +41,11 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
             Row::new(cells)
         })
         .collect();
-    let title = format!("2 Poles - {}", t.title);
+    let formulation = match &app.results {
+        Ok(a) => crate::analysis::formulation_label(&a.params),
+        Err(_) => String::new(),
+    };
+    let title = format!("2 Poles - {} loop, {formulation}", app.show_loop.name());
     let table = Table::new(rows, widths)
         .header(header)
         .block(block(app, title, focused))

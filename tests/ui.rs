@@ -1,0 +1,123 @@
+//! Workbench screens as plain-text snapshots (snapshots/), and editing through key events.
+#![cfg(feature = "tui")]
+
+use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use flexarm::scenario::Scenario;
+use flexarm::tui::action::map_key;
+use flexarm::tui::app::App;
+use flexarm::tui::update::update;
+use flexarm::tui::view::render;
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+
+fn screen(app: &App, w: u16, h: u16) -> String {
+    let mut t = Terminal::new(TestBackend::new(w, h)).unwrap();
+    t.draw(|f| render(app, f)).unwrap();
+    let buf = t.backend().buffer();
+    buf.content()
+        .chunks(buf.area.width as usize)
+        .map(|row| row.iter().map(|c| c.symbol()).collect::<String>().trim_end().to_string())
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+fn snap(name: &str, text: &str) {
+    let mut s = insta::Settings::clone_current();
+    s.set_snapshot_path(concat!(env!("CARGO_MANIFEST_DIR"), "/snapshots"));
+    s.set_prepend_module_to_snapshot(false);
+    s.set_omit_expression(true);
+    s.bind(|| insta::assert_snapshot!(name, text));
+}
+
+fn key(app: &mut App, code: KeyCode) {
+    if let Some(a) = map_key(app, KeyEvent::new(code, KeyModifiers::NONE)) {
+        update(app, a);
+    }
+}
+
+fn type_str(app: &mut App, s: &str) {
+    for c in s.chars() {
+        key(app, KeyCode::Char(c));
+    }
+}
+
+fn default_app() -> App {
+    App::new(Scenario::default_scenario(), None)
+}
+
+#[test]
+fn snapshots_of_both_panes_at_80x24_and_120x40() {
+    let mut app = default_app();
+    snap("parameters_80x24", &screen(&app, 80, 24));
+    snap("workbench_120x40", &screen(&app, 120, 40));
+    key(&mut app, KeyCode::Tab);
+    snap("poles_80x24", &screen(&app, 80, 24));
+    snap("poles_focused_120x40", &screen(&app, 120, 40));
+    key(&mut app, KeyCode::Char('?'));
+    snap("help_80x24", &screen(&app, 80, 24));
+}
+
+#[test]
+fn small_terminals_say_so_and_resizes_do_not_panic() {
+    let app = default_app();
+    let s = screen(&app, 59, 16);
+    assert!(s.contains("terminal too small"), "{s}");
+    for (w, h) in [(20, 5), (1, 1), (60, 16), (200, 60), (61, 17), (109, 30), (110, 30)] {
+        let _ = screen(&app, w, h);
+    }
+}
+
+/// Edit arm.links[1].ei through key events: the closed-loop poles change; an invalid
+/// value is refused with the reason and the old value and poles kept.
+#[test]
+fn editing_a_parameter_recomputes_the_poles() {
+    let mut app = default_app();
+    let before = app.closed_table.clone().unwrap();
+    let idx = app.fields.iter().position(|f| f.key == "arm.links[1].ei").unwrap();
+    for _ in 0..idx {
+        key(&mut app, KeyCode::Char('j'));
+    }
+    assert_eq!(app.fields[app.param_sel].key, "arm.links[1].ei");
+    // Invalid: negative stiffness.
+    key(&mut app, KeyCode::Enter);
+    for _ in 0..5 {
+        key(&mut app, KeyCode::Backspace);
+    }
+    type_str(&mut app, "-2");
+    key(&mut app, KeyCode::Enter);
+    assert!(app.status.contains("refused") && app.status.contains("must be > 0"), "{}", app.status);
+    assert_eq!(app.closed_table.as_ref().unwrap(), &before);
+    key(&mut app, KeyCode::Esc);
+    assert_eq!(app.fields[idx].value, "1.0");
+    // Valid: EI2 = 0.5 lowers the flexible poles.
+    key(&mut app, KeyCode::Enter);
+    for _ in 0..5 {
+        key(&mut app, KeyCode::Backspace);
+    }
+    type_str(&mut app, "0.5");
+    key(&mut app, KeyCode::Enter);
+    assert_eq!(app.fields[idx].value, "0.5");
+    let after = app.closed_table.clone().unwrap();
+    assert_ne!(after, before);
+    // The fastest oscillatory (flexible) pole: lower with a softer second link.
+    let num = |c: &flexarm::table::Cell| match c {
+        flexarm::table::Cell::Num(x) => *x,
+        _ => f64::NAN,
+    };
+    let mag = |t: &flexarm::table::Table| {
+        t.rows.iter().filter(|r| num(&r[2]) > 0.0).map(|r| num(&r[3])).fold(0.0, f64::max)
+    };
+    assert!(mag(&after) < mag(&before));
+    assert!(app.dirty());
+    // Undo restores the original poles exactly; q then asks before quitting.
+    key(&mut app, KeyCode::Char('u'));
+    assert_eq!(app.closed_table.as_ref().unwrap(), &before);
+    if let Some(a) = map_key(&app, KeyEvent::new(KeyCode::Char('r'), KeyModifiers::CONTROL)) {
+        update(&mut app, a);
+    }
+    assert_ne!(app.closed_table.as_ref().unwrap(), &before);
+    key(&mut app, KeyCode::Char('q'));
+    assert!(!app.quit);
+    key(&mut app, KeyCode::Char('y'));
+    assert!(app.quit);
+}
