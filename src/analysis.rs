@@ -58,7 +58,11 @@ pub fn pole_rows(values: &[C64]) -> Vec<Pole> {
                 re: z.re + 0.0,
                 im: z.im + 0.0,
                 magnitude: mag,
-                damping: if mag > 0.0 { Some(-z.re / mag + 0.0) } else { None },
+                damping: if mag > 0.0 {
+                    Some(-z.re / mag + 0.0)
+                } else {
+                    None
+                },
             }
         })
         .collect()
@@ -67,9 +71,14 @@ pub fn pole_rows(values: &[C64]) -> Vec<Pole> {
 /// Indices (0-based) of the dominant poles: the two lowest-magnitude poles with positive
 /// imaginary part, and any real pole of smaller magnitude than the second of them.
 pub fn dominant(values: &[C64]) -> Vec<usize> {
-    let complex: Vec<usize> =
-        (0..values.len()).filter(|&i| values[i].im > 0.0).take(2).collect();
-    let limit = complex.last().map(|&i| values[i].norm()).unwrap_or(f64::INFINITY);
+    let complex: Vec<usize> = (0..values.len())
+        .filter(|&i| values[i].im > 0.0)
+        .take(2)
+        .collect();
+    let limit = complex
+        .last()
+        .map(|&i| values[i].norm())
+        .unwrap_or(f64::INFINITY);
     (0..values.len())
         .filter(|&i| complex.contains(&i) || (values[i].im == 0.0 && values[i].norm() < limit))
         .collect()
@@ -104,7 +113,14 @@ impl ArmAnalysis {
             Some(k) => Some(linalg::eigenvalues(&(&linear.a + &linear.b * k))?),
             None => None,
         };
-        Ok(ArmAnalysis { params, arm, linear, gains, open, closed })
+        Ok(ArmAnalysis {
+            params,
+            arm,
+            linear,
+            gains,
+            open,
+            closed,
+        })
     }
 
     /// The poles of a loop; closed falls back to an error without a controller.
@@ -136,7 +152,14 @@ pub fn pole_table(scenario: &Scenario, values: &[C64], which: Loop, formulation:
             scenario.units.name(),
             formulation
         ),
-        &[("index", ""), ("re", unit), ("im", unit), ("magnitude", unit), ("damping", ""), ("dominant", "")],
+        &[
+            ("index", ""),
+            ("re", unit),
+            ("im", unit),
+            ("magnitude", unit),
+            ("damping", ""),
+            ("dominant", ""),
+        ],
     );
     let dom = dominant(values);
     for (i, p) in pole_rows(values).into_iter().enumerate() {
@@ -146,7 +169,11 @@ pub fn pole_table(scenario: &Scenario, values: &[C64], which: Loop, formulation:
             Cell::Num(p.im),
             Cell::Num(p.magnitude),
             p.damping.map(Cell::Num).unwrap_or(Cell::Empty),
-            Cell::Text(if dom.contains(&i) { "*".into() } else { String::new() }),
+            Cell::Text(if dom.contains(&i) {
+                "*".into()
+            } else {
+                String::new()
+            }),
         ]);
     }
     t
@@ -154,5 +181,9 @@ pub fn pole_table(scenario: &Scenario, values: &[C64], which: Loop, formulation:
 
 /// A short name of the formulation for titles: the preset or "custom".
 pub fn formulation_label(params: &ArmParams) -> String {
-    params.formulation.preset_name().unwrap_or("custom formulation").to_string()
+    params
+        .formulation
+        .preset_name()
+        .unwrap_or("custom formulation")
+        .to_string()
 }

@@ -13,7 +13,12 @@ use std::path::{Path, PathBuf};
 
 /// flexarm: a terminal workbench for modelling and controlling flexible robot arms.
 #[derive(Debug, Parser)]
-#[command(name = "flexarm", version, about, args_conflicts_with_subcommands = true)]
+#[command(
+    name = "flexarm",
+    version,
+    about,
+    args_conflicts_with_subcommands = true
+)]
 pub struct Cli {
     /// Scenario to open in the workbench (default: the embedded Example 3).
     pub scenario: Option<PathBuf>,
@@ -119,8 +124,14 @@ pub fn load(path: &Path, sets: &[String]) -> Result<Scenario, ScenarioError> {
 
 /// Write `text` to `path` atomically: a temporary file beside it, then rename.
 pub fn write_atomic(path: &Path, text: &str) -> Result<(), CliError> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().to_string())
+        .unwrap_or_default();
     let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
     std::fs::write(&tmp, text)
         .and_then(|_| std::fs::rename(&tmp, path))
@@ -133,13 +144,25 @@ pub fn write_atomic(path: &Path, text: &str) -> Result<(), CliError> {
 /// Run a non-interactive command; returns (output text, --out path).
 pub fn execute(cmd: &Command) -> Result<(String, Option<PathBuf>), CliError> {
     match cmd {
-        Command::Check(c) => Ok((check(&load(&c.scenario, &c.sets)?, c.format)?, c.out.clone())),
+        Command::Check(c) => Ok((
+            check(&load(&c.scenario, &c.sets)?, c.format)?,
+            c.out.clone(),
+        )),
         Command::Poles { common: c, which } => {
             let s = load(&c.scenario, &c.sets)?;
-            let which = which.map(|w| if w == LoopArg::Open { Loop::Open } else { Loop::Closed });
+            let which = which.map(|w| {
+                if w == LoopArg::Open {
+                    Loop::Open
+                } else {
+                    Loop::Closed
+                }
+            });
             Ok((poles(&s, which, c.format)?, c.out.clone()))
         }
-        Command::Gains(c) => Ok((gains(&load(&c.scenario, &c.sets)?, c.format)?, c.out.clone())),
+        Command::Gains(c) => Ok((
+            gains(&load(&c.scenario, &c.sets)?, c.format)?,
+            c.out.clone(),
+        )),
         Command::Completions { shell } => {
             use clap::CommandFactory;
             let mut buf = Vec::new();
@@ -154,14 +177,21 @@ fn render(t: &Table, format: Format, json: serde_json::Value) -> String {
     match format {
         Format::Text => t.to_text(),
         Format::Csv => t.to_csv(),
-        Format::Json => format!("{}\n", serde_json::to_string_pretty(&json).unwrap_or_default()),
+        Format::Json => format!(
+            "{}\n",
+            serde_json::to_string_pretty(&json).unwrap_or_default()
+        ),
     }
 }
 
 /// `flexarm poles`.
 pub fn poles(s: &Scenario, which: Option<Loop>, format: Format) -> Result<String, CliError> {
     let a = ArmAnalysis::new(s)?;
-    let which = which.unwrap_or(if a.closed.is_some() { Loop::Closed } else { Loop::Open });
+    let which = which.unwrap_or(if a.closed.is_some() {
+        Loop::Closed
+    } else {
+        Loop::Open
+    });
     let values = a.poles(which)?;
     let t = analysis::pole_table(s, values, which, &analysis::formulation_label(&a.params));
     let json = json!({
@@ -179,11 +209,21 @@ pub fn gains(s: &Scenario, format: Format) -> Result<String, CliError> {
     let a = ArmAnalysis::new(s)?;
     let names = a.params.state_names();
     let dof = a.params.dof();
-    let k = a.gains.clone().unwrap_or_else(|| nalgebra::DMatrix::zeros(2, names.len()));
-    let method = s.control.as_ref().map(|c| c.method.name()).unwrap_or("none");
+    let k = a
+        .gains
+        .clone()
+        .unwrap_or_else(|| nalgebra::DMatrix::zeros(2, names.len()));
+    let method = s
+        .control
+        .as_ref()
+        .map(|c| c.method.name())
+        .unwrap_or("none");
     let mut cols: Vec<(&str, &str)> = vec![("input", "")];
     cols.extend(names.iter().map(|n| (n.as_str(), "")));
-    let mut t = Table::new(format!("gains ({method}): {} ({})", s.name, s.units.name()), &cols);
+    let mut t = Table::new(
+        format!("gains ({method}): {} ({})", s.name, s.units.name()),
+        &cols,
+    );
     let mut rows = Vec::new();
     for (i, input) in ["shoulder", "elbow"].iter().enumerate() {
         let row: Vec<f64> = (0..names.len())
@@ -194,7 +234,8 @@ pub fn gains(s: &Scenario, format: Format) -> Result<String, CliError> {
         t.rows.push(cells);
         rows.push(row);
     }
-    let json = json!({"method": method, "states": names, "inputs": ["shoulder", "elbow"], "gains": rows});
+    let json =
+        json!({"method": method, "states": names, "inputs": ["shoulder", "elbow"], "gains": rows});
     Ok(render(&t, format, json))
 }
 
@@ -207,23 +248,78 @@ pub fn check(s: &Scenario, format: Format) -> Result<String, CliError> {
     let mut json = json!({"scenario": s.name, "units": s.units.name(), "valid": true});
     if s.arm.is_some() {
         let p = s.arm_params()?;
-        let internal = if s.units == crate::units::UnitSystem::English { "si" } else { s.units.name() };
+        let internal = if s.units == crate::units::UnitSystem::English {
+            "si"
+        } else {
+            s.units.name()
+        };
         let f = p.formulation;
         let row = |t: &mut Table, q: &str, v: Cell, u: &str| {
-            t.rows.push(vec![Cell::Text(q.into()), v, Cell::Text(u.into())])
+            t.rows
+                .push(vec![Cell::Text(q.into()), v, Cell::Text(u.into())])
         };
-        row(&mut t, "formulation", Cell::Text(analysis::formulation_label(&p)), "");
-        row(&mut t, "mode_roots", Cell::Text(format!("{:?}", f.mode_roots).to_lowercase()), "");
-        row(&mut t, "elbow_reaction", Cell::Text(f.elbow_reaction.to_string()), "");
-        row(&mut t, "kinetic_energy", Cell::Text(format!("{:?}", f.kinetic_energy).to_lowercase()), "");
-        row(&mut t, "modes_per_link", Cell::Int(p.modes_per_link as i64), "");
+        row(
+            &mut t,
+            "formulation",
+            Cell::Text(analysis::formulation_label(&p)),
+            "",
+        );
+        row(
+            &mut t,
+            "mode_roots",
+            Cell::Text(format!("{:?}", f.mode_roots).to_lowercase()),
+            "",
+        );
+        row(
+            &mut t,
+            "elbow_reaction",
+            Cell::Text(f.elbow_reaction.to_string()),
+            "",
+        );
+        row(
+            &mut t,
+            "kinetic_energy",
+            Cell::Text(format!("{:?}", f.kinetic_energy).to_lowercase()),
+            "",
+        );
+        row(
+            &mut t,
+            "modes_per_link",
+            Cell::Int(p.modes_per_link as i64),
+            "",
+        );
         let u = |si: &'static str| if internal == "si" { si } else { "" };
         for (i, l) in p.links.iter().enumerate() {
-            row(&mut t, &format!("link {} length", i + 1), Cell::Num(l.length), u("m"));
-            row(&mut t, &format!("link {} EI", i + 1), Cell::Num(l.ei), u("N m^2"));
-            row(&mut t, &format!("link {} mass/length", i + 1), Cell::Num(l.mass_per_length), u("kg/m"));
-            row(&mut t, &format!("link {} mass", i + 1), Cell::Num(l.mass()), u("kg"));
-            row(&mut t, &format!("link {} root inertia", i + 1), Cell::Num(l.root_inertia()), u("kg m^2"));
+            row(
+                &mut t,
+                &format!("link {} length", i + 1),
+                Cell::Num(l.length),
+                u("m"),
+            );
+            row(
+                &mut t,
+                &format!("link {} EI", i + 1),
+                Cell::Num(l.ei),
+                u("N m^2"),
+            );
+            row(
+                &mut t,
+                &format!("link {} mass/length", i + 1),
+                Cell::Num(l.mass_per_length),
+                u("kg/m"),
+            );
+            row(
+                &mut t,
+                &format!("link {} mass", i + 1),
+                Cell::Num(l.mass()),
+                u("kg"),
+            );
+            row(
+                &mut t,
+                &format!("link {} root inertia", i + 1),
+                Cell::Num(l.root_inertia()),
+                u("kg m^2"),
+            );
         }
         let groups = crate::units::derived_groups(&p);
         for (name, v) in &groups {
@@ -232,15 +328,33 @@ pub fn check(s: &Scenario, format: Format) -> Result<String, CliError> {
         let arm = crate::model::twolink::TwoLink::new(p.clone());
         for (li, lm) in arm.links.iter().enumerate() {
             for (i, m) in lm.modes.iter().enumerate() {
-                row(&mut t, &format!("link {} mode {} lambda*l", li + 1, i + 1), Cell::Num(m.x), "");
-                row(&mut t, &format!("link {} mode {} sigma", li + 1, i + 1), Cell::Num(m.sigma), "");
-                row(&mut t, &format!("link {} mode {} tip slope", li + 1, i + 1), Cell::Num(lm.slope[i]), u("1/m"));
+                row(
+                    &mut t,
+                    &format!("link {} mode {} lambda*l", li + 1, i + 1),
+                    Cell::Num(m.x),
+                    "",
+                );
+                row(
+                    &mut t,
+                    &format!("link {} mode {} sigma", li + 1, i + 1),
+                    Cell::Num(m.sigma),
+                    "",
+                );
+                row(
+                    &mut t,
+                    &format!("link {} mode {} tip slope", li + 1, i + 1),
+                    Cell::Num(lm.slope[i]),
+                    u("1/m"),
+                );
             }
         }
         json["internal_units"] = json!(internal);
         json["params"] = serde_json::to_value(&p).unwrap_or_default();
         json["derived"] = serde_json::Value::Object(
-            groups.iter().map(|(k, v)| (k.to_string(), json!(v))).collect(),
+            groups
+                .iter()
+                .map(|(k, v)| (k.to_string(), json!(v)))
+                .collect(),
         );
     }
     Ok(render(&t, format, json))

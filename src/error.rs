@@ -25,7 +25,10 @@ impl ScenarioError {
         if self.line == 0 {
             format!("{}: {}: {}", self.origin, self.key, self.message)
         } else {
-            format!("{}:{}:{}: {}: {}", self.origin, self.line, self.column, self.key, self.message)
+            format!(
+                "{}:{}:{}: {}: {}",
+                self.origin, self.line, self.column, self.key, self.message
+            )
         }
     }
 }

@@ -112,7 +112,11 @@ pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, LinalgError> {
 
 /// Snap round-off imaginary parts of real eigenvalues to zero and turn -0.0 into 0.0.
 fn clean(z: C64) -> C64 {
-    let im = if z.im.abs() <= 1e-13 * z.norm().max(1e-300) { 0.0 } else { z.im };
+    let im = if z.im.abs() <= 1e-13 * z.norm().max(1e-300) {
+        0.0
+    } else {
+        z.im
+    };
     C64::new(z.re + 0.0, im + 0.0)
 }
 
@@ -128,7 +132,11 @@ fn normalize(v: &mut [C64]) {
             big = *z;
         }
     }
-    let phase = if big.norm() > 0.0 { big.conj() / big.norm() } else { C64::new(1.0, 0.0) };
+    let phase = if big.norm() > 0.0 {
+        big.conj() / big.norm()
+    } else {
+        C64::new(1.0, 0.0)
+    };
     for z in v.iter_mut() {
         *z = *z * phase / norm;
     }
@@ -139,7 +147,10 @@ pub fn eigen(a: &DMatrix<f64>) -> Result<Eigen, LinalgError> {
     check_square(a)?;
     let n = a.nrows();
     if n == 0 {
-        return Ok(Eigen { values: Vec::new(), right: DMatrix::zeros(0, 0) });
+        return Ok(Eigen {
+            values: Vec::new(),
+            right: DMatrix::zeros(0, 0),
+        });
     }
     let fa = to_faer(a);
     let evd = fa.eigen().map_err(|_| LinalgError::NoConvergence)?;
@@ -170,8 +181,12 @@ pub fn eigen_lr(a: &DMatrix<f64>) -> Result<EigenLR, LinalgError> {
     let svd = right.clone().svd(false, false);
     let smax = svd.singular_values.max();
     let smin = svd.singular_values.min();
-    let condition = if smin > 0.0 { smax / smin } else { f64::INFINITY };
-    if !(condition < 1e12) {
+    let condition = if smin > 0.0 {
+        smax / smin
+    } else {
+        f64::INFINITY
+    };
+    if condition.is_nan() || condition >= 1e12 {
         // Name the closest pair of eigenvalues: that is where the defect sits.
         let mut best = (f64::INFINITY, 0usize, 0usize);
         for i in 0..n {
@@ -194,7 +209,11 @@ pub fn eigen_lr(a: &DMatrix<f64>) -> Result<EigenLR, LinalgError> {
         .try_inverse()
         .ok_or_else(|| LinalgError::Singular("eigenvector matrix".into()))?;
     let left = inv.adjoint();
-    Ok(EigenLR { values, right, left })
+    Ok(EigenLR {
+        values,
+        right,
+        left,
+    })
 }
 
 /// Format a complex number as `re ± im j` with 6 significant digits.
@@ -230,7 +249,9 @@ pub fn generalized_eigenvalues(
         return Ok(Vec::new());
     }
     let (fa, fb) = (to_faer(a), to_faer(b));
-    let g = fa.generalized_eigen(&fb).map_err(|_| LinalgError::NoConvergence)?;
+    let g = fa
+        .generalized_eigen(&fb)
+        .map_err(|_| LinalgError::NoConvergence)?;
     let (sa, sb) = (g.S_a(), g.S_b());
     let mut vals = Vec::with_capacity(n);
     for j in 0..n {
@@ -255,7 +276,9 @@ mod tests {
         let a = DMatrix::from_row_slice(
             4,
             4,
-            &[0., 0., 1., 0., 0., 0., 0., 1., -2., 1., -0.1, 0., 1., -2., 0., -0.1],
+            &[
+                0., 0., 1., 0., 0., 0., 0., 1., -2., 1., -0.1, 0., 1., -2., 0., -0.1,
+            ],
         );
         let e = eigen_lr(&a).unwrap();
         let w1 = (1.0f64 - 0.0025).sqrt();

@@ -50,5 +50,8 @@ fn workbench(path: Option<std::path::PathBuf>, ascii: bool) -> i32 {
 
 #[cfg(not(feature = "tui"))]
 fn workbench(_path: Option<std::path::PathBuf>, _ascii: bool) -> i32 {
-    report("this build has no workbench (feature \"tui\" is off); use a subcommand", 2)
+    report(
+        "this build has no workbench (feature \"tui\" is off); use a subcommand",
+        2,
+    )
 }

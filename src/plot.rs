@@ -15,7 +15,7 @@ pub fn line_chart(points: &[(f64, f64)], cols: u16, rows: u16) -> String {
         xmin = xmin.min(*x);
         xmax = xmax.max(*x);
     }
-    if !(xmax > xmin) {
+    if xmax.is_nan() || xmax <= xmin {
         xmax = xmin + 1.0;
     }
     let pts: Vec<(f32, f32)> = points.iter().map(|(x, y)| (*x as f32, *y as f32)).collect();

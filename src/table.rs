@@ -76,7 +76,10 @@ pub fn fmt_num(x: f64) -> String {
         let digits = a.log10().floor() as i32;
         let decimals = (6 - digits).clamp(1, 10) as usize;
         let s = format!("{x:.decimals$}");
-        if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+        if s.trim_start_matches('-')
+            .chars()
+            .all(|c| c == '0' || c == '.')
+        {
             "0.0".into()
         } else {
             s
@@ -93,7 +96,10 @@ impl Table {
             title: title.into(),
             columns: columns
                 .iter()
-                .map(|(n, u)| Column { name: n.to_string(), unit: u.to_string() })
+                .map(|(n, u)| Column {
+                    name: n.to_string(),
+                    unit: u.to_string(),
+                })
                 .collect(),
             rows: Vec::new(),
         }
@@ -102,22 +108,32 @@ impl Table {
     /// Header label `name [unit]`.
     pub fn header(&self, j: usize) -> String {
         let c = &self.columns[j];
-        if c.unit.is_empty() { c.name.clone() } else { format!("{} [{}]", c.name, c.unit) }
+        if c.unit.is_empty() {
+            c.name.clone()
+        } else {
+            format!("{} [{}]", c.name, c.unit)
+        }
     }
 
     /// Aligned plain text: title, header, rows (numbers right-aligned).
     pub fn to_text(&self) -> String {
-        let cells: Vec<Vec<String>> =
-            self.rows.iter().map(|r| r.iter().map(Cell::display).collect()).collect();
-        let mut widths: Vec<usize> = (0..self.columns.len()).map(|j| self.header(j).len()).collect();
+        let cells: Vec<Vec<String>> = self
+            .rows
+            .iter()
+            .map(|r| r.iter().map(Cell::display).collect())
+            .collect();
+        let mut widths: Vec<usize> = (0..self.columns.len())
+            .map(|j| self.header(j).len())
+            .collect();
         for r in &cells {
             for (j, c) in r.iter().enumerate() {
                 widths[j] = widths[j].max(c.chars().count());
             }
         }
         let mut out = format!("{}\n", self.title);
-        let header: Vec<String> =
-            (0..self.columns.len()).map(|j| format!("{:>w$}", self.header(j), w = widths[j])).collect();
+        let header: Vec<String> = (0..self.columns.len())
+            .map(|j| format!("{:>w$}", self.header(j), w = widths[j]))
+            .collect();
         out.push_str(header.join("  ").trim_end());
         out.push('\n');
         for (r, raw) in cells.iter().zip(&self.rows) {

@@ -133,7 +133,11 @@ impl Scales {
         let [a, b] = arm.links;
         let length = a.length + b.length;
         let mu = (a.mass_per_length * a.length + b.mass_per_length * b.length) / length;
-        Scales { ei1: a.ei, length, mass_per_length: mu }
+        Scales {
+            ei1: a.ei,
+            length,
+            mass_per_length: mu,
+        }
     }
     /// w_d = sqrt(EI1/(μ l⁴)) [rad/s].
     pub fn w_d(&self) -> f64 {

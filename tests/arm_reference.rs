@@ -33,7 +33,12 @@ fn table_4_5_open_loop_example3() {
     let thesis = [44.3, 68.6, 151.0, 161.0];
     assert_eq!(w.len(), 4);
     for i in 0..4 {
-        assert!((w[i] - want[i]).abs() < 1e-5 * want[i] + 6e-4, "{i}: {} vs {}", w[i], want[i]);
+        assert!(
+            (w[i] - want[i]).abs() < 1e-5 * want[i] + 6e-4,
+            "{i}: {} vs {}",
+            w[i],
+            want[i]
+        );
         // Within the thesis's printed digits for the first three, 0.8 % for the 4th.
         let tol = if i < 3 { 0.0015 } else { 0.008 };
         assert!((w[i] - thesis[i]).abs() < tol * thesis[i]);
@@ -54,7 +59,10 @@ fn table_4_8_grg_dominant_poles() {
     let want = [(-2.7925, 2.9569), (-1.5404, 3.7754)];
     assert_eq!(got.len(), 2, "{got:?}");
     for (g, w) in got.iter().zip(want) {
-        assert!((g.0 - w.0).abs() < 1e-4 && (g.1 - w.1).abs() < 1e-4, "{g:?} vs {w:?}");
+        assert!(
+            (g.0 - w.0).abs() < 1e-4 && (g.1 - w.1).abs() < 1e-4,
+            "{g:?} vs {w:?}"
+        );
     }
 }
 
@@ -67,7 +75,9 @@ fn elbow_reaction_moves_grg_pole() {
         .unwrap();
     let a = ArmAnalysis::new(&s).unwrap();
     let closed = a.closed.unwrap();
-    let hit = closed.iter().any(|z| (z.re + 0.971).abs() < 1e-3 && (z.im - 3.484).abs() < 1e-3);
+    let hit = closed
+        .iter()
+        .any(|z| (z.re + 0.971).abs() < 1e-3 && (z.im - 3.484).abs() < 1e-3);
     assert!(hit, "{closed:?}");
 }
 
@@ -78,10 +88,18 @@ fn example2_si_equals_nondimensional_times_wd() {
     let s = load("example2.toml");
     let p = s.arm_params().unwrap();
     let (nd, scales) = units::nondimensionalize(&p);
-    let w_si = TwoLink::new(p.clone()).natural_frequencies(0.0, 0.0).unwrap();
-    let w_nd = TwoLink::new(nd.clone()).natural_frequencies(0.0, 0.0).unwrap();
+    let w_si = TwoLink::new(p.clone())
+        .natural_frequencies(0.0, 0.0)
+        .unwrap();
+    let w_nd = TwoLink::new(nd.clone())
+        .natural_frequencies(0.0, 0.0)
+        .unwrap();
     for (a, b) in w_si.iter().zip(&w_nd) {
-        assert!((a - b * scales.w_d()).abs() <= 1e-9 * a.max(1e-9), "{a} vs {}", b * scales.w_d());
+        assert!(
+            (a - b * scales.w_d()).abs() <= 1e-9 * a.max(1e-9),
+            "{a} vs {}",
+            b * scales.w_d()
+        );
     }
     // Table C.2's groups: mu1/mu = 1.448, mu2/mu = 0.551 (3 digits as printed), EI2/EI1 =
     // 0.153 from the dimensions (errata: the table's 0.166 is inconsistent).
@@ -110,7 +128,12 @@ fn stiff_links_hang_like_a_double_pendulum() {
         let w = arm.natural_frequencies(0.0, 0.0).unwrap();
         let rigid = RigidArm::of(&arm, 0.0, 0.0).frequencies();
         for i in 0..2 {
-            assert!((w[i] - rigid[i]).abs() < 1e-6 * rigid[i], "{f:?} {i}: {} vs {}", w[i], rigid[i]);
+            assert!(
+                (w[i] - rigid[i]).abs() < 1e-6 * rigid[i],
+                "{f:?} {i}: {} vs {}",
+                w[i],
+                rigid[i]
+            );
         }
         // And the rigid pendulum itself against the closed form for uniform rods (no mass at
         // the elbow would be the classic case; with mj the 2x2 is still exact): check
@@ -144,7 +167,12 @@ fn rayleigh_ritz_monotone_convergence() {
         if let Some(pw) = &prev {
             // The first two flexible frequencies exist for every n >= 1.
             for i in 0..2 {
-                assert!(w[i] <= pw[i] * (1.0 + 1e-12), "n={n} i={i}: {} > {}", w[i], pw[i]);
+                assert!(
+                    w[i] <= pw[i] * (1.0 + 1e-12),
+                    "n={n} i={i}: {} > {}",
+                    w[i],
+                    pw[i]
+                );
             }
             diffs.push(pw[0] - w[0]);
         }

@@ -20,10 +20,22 @@ fn flexarm(args: &[&str]) -> (i32, String, String) {
 fn bad_scenarios_exit_2_with_line_and_key() {
     let cases = [
         ("unknown_key.toml", ":5:1: arm.mods: unknown field `mods`"),
-        ("wrong_type.toml", ":8:6: arm.links[0].ei: invalid type: string \"stiff\""),
-        ("negative_length.toml", ":11:10: arm.links[1].length: must be > 0 (got -0.5)"),
-        ("inner_ge_outer.toml", ":15:18: arm.links[1].inner_diameter: must be smaller"),
-        ("nan_value.toml", ":6:11: arm.gravity: must be a finite number (got NaN)"),
+        (
+            "wrong_type.toml",
+            ":8:6: arm.links[0].ei: invalid type: string \"stiff\"",
+        ),
+        (
+            "negative_length.toml",
+            ":11:10: arm.links[1].length: must be > 0 (got -0.5)",
+        ),
+        (
+            "inner_ge_outer.toml",
+            ":15:18: arm.links[1].inner_diameter: must be smaller",
+        ),
+        (
+            "nan_value.toml",
+            ":6:11: arm.gravity: must be a finite number (got NaN)",
+        ),
         ("not_toml.toml", ":3:5: (file): unclosed table"),
     ];
     for (file, want) in cases {
@@ -32,7 +44,11 @@ fn bad_scenarios_exit_2_with_line_and_key() {
         assert_eq!(code, 2, "{file}: {err}");
         assert!(out.is_empty());
         assert!(err.contains(&format!("{path}{want}")), "{file}: {err}");
-        assert_eq!(err.trim().lines().count(), 1, "{file}: one line, no backtrace: {err}");
+        assert_eq!(
+            err.trim().lines().count(),
+            1,
+            "{file}: one line, no backtrace: {err}"
+        );
     }
 }
 
@@ -41,10 +57,17 @@ fn missing_file_and_bad_set_exit_2() {
     let (code, _, err) = flexarm(&["poles", "no/such/file.toml"]);
     assert_eq!(code, 2);
     assert!(err.contains("cannot read"));
-    let (code, _, err) =
-        flexarm(&["poles", "scenarios/example3.toml", "--set", "arm.links[1].ei=-3"]);
+    let (code, _, err) = flexarm(&[
+        "poles",
+        "scenarios/example3.toml",
+        "--set",
+        "arm.links[1].ei=-3",
+    ]);
     assert_eq!(code, 2);
-    assert!(err.contains("arm.links[1].ei: must be > 0 (got -3)"), "{err}");
+    assert!(
+        err.contains("arm.links[1].ei: must be > 0 (got -3)"),
+        "{err}"
+    );
 }
 
 /// The default closed loop of Example 3 is Table 4.6's; `--set` changes it; JSON and CSV
@@ -68,13 +91,26 @@ fn poles_formats_and_overrides() {
     let re: f64 = first.split(',').nth(1).unwrap().parse().unwrap();
     assert!((re - poles[0]["re"].as_f64().unwrap()).abs() < 1e-12);
     // Open loop: four poles at the origin (two rigid modes, no gravity), damping null.
-    let (_, out, _) = flexarm(&["poles", "scenarios/example3.toml", "--loop", "open", "--format", "json"]);
+    let (_, out, _) = flexarm(&[
+        "poles",
+        "scenarios/example3.toml",
+        "--loop",
+        "open",
+        "--format",
+        "json",
+    ]);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert!(v["poles"][0]["damping"].is_null());
     // Stiffer second link: the fastest flexible pole rises.
     let (_, out, _) = flexarm(&[
-        "poles", "scenarios/example3.toml", "--loop", "open", "--format", "json",
-        "--set", "arm.links[1].ei=2.0",
+        "poles",
+        "scenarios/example3.toml",
+        "--loop",
+        "open",
+        "--format",
+        "json",
+        "--set",
+        "arm.links[1].ei=2.0",
     ]);
     let v2: serde_json::Value = serde_json::from_str(&out).unwrap();
     let top = |v: &serde_json::Value| v["poles"][11]["magnitude"].as_f64().unwrap();
@@ -86,15 +122,26 @@ fn out_is_written_atomically_and_unwritable_path_fails_cleanly() {
     let dir = std::env::temp_dir().join(format!("flexarm-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("poles.csv");
-    let (code, out, _) =
-        flexarm(&["poles", "scenarios/example3.toml", "--format", "csv", "--out", path.to_str().unwrap()]);
+    let (code, out, _) = flexarm(&[
+        "poles",
+        "scenarios/example3.toml",
+        "--format",
+        "csv",
+        "--out",
+        path.to_str().unwrap(),
+    ]);
     assert_eq!(code, 0);
     assert!(out.is_empty());
     let text = std::fs::read_to_string(&path).unwrap();
     assert!(text.starts_with("index,re [w_d],im [w_d]"));
     // No temporary file is left beside it.
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
-    let (code, _, err) = flexarm(&["poles", "scenarios/example3.toml", "--out", "/nonexistent/dir/x.txt"]);
+    let (code, _, err) = flexarm(&[
+        "poles",
+        "scenarios/example3.toml",
+        "--out",
+        "/nonexistent/dir/x.txt",
+    ]);
     assert_eq!(code, 1);
     assert!(err.contains("cannot write"));
     std::fs::remove_dir_all(&dir).unwrap();

@@ -16,7 +16,13 @@ fn screen(app: &App, w: u16, h: u16) -> String {
     let buf = t.backend().buffer();
     buf.content()
         .chunks(buf.area.width as usize)
-        .map(|row| row.iter().map(|c| c.symbol()).collect::<String>().trim_end().to_string())
+        .map(|row| {
+            row.iter()
+                .map(|c| c.symbol())
+                .collect::<String>()
+                .trim_end()
+                .to_string()
+        })
         .collect::<Vec<_>>()
         .join("\n")
 }
@@ -62,7 +68,15 @@ fn small_terminals_say_so_and_resizes_do_not_panic() {
     let app = default_app();
     let s = screen(&app, 59, 16);
     assert!(s.contains("terminal too small"), "{s}");
-    for (w, h) in [(20, 5), (1, 1), (60, 16), (200, 60), (61, 17), (109, 30), (110, 30)] {
+    for (w, h) in [
+        (20, 5),
+        (1, 1),
+        (60, 16),
+        (200, 60),
+        (61, 17),
+        (109, 30),
+        (110, 30),
+    ] {
         let _ = screen(&app, w, h);
     }
 }
@@ -73,7 +87,11 @@ fn small_terminals_say_so_and_resizes_do_not_panic() {
 fn editing_a_parameter_recomputes_the_poles() {
     let mut app = default_app();
     let before = app.closed_table.clone().unwrap();
-    let idx = app.fields.iter().position(|f| f.key == "arm.links[1].ei").unwrap();
+    let idx = app
+        .fields
+        .iter()
+        .position(|f| f.key == "arm.links[1].ei")
+        .unwrap();
     for _ in 0..idx {
         key(&mut app, KeyCode::Char('j'));
     }
@@ -85,7 +103,11 @@ fn editing_a_parameter_recomputes_the_poles() {
     }
     type_str(&mut app, "-2");
     key(&mut app, KeyCode::Enter);
-    assert!(app.status.contains("refused") && app.status.contains("must be > 0"), "{}", app.status);
+    assert!(
+        app.status.contains("refused") && app.status.contains("must be > 0"),
+        "{}",
+        app.status
+    );
     assert_eq!(app.closed_table.as_ref().unwrap(), &before);
     key(&mut app, KeyCode::Esc);
     assert_eq!(app.fields[idx].value, "1.0");
@@ -105,14 +127,21 @@ fn editing_a_parameter_recomputes_the_poles() {
         _ => f64::NAN,
     };
     let mag = |t: &flexarm::table::Table| {
-        t.rows.iter().filter(|r| num(&r[2]) > 0.0).map(|r| num(&r[3])).fold(0.0, f64::max)
+        t.rows
+            .iter()
+            .filter(|r| num(&r[2]) > 0.0)
+            .map(|r| num(&r[3]))
+            .fold(0.0, f64::max)
     };
     assert!(mag(&after) < mag(&before));
     assert!(app.dirty());
     // Undo restores the original poles exactly; q then asks before quitting.
     key(&mut app, KeyCode::Char('u'));
     assert_eq!(app.closed_table.as_ref().unwrap(), &before);
-    if let Some(a) = map_key(&app, KeyEvent::new(KeyCode::Char('r'), KeyModifiers::CONTROL)) {
+    if let Some(a) = map_key(
+        &app,
+        KeyEvent::new(KeyCode::Char('r'), KeyModifiers::CONTROL),
+    ) {
         update(&mut app, a);
     }
     assert_ne!(app.closed_table.as_ref().unwrap(), &before);

@@ -15,17 +15,24 @@ use nalgebra::DMatrix;
 /// The gain matrix of a scenario's controller in internal units (SI or nondimensional);
 /// `None` for method "none" or no [control] section.
 pub fn controller(scenario: &Scenario, arm: &TwoLink) -> Result<Option<DMatrix<f64>>, ModelError> {
-    let Some(c) = &scenario.control else { return Ok(None) };
+    let Some(c) = &scenario.control else {
+        return Ok(None);
+    };
     match c.method {
         Method::None => Ok(None),
         Method::Gains => Ok(Some(explicit_gains(c, arm, scenario.units)?)),
         Method::Grg | Method::RigidDiagonal => {
             let omega = pair(&c.omega, "control.omega")?;
             let zeta = pair(&c.zeta, "control.zeta")?;
-            let theta2 = c.design_theta2.map(f64::to_radians).unwrap_or(arm.params.theta2);
+            let theta2 = c
+                .design_theta2
+                .map(f64::to_radians)
+                .unwrap_or(arm.params.theta2);
             let diagonal = c.method == Method::RigidDiagonal;
             let feedback = c.angle_feedback.unwrap_or(AngleFeedback::Flexible);
-            Ok(Some(grg::rigid_gains(arm, omega, zeta, theta2, diagonal, feedback)))
+            Ok(Some(grg::rigid_gains(
+                arm, omega, zeta, theta2, diagonal, feedback,
+            )))
         }
         other => Err(ModelError::Unsupported(format!(
             "control method \"{}\" is not available in this version; use \"none\", \"gains\", \
@@ -50,14 +57,29 @@ pub fn gain_unit_factor(units: UnitSystem, dof: usize, j: usize) -> f64 {
     }
     let pos = j % dof;
     let torque = crate::units::LBF * crate::units::FT;
-    if pos < 2 { torque } else { torque / crate::units::FT }
+    if pos < 2 {
+        torque
+    } else {
+        torque / crate::units::FT
+    }
 }
 
-fn explicit_gains(c: &ControlSpec, arm: &TwoLink, units: UnitSystem) -> Result<DMatrix<f64>, ModelError> {
+fn explicit_gains(
+    c: &ControlSpec,
+    arm: &TwoLink,
+    units: UnitSystem,
+) -> Result<DMatrix<f64>, ModelError> {
     let n = 2 * arm.dof();
-    let rows = c.gains.as_ref().ok_or_else(|| ModelError::Missing("control.gains".into()))?;
+    let rows = c
+        .gains
+        .as_ref()
+        .ok_or_else(|| ModelError::Missing("control.gains".into()))?;
     if rows.len() != 2 || rows.iter().any(|r| r.len() != n) {
-        return Err(ModelError::Missing(format!("control.gains must be 2 x {n}")));
+        return Err(ModelError::Missing(format!(
+            "control.gains must be 2 x {n}"
+        )));
     }
-    Ok(DMatrix::from_fn(2, n, |i, j| rows[i][j] * gain_unit_factor(units, arm.dof(), j)))
+    Ok(DMatrix::from_fn(2, n, |i, j| {
+        rows[i][j] * gain_unit_factor(units, arm.dof(), j)
+    }))
 }

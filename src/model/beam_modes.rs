@@ -78,7 +78,13 @@ impl AssumedModes {
 
     /// Checks the fields (positive link data, non-negative point elements, N >= 1).
     pub fn validate(&self) -> Result<(), BeamError> {
-        let beam = Beam::uniform(self.length, self.mass_per_length, self.ei, 1, Boundary::PinnedFree)?;
+        let beam = Beam::uniform(
+            self.length,
+            self.mass_per_length,
+            self.ei,
+            1,
+            Boundary::PinnedFree,
+        )?;
         beam.with_point_elements(self.hub_inertia, self.tip_mass, self.tip_inertia)?;
         if self.modes == 0 {
             return Err(BeamError::InvalidParameter {
@@ -92,8 +98,14 @@ impl AssumedModes {
 
     /// The transfer-matrix beam with the same data (one element, pinned-free).
     pub fn beam(&self) -> Result<Beam, BeamError> {
-        Beam::uniform(self.length, self.mass_per_length, self.ei, 1, Boundary::PinnedFree)?
-            .with_point_elements(self.hub_inertia, self.tip_mass, self.tip_inertia)
+        Beam::uniform(
+            self.length,
+            self.mass_per_length,
+            self.ei,
+            1,
+            Boundary::PinnedFree,
+        )?
+        .with_point_elements(self.hub_inertia, self.tip_mass, self.tip_inertia)
     }
 
     /// Mass matrix M, stiffness matrix K ((N+1)×(N+1), coordinates (θ, q_1..q_N)) and the
@@ -145,7 +157,12 @@ impl AssumedModes {
                 a[(n + i, j)] = -mk[(i, j)];
             }
         }
-        Ok(StateSpace { a, b, c, d: DMatrix::zeros(1, 1) })
+        Ok(StateSpace {
+            a,
+            b,
+            c,
+            d: DMatrix::zeros(1, 1),
+        })
     }
 
     /// All finite transmission zeros of tip displacement / hub torque (Rosenbrock pencil).
@@ -231,9 +248,16 @@ pub fn zero_convergence(
             .into_iter()
             .take(reference.len())
             .collect();
-        let relative_errors =
-            zeros.iter().zip(&reference).map(|(z, r)| (z - r).abs() / r).collect();
-        rows.push(ConvergenceRow { modes: n, zeros, relative_errors });
+        let relative_errors = zeros
+            .iter()
+            .zip(&reference)
+            .map(|(z, r)| (z - r).abs() / r)
+            .collect();
+        rows.push(ConvergenceRow {
+            modes: n,
+            zeros,
+            relative_errors,
+        });
     }
     Ok(ZeroConvergence { reference, rows })
 }

@@ -10,8 +10,9 @@
 use crate::model::arm::ModeRoots;
 
 /// The 1974 program's mode roots λ_r l: 1.875 and 4.694, then the exact roots to 4 decimals.
-pub const THESIS_ROOTS: [f64; 8] =
-    [1.875, 4.694, 7.8548, 10.9955, 14.1372, 17.2788, 20.4204, 23.5619];
+pub const THESIS_ROOTS: [f64; 8] = [
+    1.875, 4.694, 7.8548, 10.9955, 14.1372, 17.2788, 20.4204, 23.5619,
+];
 
 /// The r-th (1-based) exact root of 1 + cos x cosh x = 0, by Newton's method from the
 /// asymptotic value (2r − 1)π/2, to machine precision.
@@ -37,7 +38,10 @@ pub fn exact_root(r: usize) -> f64 {
 pub fn root(source: ModeRoots, r: usize) -> f64 {
     match source {
         ModeRoots::Exact => exact_root(r),
-        ModeRoots::Thesis => THESIS_ROOTS.get(r - 1).copied().unwrap_or_else(|| exact_root(r)),
+        ModeRoots::Thesis => THESIS_ROOTS
+            .get(r - 1)
+            .copied()
+            .unwrap_or_else(|| exact_root(r)),
     }
 }
 
@@ -65,7 +69,13 @@ impl Mode {
         let sigma = (x.sinh() - x.sin()) / den;
         // 1 − σ = (cosh X − sinh X + cos X + sin X)/(cosh X + cos X) = (e^−X + cos X + sin X)/den
         let one_minus_sigma = (em + x.cos() + x.sin()) / den;
-        Mode { x, lambda: x / length, length, sigma, one_minus_sigma }
+        Mode {
+            x,
+            lambda: x / length,
+            length,
+            sigma,
+            one_minus_sigma,
+        }
     }
 
     /// φ(x), φ'(x), φ''(x) at a point 0 ≤ x ≤ l (φ dimensionless, derivatives in 1/m^k).
@@ -191,7 +201,10 @@ impl LinkModes {
             nw: modes.iter().map(|m| mu * m.first_moment()).collect(),
             tip: modes.iter().map(|m| m.tip()).collect(),
             slope: modes.iter().map(|m| m.tip_slope()).collect(),
-            kw: modes.iter().map(|m| ei * length * m.lambda.powi(4)).collect(),
+            kw: modes
+                .iter()
+                .map(|m| ei * length * m.lambda.powi(4))
+                .collect(),
             modal_mass: mu * length,
             modes,
         }
@@ -199,7 +212,11 @@ impl LinkModes {
 
     /// Deflection u(x) = Σ φ_i(x) q_i at a point of the link [m].
     pub fn deflection(&self, q: &[f64], x: f64) -> f64 {
-        self.modes.iter().zip(q).map(|(m, qi)| m.eval(x)[0] * qi).sum()
+        self.modes
+            .iter()
+            .zip(q)
+            .map(|(m, qi)| m.eval(x)[0] * qi)
+            .sum()
     }
 }
 
@@ -210,7 +227,11 @@ mod tests {
     #[test]
     fn exact_roots_satisfy_frequency_equation() {
         // Reference values (Blevins, Formulas for natural frequency and mode shape, Table 8-1).
-        let want = [1.875_104_068_711_961, 4.694_091_132_974_175, 7.854_757_438_237_613];
+        let want = [
+            1.875_104_068_711_961,
+            4.694_091_132_974_175,
+            7.854_757_438_237_613,
+        ];
         for (r, w) in want.iter().enumerate() {
             assert!((exact_root(r + 1) - w).abs() < 1e-13);
         }

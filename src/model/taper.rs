@@ -49,7 +49,11 @@ fn positive(field: &'static str, value: f64) -> Result<f64, BeamError> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
-        Err(BeamError::InvalidParameter { field, value, reason: "must be finite and > 0" })
+        Err(BeamError::InvalidParameter {
+            field,
+            value,
+            reason: "must be finite and > 0",
+        })
     }
 }
 
@@ -139,13 +143,25 @@ impl LinearTaper {
 
     /// Mass moment of inertia about the base axis (corrected eq. 4.3 / C.9).
     pub fn base_inertia(&self) -> f64 {
-        base_inertia(self.length, self.base_width, self.tip_width, self.height, self.density)
+        base_inertia(
+            self.length,
+            self.base_width,
+            self.tip_width,
+            self.height,
+            self.density,
+        )
     }
 }
 
 /// I_y = ρ H L/48 (A³ + A²B + AB² + B³ + 4AL² + 12BL²): a linear taper's mass moment of
 /// inertia about the base axis, in mass·length².
-pub fn base_inertia(length: f64, base_width: f64, tip_width: f64, height: f64, density: f64) -> f64 {
+pub fn base_inertia(
+    length: f64,
+    base_width: f64,
+    tip_width: f64,
+    height: f64,
+    density: f64,
+) -> f64 {
     let (a, b, l) = (base_width, tip_width, length);
     density * height * l / 48.0
         * (a.powi(3) + a * a * b + a * b * b + b.powi(3) + 4.0 * a * l * l + 12.0 * b * l * l)
@@ -161,9 +177,12 @@ pub fn tip_width_for_inertia(
     height: f64,
     density: f64,
 ) -> Result<f64, BeamError> {
-    for (f, v) in
-        [("iy", iy), ("length", length), ("base_width", base_width), ("height", height)]
-    {
+    for (f, v) in [
+        ("iy", iy),
+        ("length", length),
+        ("base_width", base_width),
+        ("height", height),
+    ] {
         positive(f, v)?;
     }
     positive("density", density)?;
@@ -186,10 +205,18 @@ pub fn tip_width_for_inertia(
     let mut b = 0.5 * (lo + hi);
     for _ in 0..200 {
         let v = p(b);
-        if v < 0.0 { lo = b } else { hi = b }
+        if v < 0.0 {
+            lo = b
+        } else {
+            hi = b
+        }
         let d = 3.0 * b * b + 2.0 * a * b + a * a + 12.0 * l * l;
         let nb = b - v / d;
-        b = if nb > lo && nb < hi { nb } else { 0.5 * (lo + hi) };
+        b = if nb > lo && nb < hi {
+            nb
+        } else {
+            0.5 * (lo + hi)
+        };
         if (hi - lo) <= 4.0 * f64::EPSILON * hi || v == 0.0 {
             break;
         }
@@ -262,7 +289,10 @@ pub fn first_root(beam: &Beam, kind: RootKind) -> Result<f64, BeamError> {
         }
         phi *= 2.0;
     }
-    Err(BeamError::Missing(format!("no {kind} below phase {phi} (frequency {})", (phi / r).powi(2))))
+    Err(BeamError::Missing(format!(
+        "no {kind} below phase {phi} (frequency {})",
+        (phi / r).powi(2)
+    )))
 }
 
 /// First zero and first pole (rad/s) of a pinned-free taper, and their ratio z1/p1.
@@ -364,7 +394,10 @@ pub fn design_for_zero_ratio(spec: &DesignSpec) -> Result<TaperDesign, BeamError
             f64::NAN
         }
     };
-    let mut conv = roots::SimpleConvergency { eps: 1e-13, max_iter: 200 };
+    let mut conv = roots::SimpleConvergency {
+        eps: 1e-13,
+        max_iter: 200,
+    };
     let found = roots::find_root_brent(spec.r_min, spec.r_max, g, &mut conv);
     if let Some(e) = failure {
         return Err(e);
@@ -375,8 +408,7 @@ pub fn design_for_zero_ratio(spec: &DesignSpec) -> Result<TaperDesign, BeamError
     let mut taper = shape(r);
     taper.base_width = r * b;
     taper.tip_width = b;
-    taper.height =
-        height_for_inertia(spec.base_inertia, spec.length, r * b, b, spec.density)?;
+    taper.height = height_for_inertia(spec.base_inertia, spec.length, r * b, b, spec.density)?;
     let (z1, p1, _) = first_zero_pole(&taper, spec.elements, spec.discretization)?;
     Ok(TaperDesign {
         ratio: r,

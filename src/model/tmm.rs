@@ -40,7 +40,11 @@ pub enum BeamError {
     NoElements,
     /// An element property is not finite and positive.
     #[error("element {index}: {field} must be finite and > 0 (got {value})")]
-    InvalidElement { index: usize, field: &'static str, value: f64 },
+    InvalidElement {
+        index: usize,
+        field: &'static str,
+        value: f64,
+    },
     /// A hub or tip property is not finite and non-negative.
     #[error("{field} must be finite and >= 0 (got {value})")]
     InvalidPointElement { field: &'static str, value: f64 },
@@ -53,21 +57,39 @@ pub enum BeamError {
          principle counts {counted} roots but {bracketed} sign changes were found (a double \
          or near-double root?); try a slightly different range"
     )]
-    Uncertified { kind: RootKind, from: f64, to: f64, counted: i64, bracketed: usize },
+    Uncertified {
+        kind: RootKind,
+        from: f64,
+        to: f64,
+        counted: i64,
+        bracketed: usize,
+    },
     /// A taper or design parameter is out of its domain.
     #[error("{field}: {reason} (got {value})")]
-    InvalidParameter { field: &'static str, value: f64, reason: &'static str },
+    InvalidParameter {
+        field: &'static str,
+        value: f64,
+        reason: &'static str,
+    },
     /// No taper ratio in the allowed range gives the wanted first-zero/first-pole ratio.
     #[error(
         "zero/pole ratio {target} is out of reach: taper ratios R = A/B from {r_min} to {r_max} \
          give {min:.6} to {max:.6}"
     )]
-    RatioOutOfReach { target: f64, min: f64, max: f64, r_min: f64, r_max: f64 },
+    RatioOutOfReach {
+        target: f64,
+        min: f64,
+        max: f64,
+        r_min: f64,
+        r_max: f64,
+    },
     /// A beam has no first pole or zero where one was needed.
     #[error("{0}")]
     Missing(String),
     /// The assumed-modes model needs a uniform link.
-    #[error("the assumed-modes model needs a uniform link (element {index} differs from element 0)")]
+    #[error(
+        "the assumed-modes model needs a uniform link (element {index} differs from element 0)"
+    )]
     NotUniform { index: usize },
     /// A linear-algebra failure.
     #[error(transparent)]
@@ -197,18 +219,26 @@ impl Beam {
             return Err(BeamError::NoElements);
         }
         for (index, el) in elements.iter().enumerate() {
-            for (field, value) in
-                [("length", el.length), ("mass_per_length", el.mass_per_length), ("ei", el.ei)]
-            {
+            for (field, value) in [
+                ("length", el.length),
+                ("mass_per_length", el.mass_per_length),
+                ("ei", el.ei),
+            ] {
                 if !(value.is_finite() && value > 0.0) {
-                    return Err(BeamError::InvalidElement { index, field, value });
+                    return Err(BeamError::InvalidElement {
+                        index,
+                        field,
+                        value,
+                    });
                 }
             }
         }
         let length: f64 = elements.iter().map(|e| e.length).sum();
         let ei_ref = elements.iter().fold(0.0f64, |m, e| m.max(e.ei));
-        let r: Vec<f64> =
-            elements.iter().map(|e| e.length * (e.mass_per_length / e.ei).powf(0.25)).collect();
+        let r: Vec<f64> = elements
+            .iter()
+            .map(|e| e.length * (e.mass_per_length / e.ei).powf(0.25))
+            .collect();
         let phase_coefficient: f64 = r.iter().sum();
         let scaled = elements
             .iter()
@@ -219,7 +249,12 @@ impl Beam {
                 e: e.ei / ei_ref,
             })
             .collect();
-        let chain = Chain { elements: scaled, hub: 0.0, tip_mass: 0.0, tip_inertia: 0.0 };
+        let chain = Chain {
+            elements: scaled,
+            hub: 0.0,
+            tip_mass: 0.0,
+            tip_inertia: 0.0,
+        };
         Ok(Beam {
             elements,
             boundary,
@@ -241,7 +276,11 @@ impl Beam {
         n: usize,
         boundary: Boundary,
     ) -> Result<Beam, BeamError> {
-        let el = Element { length: length / n as f64, mass_per_length, ei };
+        let el = Element {
+            length: length / n as f64,
+            mass_per_length,
+            ei,
+        };
         Beam::new(vec![el; n], boundary)
     }
 
@@ -284,7 +323,10 @@ impl Beam {
 
     /// Total mass Σ μ_i l_i (without the tip mass).
     pub fn mass(&self) -> f64 {
-        self.elements.iter().map(|e| e.mass_per_length * e.length).sum()
+        self.elements
+            .iter()
+            .map(|e| e.mass_per_length * e.length)
+            .sum()
     }
 
     /// R = Σ l_i (μ_i/EI_i)^¼ [s^½]: the total wave phase at ω (or s) is R·√ω.
@@ -347,7 +389,11 @@ impl Beam {
         if hi <= lo {
             return Ok(empty(0));
         }
-        let f = Searched { chain: &self.chain, det, zeros_axis };
+        let f = Searched {
+            chain: &self.chain,
+            det,
+            zeros_axis,
+        };
         let found = search::find(&f, lo, hi).map_err(|e| BeamError::Uncertified {
             kind,
             from: (e.lo / r).powi(2),
@@ -410,7 +456,10 @@ impl Beam {
                 t = element::matmul4(&b, &t);
             }
         }
-        element::matmul4(&unscale(element::point_matrix(w4, c.tip_mass, c.tip_inertia)), &t)
+        element::matmul4(
+            &unscale(element::point_matrix(w4, c.tip_mass, c.tip_inertia)),
+            &t,
+        )
     }
 
     /// The mode shape at a natural frequency ω (rad/s): states at every element end and at
@@ -428,18 +477,37 @@ impl Beam {
             Det::ZeroNum => ((1, 3), (2, 3)),
         };
         let phi = self.phase_coefficient * omega.sqrt();
-        let scale = [self.length, 1.0, self.ei_ref / self.length, self.ei_ref / self.length.powi(2)];
+        let scale = [
+            self.length,
+            1.0,
+            self.ei_ref / self.length,
+            self.ei_ref / self.length.powi(2),
+        ];
         Ok(shapes::mode_shape(
             &self.chain,
             &self.elements,
-            shapes::Setup { omega, phi, cols, rows, scale },
+            shapes::Setup {
+                omega,
+                phi,
+                cols,
+                rows,
+                scale,
+            },
             interior,
         ))
     }
 
     /// Mode shapes at each root of a pole set.
-    pub fn mode_shapes(&self, poles: &RootSet, interior: usize) -> Result<Vec<ModeShape>, BeamError> {
-        poles.roots.iter().map(|&w| self.mode_shape(w, interior)).collect()
+    pub fn mode_shapes(
+        &self,
+        poles: &RootSet,
+        interior: usize,
+    ) -> Result<Vec<ModeShape>, BeamError> {
+        poles
+            .roots
+            .iter()
+            .map(|&w| self.mode_shape(w, interior))
+            .collect()
     }
 }
 

@@ -157,7 +157,11 @@ impl TwoLink {
         // Link 2.
         add(&mut m, m2, &a);
         add(&mut m, m2, &b);
-        add(&mut m, l2p.root_inertia() + if full { m2 * q2sq } else { 0.0 }, &psi);
+        add(
+            &mut m,
+            l2p.root_inertia() + if full { m2 * q2sq } else { 0.0 },
+            &psi,
+        );
         sym(&mut m, 1.0, &psi, &nw2);
         let ca = &a * c2 + &b * s2;
         let cb = &a * (-s2) + &b * c2;
@@ -214,8 +218,18 @@ impl TwoLink {
         let m_elbow = p.joint_mass + l2p.mass() + mp;
         let e1 = self.unit(0);
         let psi = &e1 + self.unit(1);
-        let f1: Vec<f64> = k1.nq.iter().zip(&k1.tip).map(|(nq, t)| nq + m_elbow * t).collect();
-        let f2: Vec<f64> = k2.nq.iter().zip(&k2.tip).map(|(nq, t)| nq + mp * t).collect();
+        let f1: Vec<f64> = k1
+            .nq
+            .iter()
+            .zip(&k1.tip)
+            .map(|(nq, t)| nq + m_elbow * t)
+            .collect();
+        let f2: Vec<f64> = k2
+            .nq
+            .iter()
+            .zip(&k2.tip)
+            .map(|(nq, t)| nq + mp * t)
+            .collect();
         let mut terms = vec![
             CosTerm {
                 amplitude: 0.5 * l1p.mass() * l1 + m_elbow * l1,
@@ -305,7 +319,12 @@ impl TwoLink {
         let n = self.n();
         for (link, lm) in self.links.iter().enumerate() {
             for i in 0..n {
-                let zeta = self.params.modal_damping.get(link * n + i).copied().unwrap_or(0.0);
+                let zeta = self
+                    .params
+                    .modal_damping
+                    .get(link * n + i)
+                    .copied()
+                    .unwrap_or(0.0);
                 c[2 + link * n + i] = 2.0 * zeta * (lm.kw[i] * lm.modal_mass).sqrt();
             }
         }
@@ -339,7 +358,12 @@ impl TwoLink {
             b[(n + i, 0)] = mb[(i, 0)];
             b[(n + i, 1)] = mb[(i, 1)];
         }
-        Ok(Linear { a, b, mass, stiffness })
+        Ok(Linear {
+            a,
+            b,
+            mass,
+            stiffness,
+        })
     }
 
     /// Linearization at the scenario's operating point.

@@ -44,8 +44,13 @@ pub fn locate(text: &str, path: &str) -> (usize, usize) {
         }
         let Some(eq) = line.find('=') else { continue };
         let key = line[..eq].trim().replace(['"', ' '], "");
-        let full = if table.is_empty() { key } else { format!("{table}.{key}") };
-        let value_col = indent + eq + 2 + (line[eq + 1..].len() - line[eq + 1..].trim_start().len());
+        let full = if table.is_empty() {
+            key
+        } else {
+            format!("{table}.{key}")
+        };
+        let value_col =
+            indent + eq + 2 + (line[eq + 1..].len() - line[eq + 1..].trim_start().len());
         consider(&mut best, &target, &full, i + 1, value_col);
         // One level of inline table: `poles = { from = 1.0, to = 2.0 }`.
         let value = &line[eq + 1..];
@@ -53,8 +58,19 @@ pub fn locate(text: &str, path: &str) -> (usize, usize) {
             for part in value[open + 1..].split(',') {
                 if let Some(e2) = part.find('=') {
                     let k2 = part[..e2].trim();
-                    let off = indent + eq + 1 + open + 1 + (part.as_ptr() as usize - value[open + 1..].as_ptr() as usize);
-                    consider(&mut best, &target, &format!("{full}.{k2}"), i + 1, off + e2 + 2);
+                    let off = indent
+                        + eq
+                        + 1
+                        + open
+                        + 1
+                        + (part.as_ptr() as usize - value[open + 1..].as_ptr() as usize);
+                    consider(
+                        &mut best,
+                        &target,
+                        &format!("{full}.{k2}"),
+                        i + 1,
+                        off + e2 + 2,
+                    );
                 }
             }
         }
@@ -63,7 +79,13 @@ pub fn locate(text: &str, path: &str) -> (usize, usize) {
 }
 
 /// Keep the candidate if it is a longer prefix (by path segments) of the target.
-fn consider(best: &mut (usize, usize, usize), target: &str, candidate: &str, line: usize, col: usize) {
+fn consider(
+    best: &mut (usize, usize, usize),
+    target: &str,
+    candidate: &str,
+    line: usize,
+    col: usize,
+) {
     let is_prefix = target == candidate
         || target.starts_with(&format!("{candidate}."))
         || target.starts_with(&format!("{candidate}["));

@@ -31,7 +31,13 @@ impl Scenario {
         })?;
         scenario.validate().map_err(|(key, message)| {
             let (line, column) = locate::locate(text, &key);
-            ScenarioError { origin: origin.to_string(), line, column, key, message }
+            ScenarioError {
+                origin: origin.to_string(),
+                line,
+                column,
+                key,
+                message,
+            }
         })?;
         Ok(scenario)
     }
@@ -85,7 +91,11 @@ impl Scenario {
 
 /// Conversion factor to the internal unit set for a dimension.
 pub fn to_internal(units: UnitSystem, dim: Dim) -> f64 {
-    if units == UnitSystem::English { dim.english_to_si() } else { 1.0 }
+    if units == UnitSystem::English {
+        dim.english_to_si()
+    } else {
+        1.0
+    }
 }
 
 fn resolve_arm(arm: &ArmSpec, units: UnitSystem) -> ArmParams {
@@ -94,7 +104,10 @@ fn resolve_arm(arm: &ArmSpec, units: UnitSystem) -> ArmParams {
         let (ei, mu) = l.ei_and_mass(units);
         let r2 = match (l.outer_diameter, l.inner_diameter) {
             (Some(o), i) => {
-                let (re, ri) = (0.5 * o * f(Dim::Length), 0.5 * i.unwrap_or(0.0) * f(Dim::Length));
+                let (re, ri) = (
+                    0.5 * o * f(Dim::Length),
+                    0.5 * i.unwrap_or(0.0) * f(Dim::Length),
+                );
                 (re * re + ri * ri) / 4.0
             }
             _ => 0.0,
@@ -183,15 +196,24 @@ fn toml_error(text: &str, origin: &str, path: &str, e: toml::de::Error) -> Scena
     // An unknown key is reported at the parent: add the key itself to the path.
     if let Some(rest) = message.strip_prefix("unknown field `")
         && let Some(name) = rest.split('`').next()
+        && !(key == name || key.ends_with(&format!(".{name}")))
     {
-        if !(key == name || key.ends_with(&format!(".{name}"))) {
-            key = if key.is_empty() { name.to_string() } else { format!("{key}.{name}") };
-        }
+        key = if key.is_empty() {
+            name.to_string()
+        } else {
+            format!("{key}.{name}")
+        };
     }
     if key.is_empty() {
         key = "(file)".into();
     }
-    ScenarioError { origin: origin.to_string(), line, column, key, message }
+    ScenarioError {
+        origin: origin.to_string(),
+        line,
+        column,
+        key,
+        message,
+    }
 }
 
 #[cfg(test)]

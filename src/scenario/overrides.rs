@@ -23,7 +23,9 @@ fn parse_path(path: &str) -> Result<Vec<Seg>, String> {
         }
         segs.push(Seg::Key(name.to_string()));
         while let Some(r) = rest.strip_prefix('[') {
-            let close = r.find(']').ok_or_else(|| format!("unclosed '[' in '{path}'"))?;
+            let close = r
+                .find(']')
+                .ok_or_else(|| format!("unclosed '[' in '{path}'"))?;
             let idx = r[..close]
                 .parse::<usize>()
                 .map_err(|_| format!("index '{}' in '{path}' is not a number", &r[..close]))?;
@@ -47,7 +49,9 @@ pub fn parse_set(set: &str) -> Result<(String, String), String> {
 
 fn parse_value(value: &str) -> toml::Value {
     match toml::from_str::<toml::Table>(&format!("v = {value}")) {
-        Ok(mut t) => t.remove("v").unwrap_or(toml::Value::String(value.to_string())),
+        Ok(mut t) => t
+            .remove("v")
+            .unwrap_or(toml::Value::String(value.to_string())),
         Err(_) => toml::Value::String(value.to_string()),
     }
 }
@@ -60,12 +64,14 @@ pub fn apply_set(root: &mut toml::Value, path: &str, value: &str) -> Result<(), 
         let last = i + 1 == segs.len();
         cur = match seg {
             Seg::Key(k) => {
-                let table = cur
-                    .as_table_mut()
-                    .ok_or_else(|| format!("'{path}': '{k}' is inside a value that is not a table"))?;
+                let table = cur.as_table_mut().ok_or_else(|| {
+                    format!("'{path}': '{k}' is inside a value that is not a table")
+                })?;
                 if last {
                     let new = parse_value(value);
-                    let slot = table.entry(k.clone()).or_insert(toml::Value::Boolean(false));
+                    let slot = table
+                        .entry(k.clone())
+                        .or_insert(toml::Value::Boolean(false));
                     set_value(slot, new);
                     return Ok(());
                 }
@@ -79,13 +85,13 @@ pub fn apply_set(root: &mut toml::Value, path: &str, value: &str) -> Result<(), 
                 })
             }
             Seg::Index(n) => {
-                let arr = cur
-                    .as_array_mut()
-                    .ok_or_else(|| format!("'{path}': index [{n}] on a value that is not a list"))?;
+                let arr = cur.as_array_mut().ok_or_else(|| {
+                    format!("'{path}': index [{n}] on a value that is not a list")
+                })?;
                 let len = arr.len();
-                let slot = arr
-                    .get_mut(*n)
-                    .ok_or_else(|| format!("'{path}': index [{n}] out of range (the list has {len})"))?;
+                let slot = arr.get_mut(*n).ok_or_else(|| {
+                    format!("'{path}': index [{n}] out of range (the list has {len})")
+                })?;
                 if last {
                     set_value(slot, parse_value(value));
                     return Ok(());
@@ -102,7 +108,9 @@ fn set_value(slot: &mut toml::Value, new: toml::Value) {
     let is_number = matches!(new, toml::Value::Float(_) | toml::Value::Integer(_));
     if let (toml::Value::Array(arr), true) = (&mut *slot, is_number)
         && !arr.is_empty()
-        && arr.iter().all(|v| matches!(v, toml::Value::Float(_) | toml::Value::Integer(_)))
+        && arr
+            .iter()
+            .all(|v| matches!(v, toml::Value::Float(_) | toml::Value::Integer(_)))
     {
         for v in arr.iter_mut() {
             *v = new.clone();
@@ -124,8 +132,8 @@ pub(super) fn apply_set_str(s: &Scenario, set: &str) -> Result<Scenario, Scenari
     };
     let (key, value) = parse_set(set).map_err(|m| fail("(set)", m))?;
     // Serialize through text so that integers and floats keep their TOML types.
-    let mut tree: toml::Value = toml::from_str(&s.to_toml_string())
-        .map_err(|e| fail(&key, format!("internal: {e}")))?;
+    let mut tree: toml::Value =
+        toml::from_str(&s.to_toml_string()).map_err(|e| fail(&key, format!("internal: {e}")))?;
     apply_set(&mut tree, &key, &value).map_err(|m| fail(&key, m))?;
     let text = toml::to_string(&tree).map_err(|e| fail(&key, e.to_string()))?;
     Scenario::from_toml_str(&text, &origin).map_err(|mut e| {

@@ -205,7 +205,10 @@ impl LinkSpec {
                 let e = self.youngs_modulus.unwrap_or(0.0) * f(Dim::Stress);
                 let rho = self.density.unwrap_or(0.0) * f(Dim::Density);
                 let pi = std::f64::consts::PI;
-                (e * pi * (o.powi(4) - i.powi(4)) / 64.0, rho * pi * (o * o - i * i) / 4.0)
+                (
+                    e * pi * (o.powi(4) - i.powi(4)) / 64.0,
+                    rho * pi * (o * o - i * i) / 4.0,
+                )
             }
         }
     }

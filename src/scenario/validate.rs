@@ -12,17 +12,29 @@ fn err(key: impl Into<String>, msg: impl Into<String>) -> Check {
 }
 
 fn finite(key: &str, v: f64) -> Check {
-    if v.is_finite() { Ok(()) } else { err(key, format!("must be a finite number (got {v})")) }
+    if v.is_finite() {
+        Ok(())
+    } else {
+        err(key, format!("must be a finite number (got {v})"))
+    }
 }
 
 fn positive(key: &str, v: f64) -> Check {
     finite(key, v)?;
-    if v > 0.0 { Ok(()) } else { err(key, format!("must be > 0 (got {v})")) }
+    if v > 0.0 {
+        Ok(())
+    } else {
+        err(key, format!("must be > 0 (got {v})"))
+    }
 }
 
 fn non_negative(key: &str, v: f64) -> Check {
     finite(key, v)?;
-    if v >= 0.0 { Ok(()) } else { err(key, format!("must be >= 0 (got {v})")) }
+    if v >= 0.0 {
+        Ok(())
+    } else {
+        err(key, format!("must be >= 0 (got {v})"))
+    }
 }
 
 fn all_finite(key: &str, v: &[f64]) -> Check {
@@ -39,8 +51,15 @@ impl Scenario {
             return err("name", "must not be empty");
         }
         match (&self.arm, &self.beam) {
-            (Some(_), Some(_)) => return err("beam", "a scenario holds an [arm] or a [beam], not both"),
-            (None, None) => return err("arm", "missing: a scenario needs an [arm] or a [beam] section"),
+            (Some(_), Some(_)) => {
+                return err("beam", "a scenario holds an [arm] or a [beam], not both");
+            }
+            (None, None) => {
+                return err(
+                    "arm",
+                    "missing: a scenario needs an [arm] or a [beam] section",
+                );
+            }
             _ => {}
         }
         if let Some(arm) = &self.arm {
@@ -56,7 +75,10 @@ impl Scenario {
             if !matches!(self.units, UnitSystem::Si | UnitSystem::Consistent) {
                 return err(
                     "units",
-                    format!("a beam takes \"si\" or \"consistent\" (got \"{}\")", self.units.name()),
+                    format!(
+                        "a beam takes \"si\" or \"consistent\" (got \"{}\")",
+                        self.units.name()
+                    ),
                 );
             }
             validate_beam(beam)?;
@@ -110,7 +132,10 @@ fn validate_arm(arm: &ArmSpec) -> Check {
     if arm.links.len() != 2 {
         return err(
             "arm.links",
-            format!("exactly two [[arm.links]] are needed, shoulder first (got {})", arm.links.len()),
+            format!(
+                "exactly two [[arm.links]] are needed, shoulder first (got {})",
+                arm.links.len()
+            ),
         );
     }
     for (i, l) in arm.links.iter().enumerate() {
@@ -126,7 +151,11 @@ fn validate_link(key: &str, l: &LinkSpec) -> Check {
     let material = l.youngs_modulus.is_some() || l.density.is_some();
     if direct && material {
         return err(
-            k(if l.youngs_modulus.is_some() { "youngs_modulus" } else { "density" }),
+            k(if l.youngs_modulus.is_some() {
+                "youngs_modulus"
+            } else {
+                "density"
+            }),
             "give either ei + mass_per_length or youngs_modulus + density + diameters, not both",
         );
     }
@@ -152,7 +181,12 @@ fn validate_link(key: &str, l: &LinkSpec) -> Check {
                 positive(&k("youngs_modulus"), e)?;
                 positive(&k("density"), rho)?;
             }
-            (None, _, _) => return err(k("youngs_modulus"), "missing: give ei + mass_per_length, or youngs_modulus + density + outer_diameter"),
+            (None, _, _) => {
+                return err(
+                    k("youngs_modulus"),
+                    "missing: give ei + mass_per_length, or youngs_modulus + density + outer_diameter",
+                );
+            }
             (_, None, _) => return err(k("density"), "missing: needed with youngs_modulus"),
             (_, _, None) => return err(k("outer_diameter"), "missing: needed with youngs_modulus"),
         }
@@ -174,15 +208,29 @@ fn validate_beam(b: &BeamSpec) -> Check {
     if !BOUNDARIES.contains(&b.boundary.as_str()) {
         return err(
             "beam.boundary",
-            format!("expected one of {} (got \"{}\")", BOUNDARIES.join(", "), b.boundary),
+            format!(
+                "expected one of {} (got \"{}\")",
+                BOUNDARIES.join(", "),
+                b.boundary
+            ),
         );
     }
     non_negative("beam.hub_inertia", b.hub_inertia)?;
     non_negative("beam.tip_mass", b.tip_mass)?;
     non_negative("beam.tip_inertia", b.tip_inertia)?;
     match (b.elements.is_empty(), &b.taper) {
-        (true, None) => return err("beam.elements", "missing: give [[beam.elements]] or [beam.taper]"),
-        (false, Some(_)) => return err("beam.taper", "give [[beam.elements]] or [beam.taper], not both"),
+        (true, None) => {
+            return err(
+                "beam.elements",
+                "missing: give [[beam.elements]] or [beam.taper]",
+            );
+        }
+        (false, Some(_)) => {
+            return err(
+                "beam.taper",
+                "give [[beam.elements]] or [beam.taper], not both",
+            );
+        }
         _ => {}
     }
     for (i, e) in b.elements.iter().enumerate() {
@@ -206,12 +254,18 @@ fn validate_beam(b: &BeamSpec) -> Check {
         positive("beam.taper.youngs_modulus", t.youngs_modulus)?;
         positive("beam.taper.density", t.density)?;
         if t.elements < 2 {
-            return err("beam.taper.elements", format!("must be >= 2 (got {})", t.elements));
+            return err(
+                "beam.taper.elements",
+                format!("must be >= 2 (got {})", t.elements),
+            );
         }
         if t.discretization != "half-end" && t.discretization != "equal" {
             return err(
                 "beam.taper.discretization",
-                format!("expected \"half-end\" or \"equal\" (got \"{}\")", t.discretization),
+                format!(
+                    "expected \"half-end\" or \"equal\" (got \"{}\")",
+                    t.discretization
+                ),
             );
         }
     }
@@ -236,7 +290,10 @@ fn validate_control(c: &ControlSpec, states: Option<usize>) -> Check {
     for (name, v) in [("omega", &c.omega), ("zeta", &c.zeta)] {
         if let Some(v) = v {
             if v.len() != 2 {
-                return err(format!("control.{name}"), format!("needs 2 values (got {})", v.len()));
+                return err(
+                    format!("control.{name}"),
+                    format!("needs 2 values (got {})", v.len()),
+                );
             }
             for (i, x) in v.iter().enumerate() {
                 positive(&format!("control.{name}[{i}]"), *x)?;
@@ -247,14 +304,29 @@ fn validate_control(c: &ControlSpec, states: Option<usize>) -> Check {
         finite("control.design_theta2", t)?;
     }
     if matches!(c.method, Method::Grg | Method::RigidDiagonal) && c.omega.is_none() {
-        return err("control.omega", format!("missing: method \"{}\" needs omega = [w1, w2]", c.method.name()));
+        return err(
+            "control.omega",
+            format!(
+                "missing: method \"{}\" needs omega = [w1, w2]",
+                c.method.name()
+            ),
+        );
     }
     if matches!(c.method, Method::Grg | Method::RigidDiagonal) && c.zeta.is_none() {
-        return err("control.zeta", format!("missing: method \"{}\" needs zeta = [z1, z2]", c.method.name()));
+        return err(
+            "control.zeta",
+            format!(
+                "missing: method \"{}\" needs zeta = [z1, z2]",
+                c.method.name()
+            ),
+        );
     }
     if let Some(g) = &c.gains {
         if g.len() != 2 {
-            return err("control.gains", format!("needs 2 rows, one per input (got {})", g.len()));
+            return err(
+                "control.gains",
+                format!("needs 2 rows, one per input (got {})", g.len()),
+            );
         }
         for (i, row) in g.iter().enumerate() {
             if let Some(n) = states
@@ -268,22 +340,39 @@ fn validate_control(c: &ControlSpec, states: Option<usize>) -> Check {
             all_finite(&format!("control.gains[{i}]"), row)?;
         }
     } else if c.method == Method::Gains {
-        return err("control.gains", "missing: method \"gains\" needs a 2 x n gains matrix");
+        return err(
+            "control.gains",
+            "missing: method \"gains\" needs a 2 x n gains matrix",
+        );
     }
     for (i, s) in c.shift.iter().enumerate() {
-        for (name, v) in [("from", &s.from), ("to", &s.to), ("from_real", &s.from_real), ("to_real", &s.to_real)] {
+        for (name, v) in [
+            ("from", &s.from),
+            ("to", &s.to),
+            ("from_real", &s.from_real),
+            ("to_real", &s.to_real),
+        ] {
             if let Some(v) = v {
                 if v.len() != 2 {
-                    return err(format!("control.shift[{i}].{name}"), format!("needs 2 values (got {})", v.len()));
+                    return err(
+                        format!("control.shift[{i}].{name}"),
+                        format!("needs 2 values (got {})", v.len()),
+                    );
                 }
                 all_finite(&format!("control.shift[{i}].{name}"), v)?;
             }
         }
         if s.from.is_none() == s.from_real.is_none() {
-            return err(format!("control.shift[{i}]"), "give exactly one of from or from_real");
+            return err(
+                format!("control.shift[{i}]"),
+                "give exactly one of from or from_real",
+            );
         }
         if s.to.is_none() == s.to_real.is_none() {
-            return err(format!("control.shift[{i}]"), "give exactly one of to or to_real");
+            return err(
+                format!("control.shift[{i}]"),
+                "give exactly one of to or to_real",
+            );
         }
     }
     if let Some(t) = &c.targets {
@@ -297,7 +386,10 @@ fn validate_control(c: &ControlSpec, states: Option<usize>) -> Check {
     if let Some(QWeight::Named(n)) = &c.q
         && n != "identity"
     {
-        return err("control.q", format!("expected \"identity\" or a list (got \"{n}\")"));
+        return err(
+            "control.q",
+            format!("expected \"identity\" or a list (got \"{n}\")"),
+        );
     }
     if let Some(r) = &c.r {
         for (i, x) in r.iter().enumerate() {

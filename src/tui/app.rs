@@ -150,8 +150,12 @@ impl App {
         match ArmAnalysis::new(&self.scenario) {
             Ok(a) => {
                 let label = analysis::formulation_label(&a.params);
-                self.open_table =
-                    Some(analysis::pole_table(&self.scenario, &a.open, Loop::Open, &label));
+                self.open_table = Some(analysis::pole_table(
+                    &self.scenario,
+                    &a.open,
+                    Loop::Open,
+                    &label,
+                ));
                 self.closed_table = a
                     .closed
                     .as_ref()
@@ -192,7 +196,13 @@ pub fn unit_of(key: &str, units: UnitSystem) -> String {
         "joint_mass" | "mass" => Dim::Mass,
         "motor_inertia" | "inertia" => Dim::Inertia,
         "gravity" => Dim::Acceleration,
-        "omega" => return if units == UnitSystem::Nondimensional { "w_d".into() } else { "rad/s".into() },
+        "omega" => {
+            return if units == UnitSystem::Nondimensional {
+                "w_d".into()
+            } else {
+                "rad/s".into()
+            };
+        }
         _ => Dim::None,
     };
     dim.symbol(units).to_string()
@@ -201,7 +211,9 @@ pub fn unit_of(key: &str, units: UnitSystem) -> String {
 /// Flatten a scenario into its leaf values, in file order.
 pub fn fields(s: &Scenario) -> Vec<Field> {
     let mut out = Vec::new();
-    let Ok(tree) = toml::from_str::<toml::Value>(&s.to_toml_string()) else { return out };
+    let Ok(tree) = toml::from_str::<toml::Value>(&s.to_toml_string()) else {
+        return out;
+    };
     walk(&tree, "", s.units, &mut out);
     // Top-level values (name, description, units) first, then the sections.
     out.sort_by_key(|f| f.key.contains('.'));
@@ -212,7 +224,11 @@ fn walk(v: &toml::Value, key: &str, units: UnitSystem, out: &mut Vec<Field>) {
     match v {
         toml::Value::Table(t) => {
             for (k, child) in t {
-                let path = if key.is_empty() { k.clone() } else { format!("{key}.{k}") };
+                let path = if key.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{key}.{k}")
+                };
                 walk(child, &path, units, out);
             }
         }
@@ -226,7 +242,11 @@ fn walk(v: &toml::Value, key: &str, units: UnitSystem, out: &mut Vec<Field>) {
             if let toml::Value::String(s) = leaf {
                 value = format!("\"{}\"", s.replace('\n', " "));
             }
-            out.push(Field { key: key.to_string(), value, unit: unit_of(key, units) });
+            out.push(Field {
+                key: key.to_string(),
+                value,
+                unit: unit_of(key, units),
+            });
         }
     }
 }

@@ -11,13 +11,19 @@ pub fn update(app: &mut App, action: Action) {
         Action::Quit => {
             if app.dirty() {
                 app.mode = Mode::ConfirmQuit;
-                app.status = "unsaved changes: press y or q to quit without saving, any other key to stay".into();
+                app.status =
+                    "unsaved changes: press y or q to quit without saving, any other key to stay"
+                        .into();
             } else {
                 app.quit = true;
             }
         }
         Action::Help => {
-            app.mode = if app.mode == Mode::Help { Mode::Normal } else { Mode::Help };
+            app.mode = if app.mode == Mode::Help {
+                Mode::Normal
+            } else {
+                Mode::Help
+            };
         }
         Action::Cancel => {
             if matches!(app.mode, Mode::Editing { .. }) {
@@ -30,7 +36,11 @@ pub fn update(app: &mut App, action: Action) {
         Action::NextPane | Action::PrevPane => {
             let n = Pane::ALL.len();
             let i = Pane::ALL.iter().position(|p| *p == app.focus).unwrap_or(0);
-            let j = if action == Action::NextPane { (i + 1) % n } else { (i + n - 1) % n };
+            let j = if action == Action::NextPane {
+                (i + 1) % n
+            } else {
+                (i + n - 1) % n
+            };
             app.focus = Pane::ALL[j];
         }
         Action::FocusPane(i) => {
@@ -71,7 +81,9 @@ pub fn update(app: &mut App, action: Action) {
             }
             _ if app.focus == Pane::Parameters => {
                 if let Some(f) = app.fields.get(app.param_sel) {
-                    app.mode = Mode::Editing { buffer: f.value.clone() };
+                    app.mode = Mode::Editing {
+                        buffer: f.value.clone(),
+                    };
                     app.status = format!("editing {}: Enter applies, Esc cancels", f.key);
                 }
             }
@@ -96,7 +108,9 @@ pub fn update(app: &mut App, action: Action) {
 /// Apply `KEY=buffer` to the selected field; an invalid value is refused with the reason
 /// and the old value (and results) kept.
 fn apply_edit(app: &mut App, buffer: &str) {
-    let Some(field) = app.fields.get(app.param_sel).cloned() else { return };
+    let Some(field) = app.fields.get(app.param_sel).cloned() else {
+        return;
+    };
     let set = format!("{}={}", field.key, buffer.trim());
     match app.scenario.with_overrides(std::slice::from_ref(&set)) {
         Err(e) => {
@@ -123,13 +137,21 @@ fn apply_edit(app: &mut App, buffer: &str) {
 }
 
 fn swap_history(app: &mut App, undo: bool) {
-    let (from, name) = if undo { (&mut app.undo, "undo") } else { (&mut app.redo, "redo") };
+    let (from, name) = if undo {
+        (&mut app.undo, "undo")
+    } else {
+        (&mut app.redo, "redo")
+    };
     let Some(prev) = from.pop() else {
         app.status = format!("nothing to {name}");
         return;
     };
     let cur = std::mem::replace(&mut app.scenario, prev);
-    if undo { app.redo.push(cur) } else { app.undo.push(cur) }
+    if undo {
+        app.redo.push(cur)
+    } else {
+        app.undo.push(cur)
+    }
     let _ = app.recompute();
     app.status = format!("{name} done");
 }

@@ -33,14 +33,21 @@ pub fn block<'a>(app: &App, title: String, focused: bool) -> Block<'a> {
         b = b.border_set(ASCII_BORDER);
     }
     if focused {
-        b = b.border_style(app_style(app, Style::new().fg(Color::Cyan).add_modifier(Modifier::BOLD)));
+        b = b.border_style(app_style(
+            app,
+            Style::new().fg(Color::Cyan).add_modifier(Modifier::BOLD),
+        ));
     }
     b
 }
 
 /// The style, or plain text when NO_COLOR is set (bold and reverse stay).
 pub fn app_style(app: &App, s: Style) -> Style {
-    if app.color { s } else { Style::new().add_modifier(s.add_modifier) }
+    if app.color {
+        s
+    } else {
+        Style::new().add_modifier(s.add_modifier)
+    }
 }
 
 /// Draw the whole screen.
@@ -64,7 +71,8 @@ pub fn render(app: &App, f: &mut Frame) {
     render_title(app, f, title);
     if area.width >= 110 {
         let [left, right] =
-            Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(main);
+            Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)])
+                .areas(main);
         panes::params::render(app, f, left, app.focus == Pane::Parameters);
         panes::poles::render(app, f, right, app.focus == Pane::Poles);
     } else {
@@ -78,8 +86,14 @@ pub fn render(app: &App, f: &mut Frame) {
     } else {
         Style::new()
     };
-    f.render_widget(Paragraph::new(Span::styled(app.status.clone(), status_style)), status);
-    f.render_widget(Paragraph::new(key_hints(app)).style(app_style(app, Style::new().fg(Color::DarkGray))), keys);
+    f.render_widget(
+        Paragraph::new(Span::styled(app.status.clone(), status_style)),
+        status,
+    );
+    f.render_widget(
+        Paragraph::new(key_hints(app)).style(app_style(app, Style::new().fg(Color::DarkGray))),
+        keys,
+    );
     if app.mode == Mode::Help {
         render_help(app, f, main);
     }
@@ -95,7 +109,11 @@ fn render_title(app: &App, f: &mut Frame, area: Rect) {
         .iter()
         .enumerate()
         .map(|(i, p)| {
-            if *p == app.focus { format!("[{} {}]", i + 1, p.title()) } else { format!(" {} {} ", i + 1, p.title()) }
+            if *p == app.focus {
+                format!("[{} {}]", i + 1, p.title())
+            } else {
+                format!(" {} {} ", i + 1, p.title())
+            }
         })
         .collect();
     let dirty = if app.dirty() { " *modified" } else { "" };
@@ -154,11 +172,27 @@ pub fn key_hints(app: &App) -> String {
 fn render_help(app: &App, f: &mut Frame, area: Rect) {
     let w = area.width.min(70);
     let h = area.height.min(KEYS.len() as u16 + 4);
-    let r = Rect { x: area.x + (area.width - w) / 2, y: area.y + (area.height - h) / 2, width: w, height: h };
+    let r = Rect {
+        x: area.x + (area.width - w) / 2,
+        y: area.y + (area.height - h) / 2,
+        width: w,
+        height: h,
+    };
     let lines: Vec<Line> = KEYS
         .iter()
-        .map(|(k, d)| Line::from(vec![Span::styled(format!("{k:<18}"), Style::new().add_modifier(Modifier::BOLD)), Span::raw(*d)]))
+        .map(|(k, d)| {
+            Line::from(vec![
+                Span::styled(
+                    format!("{k:<18}"),
+                    Style::new().add_modifier(Modifier::BOLD),
+                ),
+                Span::raw(*d),
+            ])
+        })
         .collect();
     f.render_widget(Clear, r);
-    f.render_widget(Paragraph::new(lines).block(block(app, "Help - keys".into(), true)), r);
+    f.render_widget(
+        Paragraph::new(lines).block(block(app, "Help - keys".into(), true)),
+        r,
+    );
 }

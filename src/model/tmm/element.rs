@@ -133,7 +133,11 @@ pub(crate) fn series<T: Scalar>(x: T) -> [T; 4] {
 /// Number of pieces that element `el` is split into at phase magnitude |φ| (|β| ≤ 1).
 pub(crate) fn pieces(el: &Scaled, phi_mag: f64) -> usize {
     let b = el.rho * phi_mag;
-    if b <= 1.0 { 1 } else { b.ceil().min(1e9) as usize }
+    if b <= 1.0 {
+        1
+    } else {
+        b.ceil().min(1e9) as usize
+    }
 }
 
 /// Scaled transfer matrix (eq. 3.4) of one of `n` equal pieces of `el`, w4 = ω²R⁴ (= ±φ⁴).
@@ -170,7 +174,10 @@ pub(crate) const PAIRS: [(usize, usize); 6] = [(0, 1), (0, 2), (0, 3), (1, 2), (
 
 /// Position of the pair (i, j), i < j, in [`PAIRS`].
 pub(crate) fn pair_index(i: usize, j: usize) -> usize {
-    PAIRS.iter().position(|&p| p == (i.min(j), i.max(j))).unwrap_or(0)
+    PAIRS
+        .iter()
+        .position(|&p| p == (i.min(j), i.max(j)))
+        .unwrap_or(0)
 }
 
 /// Second compound matrix: all 2×2 minors of `b`.
@@ -223,7 +230,10 @@ fn renormalize<T: Scalar, const N: usize>(v: &mut [T; N], exp2: &mut i64) {
 pub(crate) enum Det {
     /// det T[rows, cols] (2×2): the base state has free components `cols`, the tip must
     /// have zero components `rows`.
-    Minor2 { cols: (usize, usize), rows: (usize, usize) },
+    Minor2 {
+        cols: (usize, usize),
+        rows: (usize, usize),
+    },
     /// The 3×3 minor T[{z, M, V}, {ψ, M, V}] (thesis eq. 3.16 NUM).
     ZeroNum,
 }
@@ -347,7 +357,11 @@ mod tests {
     /// det B = 1 and B⁻¹ = D B D for an element at real and negative ω².
     #[test]
     fn element_inverse_identity() {
-        let el = Scaled { rho: 0.7, xi: 0.4, e: 0.3 };
+        let el = Scaled {
+            rho: 0.7,
+            xi: 0.4,
+            e: 0.3,
+        };
         for &w4 in &[1.7f64, -1.7] {
             let b = element_matrix(w4, &el, 1);
             let mut dbd = b;

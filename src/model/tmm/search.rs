@@ -119,7 +119,11 @@ impl<F: PhaseFunction> Counter<'_, F> {
         let mut z0 = path[0];
         let mut f0 = Complex::new(fb, 0.0);
         for (i, &z1) in path.iter().enumerate().skip(1) {
-            let f1 = if i == last { Complex::new(fa, 0.0) } else { self.cx(z1) };
+            let f1 = if i == last {
+                Complex::new(fa, 0.0)
+            } else {
+                self.cx(z1)
+            };
             if f1.norm() == 0.0 || !f1.norm().is_finite() {
                 return None;
             }
@@ -146,7 +150,15 @@ fn grid<F: PhaseFunction>(
     let fs: Vec<f64> = xs
         .iter()
         .enumerate()
-        .map(|(k, &x)| if k == 0 { fa } else if k == n { fb } else { c.re(x) })
+        .map(|(k, &x)| {
+            if k == 0 {
+                fa
+            } else if k == n {
+                fb
+            } else {
+                c.re(x)
+            }
+        })
         .collect();
     (xs, fs)
 }
@@ -175,7 +187,11 @@ fn clear_endpoint<F: PhaseFunction>(c: &mut Counter<'_, F>, x: f64, outward: f64
         if fx.abs() > 1e-6 * scale {
             break;
         }
-        x = if outward > 0.0 { x + 0.077 } else { (x - 0.077).max(0.5 * x) };
+        x = if outward > 0.0 {
+            x + 0.077
+        } else {
+            (x - 0.077).max(0.5 * x)
+        };
         fx = c.re(x);
     }
     (x, fx)
@@ -298,12 +314,22 @@ pub(crate) fn find<F: PhaseFunction>(f: &F, lo: f64, hi: f64) -> Result<Found, S
     }
     let mut roots: Vec<f64> = accepted
         .into_iter()
-        .map(|(x0, x1, f0, f1)| if x0 == x1 { x0 } else { brent(&mut c, x0, x1, f0, f1) })
+        .map(|(x0, x1, f0, f1)| {
+            if x0 == x1 {
+                x0
+            } else {
+                brent(&mut c, x0, x1, f0, f1)
+            }
+        })
         .filter(|&x| x >= lo && x <= hi)
         .collect();
     roots.sort_by(f64::total_cmp);
     roots.dedup();
-    Ok(Found { roots, off_axis, evaluations: c.evals })
+    Ok(Found {
+        roots,
+        off_axis,
+        evaluations: c.evals,
+    })
 }
 
 #[cfg(test)]
@@ -325,7 +351,9 @@ mod tests {
     #[test]
     fn finds_cosine_roots() {
         let r = find(&Cos, 1.0, 20.0).unwrap();
-        let want: Vec<f64> = (0..6).map(|k| (k as f64 + 0.5) * std::f64::consts::PI).collect();
+        let want: Vec<f64> = (0..6)
+            .map(|k| (k as f64 + 0.5) * std::f64::consts::PI)
+            .collect();
         assert_eq!(r.roots.len(), want.len());
         for (g, w) in r.roots.iter().zip(&want) {
             assert!((g - w).abs() < 1e-14 * w, "{g} vs {w}");

@@ -12,8 +12,8 @@
 //! or, when the tip does not move (|w(L)| < 1e-6, e.g. pinned tip), such that the largest
 //! displacement (the first, base side, among equals) is positive.
 
-use super::element::{self, Chain};
 use super::Element;
+use super::element::{self, Chain};
 use serde::Serialize;
 
 /// The state at one station of a mode shape.
@@ -112,7 +112,13 @@ pub(crate) fn mode_shape(
     let (q0, r0) = qr(mul(&element::point_matrix(w4, 0.0, chain.hub), &q));
     q = q0;
     let mut rs = vec![r0];
-    let mut stations = vec![Station { step: 0, q, x: 0.0, element: 0, node: true }];
+    let mut stations = vec![Station {
+        step: 0,
+        q,
+        x: 0.0,
+        element: 0,
+        node: true,
+    }];
     let segments = interior + 1;
     let mut x0 = 0.0;
     for (i, (el, phys)) in chain.elements.iter().zip(elements).enumerate() {
@@ -130,16 +136,33 @@ pub(crate) fn mode_shape(
             } else {
                 x0 + phys.length * (s + 1) as f64 / segments as f64
             };
-            stations.push(Station { step: rs.len() - 1, q, x, element: i, node: last });
+            stations.push(Station {
+                step: rs.len() - 1,
+                q,
+                x,
+                element: i,
+                node: last,
+            });
         }
         x0 += phys.length;
     }
     // Tip condition: rows `rows` of P_tip·Q·c vanish.
-    let y = mul(&element::point_matrix(w4, chain.tip_mass, chain.tip_inertia), &q);
+    let y = mul(
+        &element::point_matrix(w4, chain.tip_mass, chain.tip_inertia),
+        &q,
+    );
     let (a, b) = (y[setup.rows.0], y[setup.rows.1]);
-    let row = if a[0].hypot(a[1]) >= b[0].hypot(b[1]) { a } else { b };
+    let row = if a[0].hypot(a[1]) >= b[0].hypot(b[1]) {
+        a
+    } else {
+        b
+    };
     let n = row[0].hypot(row[1]);
-    let mut c = if n > 0.0 { [-row[1] / n, row[0] / n] } else { [1.0, 0.0] };
+    let mut c = if n > 0.0 {
+        [-row[1] / n, row[0] / n]
+    } else {
+        [1.0, 0.0]
+    };
     // Back substitution, c_(k−1) = R_k⁻¹ c_k.
     let mut states = vec![[0.0; 4]; stations.len()];
     let mut next = stations.len();
@@ -161,7 +184,11 @@ pub(crate) fn mode_shape(
     let signed = if (tip * norm).abs() >= 1e-6 {
         tip
     } else {
-        states.iter().map(|s| s[0]).find(|w| (w.abs() * norm - 1.0).abs() < 1e-12).unwrap_or(1.0)
+        states
+            .iter()
+            .map(|s| s[0])
+            .find(|w| (w.abs() * norm - 1.0).abs() < 1e-12)
+            .unwrap_or(1.0)
     };
     if signed < 0.0 {
         norm = -norm;
@@ -179,5 +206,8 @@ pub(crate) fn mode_shape(
             shear: s[3] * norm,
         })
         .collect();
-    ModeShape { omega: setup.omega, points }
+    ModeShape {
+        omega: setup.omega,
+        points,
+    }
 }

@@ -9,7 +9,13 @@ use ratatui::widgets::{Cell, Row, Table, TableState};
 
 /// Draw the parameter list.
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
-    let key_w = app.fields.iter().map(|x| x.key.len()).max().unwrap_or(10).min(30) as u16;
+    let key_w = app
+        .fields
+        .iter()
+        .map(|x| x.key.len())
+        .max()
+        .unwrap_or(10)
+        .min(30) as u16;
     let unit_w = 7u16;
     let value_w = (area.width as usize).saturating_sub(key_w as usize + unit_w as usize + 4);
     let rows: Vec<Row> = app
@@ -21,17 +27,31 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
                 (Mode::Editing { buffer }, true) => format!("{buffer}_"),
                 _ => crate::tui::view::fit(&fld.value, value_w),
             };
-            Row::new(vec![Cell::from(fld.key.clone()), Cell::from(value), Cell::from(fld.unit.clone())])
+            Row::new(vec![
+                Cell::from(fld.key.clone()),
+                Cell::from(value),
+                Cell::from(fld.unit.clone()),
+            ])
         })
         .collect();
     let title = match &app.path {
         Some(p) => format!("1 Parameters - {}", p.display()),
         None => "1 Parameters - embedded default".into(),
     };
-    let table = Table::new(rows, [Constraint::Length(key_w), Constraint::Min(8), Constraint::Length(unit_w)])
-        .header(Row::new(vec!["key", "value", "unit"]).style(Style::new().add_modifier(Modifier::BOLD)))
-        .block(block(app, title, focused))
-        .row_highlight_style(app_style(app, Style::new().add_modifier(Modifier::REVERSED)));
+    let table = Table::new(
+        rows,
+        [
+            Constraint::Length(key_w),
+            Constraint::Min(8),
+            Constraint::Length(unit_w),
+        ],
+    )
+    .header(Row::new(vec!["key", "value", "unit"]).style(Style::new().add_modifier(Modifier::BOLD)))
+    .block(block(app, title, focused))
+    .row_highlight_style(app_style(
+        app,
+        Style::new().add_modifier(Modifier::REVERSED),
+    ));
     let mut state = TableState::default();
     if focused {
         state.select(Some(app.param_sel));

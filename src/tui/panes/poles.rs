@@ -12,7 +12,14 @@ use ratatui::widgets::{Cell, Paragraph, Row, Table, TableState, Wrap};
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     let Some(t) = app.pole_table() else {
         let msg = app.results.as_ref().err().cloned().unwrap_or_default();
-        f.render_widget(Paragraph::new(msg).wrap(Wrap { trim: true }).block(block(app, "2 Poles".into(), focused)), area);
+        f.render_widget(
+            Paragraph::new(msg).wrap(Wrap { trim: true }).block(block(
+                app,
+                "2 Poles".into(),
+                focused,
+            )),
+            area,
+        );
         return;
     };
     let widths = [
@@ -34,8 +41,21 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
                 .enumerate()
                 .map(|(j, c)| {
                     let s = c.display();
-                    let s = if j == 4 && s != "-" { s.chars().take(8).collect() } else { s };
-                    Cell::from(format!("{s:>w$}", w = if j == 0 { 4 } else if j == 5 { 2 } else { 11 }))
+                    let s = if j == 4 && s != "-" {
+                        s.chars().take(8).collect()
+                    } else {
+                        s
+                    };
+                    Cell::from(format!(
+                        "{s:>w$}",
+                        w = if j == 0 {
+                            4
+                        } else if j == 5 {
+                            2
+                        } else {
+                            11
+                        }
+                    ))
                 })
                 .collect();
             Row::new(cells)
@@ -49,7 +69,10 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     let table = Table::new(rows, widths)
         .header(header)
         .block(block(app, title, focused))
-        .row_highlight_style(app_style(app, Style::new().add_modifier(Modifier::REVERSED)));
+        .row_highlight_style(app_style(
+            app,
+            Style::new().add_modifier(Modifier::REVERSED),
+        ));
     let mut state = TableState::default();
     if focused {
         state.select(Some(app.pole_sel));
