@@ -205,21 +205,23 @@ pub fn tip_width_for_inertia(
     let mut b = 0.5 * (lo + hi);
     for _ in 0..200 {
         let v = p(b);
-        if v < 0.0 {
-            lo = b
-        } else {
-            hi = b
+        if v == 0.0 {
+            break;
         }
-        let d = 3.0 * b * b + 2.0 * a * b + a * a + 12.0 * l * l;
-        let nb = b - v / d;
+        if v < 0.0 {
+            lo = b;
+        } else {
+            hi = b;
+        }
+        if hi - lo <= 4.0 * f64::EPSILON * hi {
+            break;
+        }
+        let nb = b - v / (3.0 * b * b + 2.0 * a * b + a * a + 12.0 * l * l);
         b = if nb > lo && nb < hi {
             nb
         } else {
             0.5 * (lo + hi)
         };
-        if (hi - lo) <= 4.0 * f64::EPSILON * hi || v == 0.0 {
-            break;
-        }
     }
     Ok(b)
 }
