@@ -77,6 +77,19 @@ pub enum Command {
     },
     /// The controller's 2 x n gain matrix.
     Gains(Common),
+    /// Run workbench commands headless (one per line), writing `snapshot NAME` screens.
+    Script {
+        /// The scenario to start from.
+        scenario: PathBuf,
+        /// The script file.
+        file: PathBuf,
+        /// Screen size for snapshots, WxH.
+        #[arg(long, default_value = "80x24")]
+        size: String,
+        /// Directory for `snapshot NAME` files (NAME.txt).
+        #[arg(long)]
+        snapshots: Option<PathBuf>,
+    },
     /// Shell completions.
     Completions {
         /// Shell.
@@ -169,7 +182,9 @@ pub fn execute(cmd: &Command) -> Result<(String, Option<PathBuf>), CliError> {
             clap_complete::generate(*shell, &mut Cli::command(), "flexarm", &mut buf);
             Ok((String::from_utf8_lossy(&buf).into_owned(), None))
         }
-        Command::Tui { .. } => Err(CliError::Io("the workbench is started by main".into())),
+        Command::Tui { .. } | Command::Script { .. } => {
+            Err(CliError::Io("the workbench is started by main".into()))
+        }
     }
 }
 

@@ -20,6 +20,15 @@ fn run(cli: Cli) -> i32 {
         return workbench(path, cli.ascii);
     }
     let Some(cmd) = &cli.command else { return 2 };
+    if let Command::Script {
+        scenario,
+        file,
+        size,
+        snapshots,
+    } = cmd
+    {
+        return script(scenario, file, size, snapshots.as_deref());
+    }
     match cli::execute(cmd) {
         Ok((text, None)) => {
             let mut out = std::io::stdout().lock();
@@ -46,6 +55,51 @@ fn workbench(path: Option<std::path::PathBuf>, ascii: bool) -> i32 {
         Ok(()) => 0,
         Err(e) => report(&format!("{e:#}"), e.exit_code()),
     }
+}
+
+#[cfg(feature = "tui")]
+fn script(
+    scenario: &std::path::Path,
+    file: &std::path::Path,
+    size: &str,
+    snapshots: Option<&std::path::Path>,
+) -> i32 {
+    use flexarm::tui::{app::App, script};
+    let size = match script::parse_size(size) {
+        Ok(s) => s,
+        Err(e) => return report(&format!("--size: {e}"), 2),
+    };
+    let mut app = match App::open(scenario) {
+        Ok(a) => a,
+        Err(e) => return report(&e.to_string(), 2),
+    };
+    let text = match std::fs::read_to_string(file) {
+        Ok(t) => t,
+        Err(e) => return report(&format!("{}: cannot read: {e}", file.display()), 2),
+    };
+    match script::run_script(
+        &mut app,
+        &text,
+        &file.display().to_string(),
+        size,
+        snapshots,
+    ) {
+        Ok(n) => {
+            println!("{n} commands run");
+            0
+        }
+        Err(e) => report(&e.to_string(), 1),
+    }
+}
+
+#[cfg(not(feature = "tui"))]
+fn script(
+    _scenario: &std::path::Path,
+    _file: &std::path::Path,
+    _size: &str,
+    _snapshots: Option<&std::path::Path>,
+) -> i32 {
+    report("this build has no workbench (feature \"tui\" is off)", 2)
 }
 
 #[cfg(not(feature = "tui"))]

@@ -37,7 +37,7 @@ fn snap(name: &str, text: &str) {
 
 fn key(app: &mut App, code: KeyCode) {
     if let Some(a) = map_key(app, KeyEvent::new(code, KeyModifiers::NONE)) {
-        update(app, a);
+        let _ = update(app, a);
     }
 }
 
@@ -95,7 +95,10 @@ fn editing_a_parameter_recomputes_the_poles() {
     for _ in 0..idx {
         key(&mut app, KeyCode::Char('j'));
     }
-    assert_eq!(app.fields[app.param_sel].key, "arm.links[1].ei");
+    assert_eq!(
+        app.fields[app.selected(flexarm::tui::app::Pane::Parameters)].key,
+        "arm.links[1].ei"
+    );
     // Invalid: negative stiffness.
     key(&mut app, KeyCode::Enter);
     for _ in 0..5 {
@@ -142,7 +145,7 @@ fn editing_a_parameter_recomputes_the_poles() {
         &app,
         KeyEvent::new(KeyCode::Char('r'), KeyModifiers::CONTROL),
     ) {
-        update(&mut app, a);
+        let _ = update(&mut app, a);
     }
     assert_ne!(app.closed_table.as_ref().unwrap(), &before);
     key(&mut app, KeyCode::Char('q'));

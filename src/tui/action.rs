@@ -1,7 +1,7 @@
 //! Every user action as one enum, and the one keymap from keys to actions (gitui/lazygit
 //! conventions). The help overlay and the status bar are generated from [`KEYS`].
 
-use super::app::{App, Mode};
+use super::app::{App, Mode, Pane};
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
 /// What the user asked for.
@@ -27,14 +27,20 @@ pub enum Action {
     PageUp,
     /// Page down.
     PageDown,
-    /// Start editing the selected parameter, or confirm an edit.
+    /// Start editing the selected parameter, or confirm an edit or a command.
     Enter,
-    /// Cancel an edit, close help, or dismiss a question.
+    /// Cancel an edit or command, close help, or dismiss a question.
     Cancel,
-    /// Type a character into the edit buffer.
+    /// Type a character into the edit or command buffer.
     Char(char),
     /// Delete the character before the cursor.
     Backspace,
+    /// Complete the command-bar word.
+    Complete,
+    /// Open the `:` command bar (optionally with text).
+    CommandBar(String),
+    /// Run one command-bar line.
+    Run(String),
     /// Undo the last edit.
     Undo,
     /// Redo.
@@ -47,15 +53,16 @@ pub enum Action {
 
 /// (keys, what they do) as shown in the help overlay, in order.
 pub const KEYS: &[(&str, &str)] = &[
-    ("q / Ctrl-C", "quit (asks when there are unsaved changes)"),
+    ("q / Ctrl-C", "quit (q asks when there are unsaved changes)"),
     ("?", "this help"),
     ("Tab / Shift-Tab", "next / previous pane"),
-    ("1 2", "go to pane: 1 Parameters, 2 Poles"),
-    ("Up Down / k j", "move the selection"),
-    ("PgUp PgDn", "move by a page"),
+    ("1 2 3 4", "Parameters, Poles, Gains, Log"),
+    ("Up Down / k j", "move the selection (PgUp PgDn: by a page)"),
     ("Enter", "edit the selected value / apply the edit"),
-    ("Esc", "cancel the edit, close help"),
+    ("Esc", "cancel the edit or command, close help"),
+    (":", "command bar (Tab completes, Up/Down history)"),
     ("o", "poles: toggle open / closed loop"),
+    ("x", "export the focused table (prefills :export)"),
     ("u / Ctrl-r", "undo / redo an edit"),
     ("w", "save the scenario to its file"),
 ];
@@ -67,10 +74,13 @@ pub fn map_key(app: &App, key: KeyEvent) -> Option<Action> {
         return Some(Action::ForceQuit);
     }
     match &app.mode {
-        Mode::Editing { .. } => match key.code {
+        Mode::Editing { .. } | Mode::Command { .. } => match key.code {
             KeyCode::Enter => Some(Action::Enter),
             KeyCode::Esc => Some(Action::Cancel),
             KeyCode::Backspace => Some(Action::Backspace),
+            KeyCode::Tab => Some(Action::Complete),
+            KeyCode::Up => Some(Action::Up),
+            KeyCode::Down => Some(Action::Down),
             KeyCode::Char(c) => Some(Action::Char(c)),
             _ => None,
         },
@@ -87,9 +97,11 @@ pub fn map_key(app: &App, key: KeyEvent) -> Option<Action> {
         Mode::Normal => match key.code {
             KeyCode::Char('q') => Some(Action::Quit),
             KeyCode::Char('?') => Some(Action::Help),
+            KeyCode::Char(':') => Some(Action::CommandBar(String::new())),
             KeyCode::Tab => Some(Action::NextPane),
             KeyCode::BackTab => Some(Action::PrevPane),
-            KeyCode::Char(c @ '1'..='2') => Some(Action::FocusPane(c as usize - '1' as usize)),
+            KeyCode::Char(c @ '1'..='9') => Some(Action::FocusPane(c as usize - '1' as usize)),
+            KeyCode::Char('0') => Some(Action::FocusPane(9)),
             KeyCode::Up | KeyCode::Char('k') => Some(Action::Up),
             KeyCode::Down | KeyCode::Char('j') => Some(Action::Down),
             KeyCode::PageUp => Some(Action::PageUp),
@@ -97,10 +109,33 @@ pub fn map_key(app: &App, key: KeyEvent) -> Option<Action> {
             KeyCode::Enter => Some(Action::Enter),
             KeyCode::Esc => Some(Action::Cancel),
             KeyCode::Char('o') => Some(Action::ToggleLoop),
+            KeyCode::Char('x') => Some(Action::CommandBar(format!(
+                "export {} {}.csv",
+                app.focus.table_name(),
+                app.focus.table_name()
+            ))),
             KeyCode::Char('u') => Some(Action::Undo),
             KeyCode::Char('r') if ctrl => Some(Action::Redo),
             KeyCode::Char('w') => Some(Action::Save),
             _ => None,
         },
+    }
+}
+
+/// Hints for the status bar, for the focused pane and mode.
+pub fn hints(app: &App) -> String {
+    match app.mode {
+        Mode::Editing { .. } => "Enter apply  Esc cancel  Backspace delete".into(),
+        Mode::Command { .. } => "Enter run  Esc cancel  Tab complete  Up/Down history".into(),
+        Mode::Help => "Esc / ? close help".into(),
+        Mode::ConfirmQuit => "y / q quit without saving  any other key: stay".into(),
+        Mode::Normal => {
+            let pane = match app.focus {
+                Pane::Parameters => "Enter edit  ",
+                Pane::Poles => "o open/closed  ",
+                _ => "",
+            };
+            format!("q quit  ? help  : command  Tab pane  j/k move  {pane}x export  u undo  w save")
+        }
     }
 }

@@ -1,30 +1,57 @@
-//! Workbench state. Everything the view shows is computed here, when the scenario
-//! changes (never in render): the parameter list and the pole tables.
+//! Workbench state. Everything the view shows is computed here, when the scenario changes
+//! (never in render): the parameter list, the pole and gain tables, the log.
 
 use crate::analysis::{self, ArmAnalysis, Loop};
 use crate::error::ScenarioError;
 use crate::scenario::Scenario;
-use crate::table::Table;
+use crate::table::{Cell, Table};
 use crate::units::{Dim, UnitSystem};
 use std::path::{Path, PathBuf};
 
-/// The panes, in Tab order.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// The panes, in Tab order (number keys 1..9, 0 for the tenth).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Pane {
     /// Every scenario value, editable.
     Parameters,
     /// Open- or closed-loop poles.
     Poles,
+    /// The controller's gain matrix.
+    Gains,
+    /// Every action with its result or error.
+    Log,
 }
 
 impl Pane {
     /// All panes in Tab order.
-    pub const ALL: [Pane; 2] = [Pane::Parameters, Pane::Poles];
+    pub const ALL: [Pane; 4] = [Pane::Parameters, Pane::Poles, Pane::Gains, Pane::Log];
     /// Title shown on the pane.
     pub fn title(&self) -> &'static str {
         match self {
             Pane::Parameters => "Parameters",
             Pane::Poles => "Poles",
+            Pane::Gains => "Gains",
+            Pane::Log => "Log",
+        }
+    }
+    /// Position in [`Pane::ALL`].
+    pub fn index(&self) -> usize {
+        Pane::ALL.iter().position(|p| p == self).unwrap_or(0)
+    }
+    /// The pane named `name` (title or table name, case-insensitive).
+    pub fn named(name: &str) -> Option<Pane> {
+        let n = name.to_ascii_lowercase();
+        Pane::ALL
+            .iter()
+            .copied()
+            .find(|p| p.title().to_ascii_lowercase() == n || p.table_name() == n)
+    }
+    /// The name of the pane's table for `export`.
+    pub fn table_name(&self) -> &'static str {
+        match self {
+            Pane::Parameters => "params",
+            Pane::Poles => "poles",
+            Pane::Gains => "gains",
+            Pane::Log => "log",
         }
     }
 }
@@ -36,6 +63,11 @@ pub enum Mode {
     Normal,
     /// Editing the selected parameter; the buffer holds the typed text.
     Editing {
+        /// Text typed so far.
+        buffer: String,
+    },
+    /// The `:` command bar.
+    Command {
         /// Text typed so far.
         buffer: String,
     },
@@ -56,6 +88,15 @@ pub struct Field {
     pub unit: String,
 }
 
+/// One line of the log: what was done and how it ended.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LogEntry {
+    /// The action, e.g. `set arm.links[1].ei 0.5`.
+    pub action: String,
+    /// Its result message, or the error.
+    pub result: Result<String, String>,
+}
+
 /// The workbench state.
 #[derive(Debug, Clone)]
 pub struct App {
@@ -73,18 +114,26 @@ pub struct App {
     pub open_table: Option<Table>,
     /// Closed-loop pole table (with a controller).
     pub closed_table: Option<Table>,
+    /// Gain matrix as a table (states as rows, inputs as columns).
+    pub gains_table: Option<Table>,
     /// Which loop the Poles pane shows.
     pub show_loop: Loop,
     /// Focused pane.
     pub focus: Pane,
-    /// Selected row in Parameters.
-    pub param_sel: usize,
-    /// Selected row in Poles.
-    pub pole_sel: usize,
+    /// The other result pane shown beside the focused one on a large terminal.
+    pub secondary: Pane,
+    /// Selected row per pane (indexed by [`Pane::index`]).
+    pub selection: [usize; Pane::ALL.len()],
     /// Input mode.
     pub mode: Mode,
     /// Status-line message (last result or error).
     pub status: String,
+    /// Every action and its result.
+    pub log: Vec<LogEntry>,
+    /// Command-bar history, oldest first.
+    pub history: Vec<String>,
+    /// Position while browsing the history with Up/Down.
+    pub history_pos: Option<usize>,
     /// Earlier scenarios, for undo.
     pub undo: Vec<Scenario>,
     /// Undone scenarios, for redo.
@@ -108,22 +157,37 @@ impl App {
             fields: Vec::new(),
             open_table: None,
             closed_table: None,
+            gains_table: None,
             show_loop: Loop::Closed,
             focus: Pane::Parameters,
-            param_sel: 0,
-            pole_sel: 0,
+            secondary: Pane::Gains,
+            selection: [0; Pane::ALL.len()],
             mode: Mode::Normal,
             status: String::new(),
+            log: Vec::new(),
+            history: Vec::new(),
+            history_pos: None,
             undo: Vec::new(),
             redo: Vec::new(),
             quit: false,
             ascii: false,
             color: true,
         };
-        app.status = match app.recompute() {
-            Ok(()) => "ready - ? for help".into(),
-            Err(e) => e,
+        let opened = match &app.path {
+            Some(p) => format!("open {}", p.display()),
+            None => "open embedded default".into(),
         };
+        let r = app
+            .recompute()
+            .map(|()| format!("{} loaded", app.scenario.name));
+        app.status = match &r {
+            Ok(_) => "ready - ? for help, : for commands".into(),
+            Err(e) => e.clone(),
+        };
+        app.log.push(LogEntry {
+            action: opened,
+            result: r,
+        });
         app
     }
 
@@ -137,15 +201,37 @@ impl App {
         self.scenario != self.saved
     }
 
+    /// Selected row of a pane.
+    pub fn selected(&self, pane: Pane) -> usize {
+        self.selection[pane.index()]
+    }
+
+    /// Record an action and its result in the log and the status line.
+    pub fn record(&mut self, action: impl Into<String>, result: Result<String, String>) {
+        self.status = match &result {
+            Ok(m) => m.clone(),
+            Err(e) => format!("error: {e}"),
+        };
+        self.log.push(LogEntry {
+            action: action.into(),
+            result,
+        });
+        let n = self.log.len();
+        self.selection[Pane::Log.index()] = n.saturating_sub(1);
+    }
+
     /// Recompute every derived view from `scenario`.
     pub fn recompute(&mut self) -> Result<(), String> {
         self.fields = fields(&self.scenario);
-        self.param_sel = self.param_sel.min(self.fields.len().saturating_sub(1));
+        let p = Pane::Parameters.index();
+        self.selection[p] = self.selection[p].min(self.fields.len().saturating_sub(1));
         if self.scenario.arm.is_none() {
-            self.results = Err("this scenario describes a beam: the arm panes do not apply".into());
+            let msg = "this scenario describes a beam: the arm panes do not apply".to_string();
+            self.results = Err(msg.clone());
             self.open_table = None;
             self.closed_table = None;
-            return Err(self.results.clone().err().unwrap_or_default());
+            self.gains_table = None;
+            return Err(msg);
         }
         match ArmAnalysis::new(&self.scenario) {
             Ok(a) => {
@@ -160,9 +246,12 @@ impl App {
                     .closed
                     .as_ref()
                     .map(|c| analysis::pole_table(&self.scenario, c, Loop::Closed, &label));
-                if self.closed_table.is_none() {
-                    self.show_loop = Loop::Open;
-                }
+                self.show_loop = if self.closed_table.is_some() {
+                    Loop::Closed
+                } else {
+                    Loop::Open
+                };
+                self.gains_table = Some(gains_table(&self.scenario, &a));
                 self.results = Ok(a);
                 Ok(())
             }
@@ -180,6 +269,92 @@ impl App {
             Loop::Open => self.open_table.as_ref(),
         }
     }
+
+    /// The table a pane shows (for export and row counts).
+    pub fn table(&self, pane: Pane) -> Option<Table> {
+        match pane {
+            Pane::Parameters => {
+                let mut t = Table::new(
+                    format!(
+                        "parameters: {} ({})",
+                        self.scenario.name,
+                        self.scenario.units.name()
+                    ),
+                    &[("key", ""), ("value", ""), ("unit", "")],
+                );
+                for f in &self.fields {
+                    t.rows.push(vec![
+                        Cell::Text(f.key.clone()),
+                        Cell::Text(f.value.clone()),
+                        Cell::Text(f.unit.clone()),
+                    ]);
+                }
+                Some(t)
+            }
+            Pane::Poles => self.pole_table().cloned(),
+            Pane::Gains => self.gains_table.clone(),
+            Pane::Log => {
+                let mut t = Table::new("log", &[("index", ""), ("action", ""), ("result", "")]);
+                for (i, e) in self.log.iter().enumerate() {
+                    let r = match &e.result {
+                        Ok(m) => m.clone(),
+                        Err(m) => format!("error: {m}"),
+                    };
+                    t.rows.push(vec![
+                        Cell::Int(i as i64 + 1),
+                        Cell::Text(e.action.clone()),
+                        Cell::Text(r),
+                    ]);
+                }
+                Some(t)
+            }
+        }
+    }
+
+    /// Number of rows of a pane (for moving the selection).
+    pub fn rows(&self, pane: Pane) -> usize {
+        match pane {
+            Pane::Parameters => self.fields.len(),
+            Pane::Poles => self.pole_table().map(|t| t.rows.len()).unwrap_or(0),
+            Pane::Gains => self.gains_table.as_ref().map(|t| t.rows.len()).unwrap_or(0),
+            Pane::Log => self.log.len(),
+        }
+    }
+}
+
+/// The gain matrix with one row per state: k1j (shoulder) and k2j (elbow), in the
+/// scenario's units.
+pub fn gains_table(s: &Scenario, a: &ArmAnalysis) -> Table {
+    let method = s
+        .control
+        .as_ref()
+        .map(|c| c.method.name())
+        .unwrap_or("none");
+    let mut t = Table::new(
+        format!("gains ({method}), u = K x: {} ({})", s.name, s.units.name()),
+        &[
+            ("state", ""),
+            ("j", ""),
+            ("k1j shoulder", ""),
+            ("k2j elbow", ""),
+        ],
+    );
+    let names = a.params.state_names();
+    let dof = a.params.dof();
+    for (j, n) in names.iter().enumerate() {
+        let f = crate::design::gain_unit_factor(s.units, dof, j);
+        let (k1, k2) = match &a.gains {
+            Some(k) => (k[(0, j)] / f, k[(1, j)] / f),
+            None => (0.0, 0.0),
+        };
+        t.rows.push(vec![
+            Cell::Text(n.clone()),
+            Cell::Int(j as i64 + 1),
+            Cell::Num(k1),
+            Cell::Num(k2),
+        ]);
+    }
+    t
 }
 
 /// The unit of a scenario key in a unit system.
@@ -208,14 +383,13 @@ pub fn unit_of(key: &str, units: UnitSystem) -> String {
     dim.symbol(units).to_string()
 }
 
-/// Flatten a scenario into its leaf values, in file order.
+/// Flatten a scenario into its leaf values: top-level values first, then the sections.
 pub fn fields(s: &Scenario) -> Vec<Field> {
     let mut out = Vec::new();
     let Ok(tree) = toml::from_str::<toml::Value>(&s.to_toml_string()) else {
         return out;
     };
     walk(&tree, "", s.units, &mut out);
-    // Top-level values (name, description, units) first, then the sections.
     out.sort_by_key(|f| f.key.contains('.'));
     out
 }
@@ -238,10 +412,10 @@ fn walk(v: &toml::Value, key: &str, units: UnitSystem, out: &mut Vec<Field>) {
             }
         }
         leaf => {
-            let mut value = leaf.to_string();
-            if let toml::Value::String(s) = leaf {
-                value = format!("\"{}\"", s.replace('\n', " "));
-            }
+            let value = match leaf {
+                toml::Value::String(s) => format!("\"{}\"", s.replace('\n', " ")),
+                other => other.to_string(),
+            };
             out.push(Field {
                 key: key.to_string(),
                 value,

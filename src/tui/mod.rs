@@ -5,7 +5,9 @@
 
 pub mod action;
 pub mod app;
+pub mod command;
 pub mod panes;
+pub mod script;
 pub mod update;
 pub mod view;
 
@@ -63,8 +65,16 @@ fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut app::App) -> Re
     while !app.quit {
         match event::read()? {
             Event::Key(k) if k.kind != KeyEventKind::Release => {
-                if let Some(a) = action::map_key(app, k) {
-                    update::update(app, a);
+                if let Some(a) = action::map_key(app, k)
+                    && let Some(name) = update::update(app, a)
+                {
+                    let size = terminal.size()?;
+                    let text = script::screen_text(app, size.width, size.height);
+                    let path = std::path::PathBuf::from(format!("{name}.txt"));
+                    let r = crate::cli::write_atomic(&path, &text)
+                        .map(|()| format!("wrote {}", path.display()))
+                        .map_err(|e| e.to_string());
+                    app.record(format!("snapshot {name}"), r);
                 }
             }
             Event::Resize(_, _) => {}

@@ -2,18 +2,19 @@
 
 use super::action::Action;
 use super::app::{App, Mode, Pane};
+use super::command::{self, Outcome};
 use crate::analysis::Loop;
 
-/// Apply an action.
-pub fn update(app: &mut App, action: Action) {
+/// Apply an action. Returns a snapshot name when a command asked for one (the caller,
+/// which owns the terminal size, writes it).
+pub fn update(app: &mut App, action: Action) -> Option<String> {
     match action {
         Action::ForceQuit => app.quit = true,
         Action::Quit => {
             if app.dirty() {
                 app.mode = Mode::ConfirmQuit;
                 app.status =
-                    "unsaved changes: press y or q to quit without saving, any other key to stay"
-                        .into();
+                    "unsaved changes: y or q quits without saving, any other key stays".into();
             } else {
                 app.quit = true;
             }
@@ -26,42 +27,44 @@ pub fn update(app: &mut App, action: Action) {
             };
         }
         Action::Cancel => {
-            if matches!(app.mode, Mode::Editing { .. }) {
-                app.status = "edit cancelled".into();
-            } else if app.mode == Mode::ConfirmQuit {
-                app.status = "quit cancelled".into();
+            match app.mode {
+                Mode::Editing { .. } => app.status = "edit cancelled".into(),
+                Mode::Command { .. } => app.status = "command cancelled".into(),
+                Mode::ConfirmQuit => app.status = "quit cancelled".into(),
+                _ => {}
             }
             app.mode = Mode::Normal;
         }
         Action::NextPane | Action::PrevPane => {
             let n = Pane::ALL.len();
-            let i = Pane::ALL.iter().position(|p| *p == app.focus).unwrap_or(0);
+            let i = app.focus.index();
             let j = if action == Action::NextPane {
                 (i + 1) % n
             } else {
                 (i + n - 1) % n
             };
-            app.focus = Pane::ALL[j];
+            focus(app, Pane::ALL[j]);
         }
         Action::FocusPane(i) => {
             if let Some(p) = Pane::ALL.get(i) {
-                app.focus = *p;
+                focus(app, *p);
             }
         }
+        Action::Up | Action::Down if matches!(app.mode, Mode::Command { .. }) => {
+            browse_history(app, action == Action::Up);
+        }
         Action::Up | Action::Down | Action::PageUp | Action::PageDown => {
+            if matches!(app.mode, Mode::Editing { .. }) {
+                return None;
+            }
             let step: isize = match action {
                 Action::Up => -1,
                 Action::Down => 1,
                 Action::PageUp => -10,
                 _ => 10,
             };
-            let (sel, len) = match app.focus {
-                Pane::Parameters => (&mut app.param_sel, app.fields.len()),
-                Pane::Poles => {
-                    let len = app.pole_table().map(|t| t.rows.len()).unwrap_or(0);
-                    (&mut app.pole_sel, len)
-                }
-            };
+            let len = app.rows(app.focus);
+            let sel = &mut app.selection[app.focus.index()];
             *sel = (*sel as isize + step).clamp(0, len.saturating_sub(1) as isize) as usize;
         }
         Action::ToggleLoop => {
@@ -74,13 +77,14 @@ pub fn update(app: &mut App, action: Action) {
                 Loop::Closed => Loop::Open,
             };
         }
-        Action::Enter => match &app.mode {
-            Mode::Editing { buffer } => {
-                let buffer = buffer.clone();
-                apply_edit(app, &buffer);
+        Action::Enter => match app.mode.clone() {
+            Mode::Editing { buffer } => apply_edit(app, &buffer),
+            Mode::Command { buffer } => {
+                app.mode = Mode::Normal;
+                return run(app, &buffer);
             }
             _ if app.focus == Pane::Parameters => {
-                if let Some(f) = app.fields.get(app.param_sel) {
+                if let Some(f) = app.fields.get(app.selected(Pane::Parameters)) {
                     app.mode = Mode::Editing {
                         buffer: f.value.clone(),
                     };
@@ -89,83 +93,104 @@ pub fn update(app: &mut App, action: Action) {
             }
             _ => {}
         },
-        Action::Char(c) => {
-            if let Mode::Editing { buffer } = &mut app.mode {
-                buffer.push(c);
-            }
-        }
-        Action::Backspace => {
-            if let Mode::Editing { buffer } = &mut app.mode {
+        Action::Char(c) => match &mut app.mode {
+            Mode::Editing { buffer } | Mode::Command { buffer } => buffer.push(c),
+            _ => {}
+        },
+        Action::Backspace => match &mut app.mode {
+            Mode::Editing { buffer } | Mode::Command { buffer } => {
                 buffer.pop();
             }
+            _ => {}
+        },
+        Action::Complete => {
+            if let Mode::Command { buffer } = &app.mode {
+                let done = command::complete(app, buffer);
+                app.mode = Mode::Command { buffer: done };
+            }
         }
-        Action::Undo => swap_history(app, true),
-        Action::Redo => swap_history(app, false),
-        Action::Save => save(app),
+        Action::CommandBar(text) => {
+            app.history_pos = None;
+            app.mode = Mode::Command { buffer: text };
+        }
+        Action::Run(line) => return run(app, &line),
+        Action::Undo => return run(app, "undo"),
+        Action::Redo => return run(app, "redo"),
+        Action::Save => return run(app, "save"),
     }
+    None
+}
+
+fn focus(app: &mut App, p: Pane) {
+    if app.focus != Pane::Parameters && app.focus != p {
+        app.secondary = app.focus;
+    }
+    app.focus = p;
+}
+
+/// Run a command line, record it in the history and the log.
+fn run(app: &mut App, line: &str) -> Option<String> {
+    let line = line.trim().to_string();
+    if line.is_empty() {
+        return None;
+    }
+    if app.history.last() != Some(&line) {
+        app.history.push(line.clone());
+    }
+    match command::execute(app, &line) {
+        Ok(Outcome::Done(msg)) => app.record(line, Ok(msg)),
+        Ok(Outcome::Snapshot(name)) => {
+            app.record(line, Ok(format!("snapshot {name}")));
+            return Some(name);
+        }
+        Err(e) => app.record(line, Err(e)),
+    }
+    None
+}
+
+fn browse_history(app: &mut App, older: bool) {
+    if app.history.is_empty() {
+        return;
+    }
+    let n = app.history.len();
+    let pos = match (app.history_pos, older) {
+        (None, true) => n - 1,
+        (None, false) => return,
+        (Some(p), true) => p.saturating_sub(1),
+        (Some(p), false) if p + 1 < n => p + 1,
+        (Some(_), false) => {
+            app.history_pos = None;
+            app.mode = Mode::Command {
+                buffer: String::new(),
+            };
+            return;
+        }
+    };
+    app.history_pos = Some(pos);
+    app.mode = Mode::Command {
+        buffer: app.history[pos].clone(),
+    };
 }
 
 /// Apply `KEY=buffer` to the selected field; an invalid value is refused with the reason
-/// and the old value (and results) kept.
+/// and the old value (and results) kept, and the edit stays open to be fixed.
 fn apply_edit(app: &mut App, buffer: &str) {
-    let Some(field) = app.fields.get(app.param_sel).cloned() else {
+    let Some(field) = app.fields.get(app.selected(Pane::Parameters)).cloned() else {
         return;
     };
     let set = format!("{}={}", field.key, buffer.trim());
-    match app.scenario.with_overrides(std::slice::from_ref(&set)) {
-        Err(e) => {
-            app.status = format!("refused: {}: {}", e.key, e.message);
-            // Stay in edit mode so the user can fix the text.
-        }
-        Ok(new) => {
-            let old = std::mem::replace(&mut app.scenario, new);
-            match app.recompute() {
-                Ok(()) => {
-                    app.undo.push(old);
-                    app.redo.clear();
-                    app.mode = Mode::Normal;
-                    app.status = format!("{} = {}", field.key, buffer.trim());
-                }
-                Err(e) => {
-                    app.scenario = old;
-                    let _ = app.recompute();
-                    app.status = format!("refused: {}: {e}", field.key);
-                }
-            }
-        }
-    }
-}
-
-fn swap_history(app: &mut App, undo: bool) {
-    let (from, name) = if undo {
-        (&mut app.undo, "undo")
-    } else {
-        (&mut app.redo, "redo")
-    };
-    let Some(prev) = from.pop() else {
-        app.status = format!("nothing to {name}");
-        return;
-    };
-    let cur = std::mem::replace(&mut app.scenario, prev);
-    if undo {
-        app.redo.push(cur)
-    } else {
-        app.undo.push(cur)
-    }
-    let _ = app.recompute();
-    app.status = format!("{name} done");
-}
-
-fn save(app: &mut App) {
-    let Some(path) = app.path.clone() else {
-        app.status = "no file to save to (the embedded default): use flexarm tui FILE".into();
-        return;
-    };
-    match crate::cli::write_atomic(&path, &app.scenario.to_toml_string()) {
+    let action = format!("set {} {}", field.key, buffer.trim());
+    match command::apply_sets(app, std::slice::from_ref(&set)) {
         Ok(()) => {
-            app.saved = app.scenario.clone();
-            app.status = format!("saved {}", path.display());
+            app.mode = Mode::Normal;
+            app.record(action, Ok(format!("{} = {}", field.key, buffer.trim())));
         }
-        Err(e) => app.status = format!("not saved: {e}"),
+        Err(e) => {
+            app.log.push(super::app::LogEntry {
+                action,
+                result: Err(e.clone()),
+            });
+            app.status = format!("refused: {e}");
+        }
     }
 }

@@ -1,7 +1,7 @@
 //! Drawing: takes `&App`, computes nothing, lays out the panes for the terminal size.
 //! Below 60x16 it says "terminal too small" instead of drawing garbage.
 
-use super::action::KEYS;
+use super::action::{KEYS, hints};
 use super::app::{App, Mode, Pane};
 use super::panes;
 use ratatui::Frame;
@@ -69,29 +69,77 @@ pub fn render(app: &App, f: &mut Frame) {
     ])
     .areas(area);
     render_title(app, f, title);
-    if area.width >= 110 {
+    if area.width >= 110 && area.height >= 30 {
+        // Parameters and two result panes at once.
+        let [left, right] =
+            Layout::horizontal([Constraint::Percentage(45), Constraint::Percentage(55)])
+                .areas(main);
+        panes::render(
+            Pane::Parameters,
+            app,
+            f,
+            left,
+            app.focus == Pane::Parameters,
+        );
+        let (top_pane, bottom_pane) = match app.focus {
+            Pane::Parameters => (Pane::Poles, app.secondary),
+            p => (
+                p,
+                if app.secondary == p {
+                    Pane::Poles
+                } else {
+                    app.secondary
+                },
+            ),
+        };
+        let bottom_pane = if bottom_pane == top_pane || bottom_pane == Pane::Parameters {
+            if top_pane == Pane::Poles {
+                Pane::Gains
+            } else {
+                Pane::Poles
+            }
+        } else {
+            bottom_pane
+        };
+        let [top, bottom] =
+            Layout::vertical([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(right);
+        panes::render(top_pane, app, f, top, app.focus == top_pane);
+        panes::render(bottom_pane, app, f, bottom, false);
+    } else if area.width >= 110 {
         let [left, right] =
             Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)])
                 .areas(main);
-        panes::params::render(app, f, left, app.focus == Pane::Parameters);
-        panes::poles::render(app, f, right, app.focus == Pane::Poles);
+        panes::render(
+            Pane::Parameters,
+            app,
+            f,
+            left,
+            app.focus == Pane::Parameters,
+        );
+        let p = if app.focus == Pane::Parameters {
+            Pane::Poles
+        } else {
+            app.focus
+        };
+        panes::render(p, app, f, right, app.focus == p);
     } else {
-        match app.focus {
-            Pane::Parameters => panes::params::render(app, f, main, true),
-            Pane::Poles => panes::poles::render(app, f, main, true),
-        }
+        panes::render(app.focus, app, f, main, true);
     }
-    let status_style = if app.status.starts_with("refused") || app.status.starts_with("not saved") {
-        app_style(app, Style::new().fg(Color::Red))
-    } else {
-        Style::new()
+    let (line, style) = match &app.mode {
+        Mode::Command { buffer } => (format!(":{buffer}_"), Style::new()),
+        _ if app.status.starts_with("refused") || app.status.starts_with("error") => (
+            app.status.clone(),
+            app_style(app, Style::new().fg(Color::Red)),
+        ),
+        _ => (app.status.clone(), Style::new()),
     };
     f.render_widget(
-        Paragraph::new(Span::styled(app.status.clone(), status_style)),
+        Paragraph::new(Span::styled(fit(&line, area.width as usize), style)),
         status,
     );
     f.render_widget(
-        Paragraph::new(key_hints(app)).style(app_style(app, Style::new().fg(Color::DarkGray))),
+        Paragraph::new(fit(&hints(app), area.width as usize))
+            .style(app_style(app, Style::new().fg(Color::DarkGray))),
         keys,
     );
     if app.mode == Mode::Help {
@@ -153,25 +201,11 @@ pub fn fit(text: &str, width: usize) -> String {
     out
 }
 
-/// The key hints for the current mode (from the same keymap as the help).
-pub fn key_hints(app: &App) -> String {
-    match app.mode {
-        Mode::Editing { .. } => "Enter apply  Esc cancel  Backspace delete".into(),
-        Mode::Help => "Esc / ? close help".into(),
-        Mode::ConfirmQuit => "y / q quit without saving  any other key: stay".into(),
-        Mode::Normal => {
-            let pane = match app.focus {
-                Pane::Parameters => "Enter edit",
-                Pane::Poles => "o open/closed",
-            };
-            format!("q quit  ? help  Tab pane  j/k move  {pane}  u undo  w save")
-        }
-    }
-}
-
 fn render_help(app: &App, f: &mut Frame, area: Rect) {
     let w = area.width.min(70);
-    let h = area.height.min(KEYS.len() as u16 + 4);
+    let h = area
+        .height
+        .min((KEYS.len() + super::command::COMMANDS.len()) as u16 + 5);
     let r = Rect {
         x: area.x + (area.width - w) / 2,
         y: area.y + (area.height - h) / 2,

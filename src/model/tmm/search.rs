@@ -166,12 +166,13 @@ fn grid<F: PhaseFunction>(
 /// Sign-change brackets of a sampled function (an exact zero makes a zero-width bracket).
 fn brackets(xs: &[f64], fs: &[f64]) -> Vec<(f64, f64, f64, f64)> {
     let mut out = Vec::new();
-    for k in 0..xs.len() - 1 {
-        let (f0, f1) = (fs[k], fs[k + 1]);
-        if f1 == 0.0 && k + 1 < xs.len() - 1 {
-            out.push((xs[k + 1], xs[k + 1], 0.0, 0.0));
+    let last = xs.len() - 1;
+    for (k, (x, f)) in xs.windows(2).zip(fs.windows(2)).enumerate() {
+        let (f0, f1) = (f[0], f[1]);
+        if f1 == 0.0 && k + 1 < last {
+            out.push((x[1], x[1], 0.0, 0.0));
         } else if f0 != 0.0 && f1 != 0.0 && (f0 < 0.0) != (f1 < 0.0) {
-            out.push((xs[k], xs[k + 1], f0, f1));
+            out.push((x[0], x[1], f0, f1));
         }
     }
     out

@@ -61,9 +61,9 @@ type Basis = [[f64; 2]; 4];
 
 fn mul(b: &[[f64; 4]; 4], q: &Basis) -> Basis {
     let mut y = [[0.0; 2]; 4];
-    for i in 0..4 {
-        for j in 0..2 {
-            y[i][j] = (0..4).map(|k| b[i][k] * q[k][j]).sum();
+    for (yi, bi) in y.iter_mut().zip(b) {
+        for (j, yij) in yi.iter_mut().enumerate() {
+            *yij = bi.iter().zip(q).map(|(bik, qk)| bik * qk[j]).sum();
         }
     }
     y

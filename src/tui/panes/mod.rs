@@ -1,4 +1,21 @@
-//! One file per pane; each has `render(app, frame, area, focused)`.
+//! One file per pane, each with `render(app, frame, area, focused)`; [`render`] dispatches
+//! on the [`Pane`] enum.
 
+pub mod gains;
+pub mod log;
 pub mod params;
 pub mod poles;
+
+use super::app::{App, Pane};
+use ratatui::Frame;
+use ratatui::layout::Rect;
+
+/// Draw a pane.
+pub fn render(pane: Pane, app: &App, f: &mut Frame, area: Rect, focused: bool) {
+    match pane {
+        Pane::Parameters => params::render(app, f, area, focused),
+        Pane::Poles => poles::render(app, f, area, focused),
+        Pane::Gains => gains::render(app, f, area, focused),
+        Pane::Log => log::render(app, f, area, focused),
+    }
+}

@@ -23,7 +23,10 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         .iter()
         .enumerate()
         .map(|(i, fld)| {
-            let value = match (&app.mode, i == app.param_sel) {
+            let value = match (
+                &app.mode,
+                i == app.selected(crate::tui::app::Pane::Parameters),
+            ) {
                 (Mode::Editing { buffer }, true) => format!("{buffer}_"),
                 _ => crate::tui::view::fit(&fld.value, value_w),
             };
@@ -54,7 +57,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     ));
     let mut state = TableState::default();
     if focused {
-        state.select(Some(app.param_sel));
+        state.select(Some(app.selected(crate::tui::app::Pane::Parameters)));
     }
     f.render_stateful_widget(table, area, &mut state);
 }

@@ -75,7 +75,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         ));
     let mut state = TableState::default();
     if focused {
-        state.select(Some(app.pole_sel));
+        state.select(Some(app.selected(crate::tui::app::Pane::Poles)));
     }
     f.render_stateful_widget(table, area, &mut state);
 }

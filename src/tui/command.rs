@@ -1,0 +1,272 @@
+//! The `:` command bar and the script runner's language: one command per line, mirroring
+//! the CLI. Commands change the state only through [`transition`], which validates the new
+//! scenario, recomputes, keeps undo history, and leaves everything as it was on error.
+
+use super::app::{App, Pane};
+use crate::analysis::Loop;
+use crate::scenario::{FormulationSpec, Preset, Scenario};
+use std::path::PathBuf;
+
+/// Command names with their argument synopsis, for help and completion.
+pub const COMMANDS: &[(&str, &str)] = &[
+    (
+        "set",
+        "KEY VALUE        change a scenario value (as --set KEY=VALUE)",
+    ),
+    (
+        "design",
+        "METHOD [W Z]   none | grg W Z | rigid-diagonal W Z (both joints)",
+    ),
+    ("formulation", "PRESET   maizza-neto-1974 | consistent"),
+    (
+        "loop",
+        "open|closed         which poles the Poles pane shows",
+    ),
+    ("pane", "NAME                focus a pane"),
+    (
+        "export",
+        "TABLE PATH        params | poles | gains | log to .csv or .json",
+    ),
+    ("save", "[PATH]              save the scenario (atomic)"),
+    ("load", "PATH                open another scenario"),
+    ("undo", "                    undo the last change"),
+    ("redo", "                    redo"),
+    (
+        "snapshot",
+        "NAME            write the screen as text (scripts: into --snapshots)",
+    ),
+    ("quit", "                    quit without asking"),
+];
+
+/// What a command asks of its caller beyond the state change.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Outcome {
+    /// Done; show the message.
+    Done(String),
+    /// Write a text snapshot of the screen under this name.
+    Snapshot(String),
+}
+
+/// Replace the scenario by `f(scenario)` if it validates and the model can be computed;
+/// on any error the previous scenario and results stay.
+pub fn transition(
+    app: &mut App,
+    f: impl FnOnce(&Scenario) -> Result<Scenario, String>,
+) -> Result<(), String> {
+    let new = f(&app.scenario)?;
+    // Re-validate through the file format, so a command can never make an invalid scenario.
+    let new =
+        Scenario::from_toml_str(&new.to_toml_string(), "<edit>").map_err(|e| e.to_string())?;
+    if new == app.scenario {
+        return Ok(());
+    }
+    let old = std::mem::replace(&mut app.scenario, new);
+    match app.recompute() {
+        Ok(()) => {
+            app.undo.push(old);
+            app.redo.clear();
+            Ok(())
+        }
+        Err(e) => {
+            app.scenario = old;
+            let _ = app.recompute();
+            Err(e)
+        }
+    }
+}
+
+/// Apply `KEY=VALUE` overrides as one transition.
+pub fn apply_sets(app: &mut App, sets: &[String]) -> Result<(), String> {
+    transition(app, |s| {
+        s.with_overrides(sets)
+            .map_err(|e| format!("{}: {}", e.key, e.message))
+    })
+}
+
+/// Run one command line against the app.
+pub fn execute(app: &mut App, line: &str) -> Result<Outcome, String> {
+    let line = line.trim();
+    let (cmd, rest) = line.split_once(char::is_whitespace).unwrap_or((line, ""));
+    let rest = rest.trim();
+    let args: Vec<&str> = rest.split_whitespace().collect();
+    let done = |m: String| Ok(Outcome::Done(m));
+    match cmd {
+        "" => done(String::new()),
+        "set" => {
+            let (key, value) = rest
+                .split_once(char::is_whitespace)
+                .or_else(|| rest.split_once('='))
+                .ok_or("usage: set KEY VALUE")?;
+            let set = format!("{}={}", key.trim(), value.trim());
+            apply_sets(app, std::slice::from_ref(&set))?;
+            done(format!("{} = {}", key.trim(), value.trim()))
+        }
+        "design" => {
+            let method = *args
+                .first()
+                .ok_or("usage: design none | grg W Z | rigid-diagonal W Z")?;
+            let mut sets = vec![format!("control.method=\"{method}\"")];
+            if method != "none" {
+                let (w, z) = match args.as_slice() {
+                    [_, w, z] => (*w, *z),
+                    _ => return Err(format!("usage: design {method} W Z")),
+                };
+                let w: f64 = w
+                    .parse()
+                    .map_err(|_| format!("W = '{w}' is not a number"))?;
+                let z: f64 = z
+                    .parse()
+                    .map_err(|_| format!("Z = '{z}' is not a number"))?;
+                sets.push(format!("control.omega=[{w}, {w}]"));
+                sets.push(format!("control.zeta=[{z}, {z}]"));
+            }
+            apply_sets(app, &sets)?;
+            done(format!("designed {}", args.join(" ")))
+        }
+        "formulation" => {
+            let preset = match args.as_slice() {
+                ["maizza-neto-1974"] => Preset::MaizzaNeto1974,
+                ["consistent"] => Preset::Consistent,
+                _ => return Err("usage: formulation maizza-neto-1974 | consistent".into()),
+            };
+            transition(app, |s| {
+                let mut s = s.clone();
+                let arm = s.arm.as_mut().ok_or("this scenario has no arm")?;
+                arm.formulation = FormulationSpec {
+                    preset,
+                    ..FormulationSpec::default()
+                };
+                Ok(s)
+            })?;
+            done(format!("formulation {}", args[0]))
+        }
+        "loop" => {
+            app.show_loop = match args.as_slice() {
+                ["open"] => Loop::Open,
+                ["closed"] if app.closed_table.is_some() => Loop::Closed,
+                ["closed"] => return Err("no controller: only the open loop exists".into()),
+                _ => return Err("usage: loop open|closed".into()),
+            };
+            app.focus = Pane::Poles;
+            done(format!("showing {} loop", app.show_loop.name()))
+        }
+        "pane" => {
+            let p = args.first().and_then(|n| Pane::named(n)).ok_or_else(|| {
+                let names: Vec<&str> = Pane::ALL.iter().map(|p| p.table_name()).collect();
+                format!("usage: pane {}", names.join("|"))
+            })?;
+            app.focus = p;
+            done(format!("pane {}", p.title()))
+        }
+        "export" => {
+            let [table, path] = args.as_slice() else {
+                return Err("usage: export TABLE PATH".into());
+            };
+            let pane = Pane::named(table).ok_or_else(|| format!("no table '{table}'"))?;
+            let t = app
+                .table(pane)
+                .ok_or_else(|| format!("the {table} table is empty"))?;
+            let text = if path.ends_with(".json") {
+                format!(
+                    "{}\n",
+                    serde_json::to_string_pretty(&t.to_json_rows()).unwrap_or_default()
+                )
+            } else {
+                t.to_csv()
+            };
+            crate::cli::write_atomic(std::path::Path::new(path), &text)
+                .map_err(|e| e.to_string())?;
+            done(format!(
+                "exported {table} to {path} ({} rows)",
+                t.rows.len()
+            ))
+        }
+        "save" => {
+            let path = match args.first() {
+                Some(p) => PathBuf::from(p),
+                None => app
+                    .path
+                    .clone()
+                    .ok_or("the embedded default has no file: save PATH")?,
+            };
+            crate::cli::write_atomic(&path, &app.scenario.to_toml_string())
+                .map_err(|e| e.to_string())?;
+            app.saved = app.scenario.clone();
+            app.path = Some(path.clone());
+            done(format!("saved {}", path.display()))
+        }
+        "load" => {
+            let path = args.first().ok_or("usage: load PATH")?;
+            let s = Scenario::load(std::path::Path::new(path)).map_err(|e| e.to_string())?;
+            transition(app, |_| Ok(s.clone()))?;
+            app.saved = app.scenario.clone();
+            app.path = Some(PathBuf::from(path));
+            done(format!("loaded {path}"))
+        }
+        "undo" | "redo" => {
+            let undo = cmd == "undo";
+            let from = if undo { &mut app.undo } else { &mut app.redo };
+            let prev = from.pop().ok_or_else(|| format!("nothing to {cmd}"))?;
+            let cur = std::mem::replace(&mut app.scenario, prev);
+            if undo {
+                app.redo.push(cur);
+            } else {
+                app.undo.push(cur);
+            }
+            let _ = app.recompute();
+            done(format!("{cmd} done"))
+        }
+        "snapshot" => {
+            let name = args.first().ok_or("usage: snapshot NAME")?;
+            if name.contains('/') || name.contains("..") {
+                return Err("a snapshot name is a plain file name".into());
+            }
+            Ok(Outcome::Snapshot(name.to_string()))
+        }
+        "quit" => {
+            app.quit = true;
+            done("quit".into())
+        }
+        other => Err(format!("unknown command '{other}' (: then Tab lists them)")),
+    }
+}
+
+/// Complete the last word of a command line: command names, then scenario keys for `set`,
+/// tables for `export`, panes, presets and methods.
+pub fn complete(app: &App, line: &str) -> String {
+    let words: Vec<&str> = line.split(' ').collect();
+    let last = words.last().copied().unwrap_or("");
+    let candidates: Vec<String> = if words.len() <= 1 {
+        COMMANDS.iter().map(|(c, _)| c.to_string()).collect()
+    } else if words.len() == 2 {
+        match words[0] {
+            "set" => app.fields.iter().map(|f| f.key.clone()).collect(),
+            "export" | "pane" => Pane::ALL
+                .iter()
+                .map(|p| p.table_name().to_string())
+                .collect(),
+            "formulation" => vec!["maizza-neto-1974".into(), "consistent".into()],
+            "design" => vec!["none".into(), "grg".into(), "rigid-diagonal".into()],
+            "loop" => vec!["open".into(), "closed".into()],
+            _ => Vec::new(),
+        }
+    } else {
+        Vec::new()
+    };
+    let matches: Vec<&String> = candidates.iter().filter(|c| c.starts_with(last)).collect();
+    let Some(first) = matches.first() else {
+        return line.to_string();
+    };
+    let mut prefix: String = first.to_string();
+    for m in &matches[1..] {
+        while !m.starts_with(&prefix) {
+            prefix.pop();
+        }
+    }
+    let head = &line[..line.len() - last.len()];
+    if matches.len() == 1 {
+        format!("{head}{prefix} ")
+    } else {
+        format!("{head}{prefix}")
+    }
+}

@@ -1,0 +1,105 @@
+//! Script mode drives a whole session headless: edit, design, export, save, reload. The
+//! reloaded scenario equals the saved one; the exported CSV matches the CLI's numbers.
+#![cfg(feature = "tui")]
+
+use std::process::Command;
+
+fn flexarm(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_flexarm"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("run flexarm");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn a_full_session_round_trips_and_matches_the_cli() {
+    let dir = std::env::temp_dir().join(format!("flexarm-script-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let saved = dir.join("saved.toml");
+    let csv = dir.join("poles.csv");
+    let script = dir.join("session.txt");
+    let snaps = dir.join("snaps");
+    std::fs::write(
+        &script,
+        format!(
+            "# edit, design, export, save\n\
+             set arm.links[1].ei 0.5\n\
+             key 1 Down Down\n\
+             design grg 5 0.7\n\
+             formulation consistent\n\
+             pane poles\n\
+             snapshot poles\n\
+             export poles {}\n\
+             save {}\n",
+            csv.display(),
+            saved.display()
+        ),
+    )
+    .unwrap();
+    let (code, out, err) = flexarm(&[
+        "script",
+        "scenarios/example3.toml",
+        script.to_str().unwrap(),
+        "--size",
+        "100x30",
+        "--snapshots",
+        snaps.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("8 commands run"), "{out}");
+    let screen = std::fs::read_to_string(snaps.join("poles.txt")).unwrap();
+    assert_eq!(screen.lines().count(), 30);
+    assert!(
+        screen.contains("2 Poles - closed loop, consistent"),
+        "{screen}"
+    );
+    // The reloaded scenario equals what was saved, and carries every edit.
+    let s = flexarm::scenario::Scenario::load(&saved).unwrap();
+    let text = std::fs::read_to_string(&saved).unwrap();
+    assert_eq!(
+        flexarm::scenario::Scenario::from_toml_str(&text, "x").unwrap(),
+        s
+    );
+    let arm = s.arm.as_ref().unwrap();
+    assert_eq!(arm.links[1].ei, Some(0.5));
+    assert_eq!(s.control.as_ref().unwrap().omega, Some(vec![5.0, 5.0]));
+    // The exported CSV equals the CLI's CSV on the saved scenario.
+    let exported = std::fs::read_to_string(&csv).unwrap();
+    let (code, cli_csv, _) = flexarm(&["poles", saved.to_str().unwrap(), "--format", "csv"]);
+    assert_eq!(code, 0);
+    assert_eq!(exported, cli_csv);
+    let rows: Vec<&str> = exported.lines().collect();
+    assert_eq!(rows.len(), 13);
+    let re: f64 = rows[1].split(',').nth(1).unwrap().parse().unwrap();
+    assert!(re < 0.0);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_failing_command_stops_the_script_with_its_line() {
+    let dir = std::env::temp_dir().join(format!("flexarm-script-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let script = dir.join("bad.txt");
+    std::fs::write(
+        &script,
+        "set arm.gravity 1.0\n\n# comment\nset arm.links[0].length -1\nsave\n",
+    )
+    .unwrap();
+    let (code, _, err) = flexarm(&[
+        "script",
+        "scenarios/example3.toml",
+        script.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("bad.txt:4: set arm.links[0].length -1: arm.links[0].length: must be > 0"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
