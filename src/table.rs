@@ -131,8 +131,22 @@ impl Table {
             }
         }
         let mut out = format!("{}\n", self.title);
+        // Headers align like their column's cells: numbers right, text left.
+        let numeric: Vec<bool> = (0..self.columns.len())
+            .map(|j| {
+                self.rows
+                    .iter()
+                    .all(|r| r.get(j).is_none_or(Cell::is_numeric))
+            })
+            .collect();
         let header: Vec<String> = (0..self.columns.len())
-            .map(|j| format!("{:>w$}", self.header(j), w = widths[j]))
+            .map(|j| {
+                if numeric[j] {
+                    format!("{:>w$}", self.header(j), w = widths[j])
+                } else {
+                    format!("{:<w$}", self.header(j), w = widths[j])
+                }
+            })
             .collect();
         out.push_str(header.join("  ").trim_end());
         out.push('\n');

@@ -570,7 +570,7 @@ fn appendix_d_pinned_pinned() {
     let v0 = shape.points[0].shear;
     // Thesis columns 1-3 as (−w, ψ, M, V); ours are −(−w, ψ, M, V) up to scale, so the
     // ratios to the base shear are the same.
-    let printed = [
+    let printed: [[f64; 4]; 3] = [
         [0.0, -3.7090242e-04, 0.0, 1.0],
         [-3.8934437e-04, -3.6783076e-04, 1.0483872e+00, 9.8791457e-01],
         [-1.1406488e-03, -3.4168377e-04, 3.0463353e+00, 8.9500392e-01],

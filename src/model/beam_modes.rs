@@ -38,6 +38,17 @@ pub struct AssumedModes {
     pub modes: usize,
 }
 
+/// The second-order model M q̈ + K q = e_θ τ, y = c_y·q of [`AssumedModes::matrices`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModalMatrices {
+    /// Mass matrix M, (N+1)×(N+1), coordinates (θ, q_1..q_N).
+    pub mass: DMatrix<f64>,
+    /// Stiffness matrix K = diag(0, EI∫φ_i''²).
+    pub stiffness: DMatrix<f64>,
+    /// Output row c_y: tip displacement y = c_y·q = Lθ + Σ φ_i(L) q_i.
+    pub output: Vec<f64>,
+}
+
 /// A single-input single-output state-space model ẋ = Ax + Bu, y = Cx + Du.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StateSpace {
@@ -110,7 +121,7 @@ impl AssumedModes {
 
     /// Mass matrix M, stiffness matrix K ((N+1)×(N+1), coordinates (θ, q_1..q_N)) and the
     /// output row c_y (tip displacement).
-    pub fn matrices(&self) -> Result<(DMatrix<f64>, DMatrix<f64>, Vec<f64>), BeamError> {
+    pub fn matrices(&self) -> Result<ModalMatrices, BeamError> {
         self.validate()?;
         let n = self.modes;
         let (l, mu) = (self.length, self.mass_per_length);
@@ -130,14 +141,14 @@ impl AssumedModes {
             }
             k[(i + 1, i + 1)] = lm.kw[i];
         }
-        let mut cy = vec![l];
-        cy.extend(&lm.tip);
-        Ok((m, k, cy))
+        let mut output = vec![l];
+        output.extend(&lm.tip);
+        Ok(ModalMatrices { mass: m, stiffness: k, output })
     }
 
     /// The state-space model (2N+2 states; input hub torque, output tip displacement).
     pub fn state_space(&self) -> Result<StateSpace, BeamError> {
-        let (m, k, cy) = self.matrices()?;
+        let ModalMatrices { mass: m, stiffness: k, output: cy } = self.matrices()?;
         let n = m.nrows();
         let chol = m.clone().cholesky().ok_or_else(|| {
             BeamError::Missing("the assumed-modes mass matrix is not positive definite".into())
@@ -196,7 +207,7 @@ impl AssumedModes {
 
     /// Natural frequencies ω > 0 (rad/s) of K v = ω² M v, ascending (rigid mode dropped).
     pub fn natural_frequencies(&self) -> Result<Vec<f64>, BeamError> {
-        let (m, k, _) = self.matrices()?;
+        let ModalMatrices { mass: m, stiffness: k, .. } = self.matrices()?;
         let vals = generalized_eigenvalues(&k, &m)?;
         let top = vals.iter().fold(0.0f64, |a, l| a.max(l.norm()));
         let mut w: Vec<f64> = vals

@@ -237,7 +237,9 @@ mod tests {
         }
         for r in 1..=8 {
             let x = exact_root(r);
-            assert!((1.0 + x.cos() * x.cosh()).abs() / x.cosh() < 1e-15);
+            // f = cos x + sech x; a root good to 1 ulp of x (≈ 4e-15 at x = 23.6) leaves
+            // |f| up to ~4e-15.
+            assert!((1.0 + x.cos() * x.cosh()).abs() / x.cosh() < 1e-14);
         }
     }
 }

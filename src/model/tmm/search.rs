@@ -285,12 +285,14 @@ pub(crate) fn find<F: PhaseFunction>(f: &F, lo: f64, hi: f64) -> Result<Found, S
         if depth >= MAX_DEPTH || xs.len() < 3 {
             // Last resort: a lower rectangle separates roots off the real axis.
             let low = c.count(a, b, fa, fb, HEIGHT / 64.0);
-            if let (Some(hc), Some(lc)) = (counted, low) {
-                if lc == br.len() as i64 && hc > lc && (hc - lc) % 2 == 0 {
-                    off_axis += (hc - lc) as usize;
-                    accepted.extend(br);
-                    continue;
-                }
+            if let (Some(hc), Some(lc)) = (counted, low)
+                && lc == br.len() as i64
+                && hc > lc
+                && (hc - lc) % 2 == 0
+            {
+                off_axis += (hc - lc) as usize;
+                accepted.extend(br);
+                continue;
             }
             return Err(SearchFailure {
                 lo: a,

@@ -11,6 +11,8 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use serde_json::json;
 use std::path::{Path, PathBuf};
 
+pub mod design;
+
 /// flexarm: a terminal workbench for modelling and controlling flexible robot arms.
 #[derive(Debug, Parser)]
 #[command(
@@ -77,6 +79,46 @@ pub enum Command {
     },
     /// The controller's 2 x n gain matrix.
     Gains(Common),
+    /// Pole sensitivities d(lambda)/d(k) with a finite-difference check.
+    Sensitivity {
+        #[command(flatten)]
+        common: Common,
+        /// Closed-loop pole indices (1-based, as in `poles`), e.g. 1,3.
+        #[arg(long)]
+        poles: Option<String>,
+        /// Gains by name, e.g. k11,k17 (default: every nonzero gain).
+        #[arg(long)]
+        gains: Option<String>,
+    },
+    /// Root locus of the dominant poles against a scenario key.
+    Sweep {
+        #[command(flatten)]
+        common: Common,
+        /// Key path to vary, e.g. control.omega or arm.links[1].ei.
+        #[arg(long)]
+        param: String,
+        /// First value.
+        #[arg(long)]
+        from: f64,
+        /// Last value.
+        #[arg(long)]
+        to: f64,
+        /// Number of values, inclusive of both ends.
+        #[arg(long, default_value_t = 11)]
+        steps: usize,
+    },
+    /// Arm bandwidth (thesis 4.3) for the scenario's rigid design method.
+    Bandwidth {
+        #[command(flatten)]
+        common: Common,
+        /// Minimum damping of the dominant poles.
+        #[arg(long, default_value_t = 0.5)]
+        threshold: f64,
+    },
+    /// Each cross-joint gain cut alone and all together: stability and dominant poles.
+    Failures(Common),
+    /// The scenario's controller in the 1974 and the consistent formulation side by side.
+    Compare(Common),
     /// Run workbench commands headless (one per line), writing `snapshot NAME` screens.
     Script {
         /// The scenario to start from.
@@ -176,6 +218,45 @@ pub fn execute(cmd: &Command) -> Result<(String, Option<PathBuf>), CliError> {
             gains(&load(&c.scenario, &c.sets)?, c.format)?,
             c.out.clone(),
         )),
+        Command::Sensitivity {
+            common: c,
+            poles,
+            gains,
+        } => {
+            let s = load(&c.scenario, &c.sets)?;
+            Ok((
+                design::sensitivity(&s, poles, gains, c.format)?,
+                c.out.clone(),
+            ))
+        }
+        Command::Sweep {
+            common: c,
+            param,
+            from,
+            to,
+            steps,
+        } => {
+            let s = load(&c.scenario, &c.sets)?;
+            Ok((
+                design::sweep(&s, param, *from, *to, *steps, c.format)?,
+                c.out.clone(),
+            ))
+        }
+        Command::Bandwidth {
+            common: c,
+            threshold,
+        } => {
+            let s = load(&c.scenario, &c.sets)?;
+            Ok((design::bandwidth(&s, *threshold, c.format)?, c.out.clone()))
+        }
+        Command::Failures(c) => Ok((
+            design::failures(&load(&c.scenario, &c.sets)?, c.format)?,
+            c.out.clone(),
+        )),
+        Command::Compare(c) => Ok((
+            design::compare(&load(&c.scenario, &c.sets)?, c.format)?,
+            c.out.clone(),
+        )),
         Command::Completions { shell } => {
             use clap::CommandFactory;
             let mut buf = Vec::new();
@@ -188,7 +269,7 @@ pub fn execute(cmd: &Command) -> Result<(String, Option<PathBuf>), CliError> {
     }
 }
 
-fn render(t: &Table, format: Format, json: serde_json::Value) -> String {
+pub(crate) fn render(t: &Table, format: Format, json: serde_json::Value) -> String {
     match format {
         Format::Text => t.to_text(),
         Format::Csv => t.to_csv(),

@@ -1,0 +1,310 @@
+//! CLI commands over the design layer: `sensitivity`, `sweep`, `bandwidth`, `failures`,
+//! `compare` (formulation comparison). Each returns its whole output as a String.
+
+use super::{CliError, Format, render};
+use crate::analysis::ArmAnalysis;
+use crate::design::{self, DesignError, bandwidth, failure, sensitivity, sweep};
+use crate::linalg::C64;
+use crate::scenario::Scenario;
+use crate::table::{Cell, Table};
+use serde_json::json;
+use std::sync::atomic::AtomicBool;
+
+impl From<DesignError> for CliError {
+    fn from(e: DesignError) -> CliError {
+        match e {
+            DesignError::Scenario(s) => CliError::Scenario(s),
+            other => CliError::Model(other.into()),
+        }
+    }
+}
+
+/// Central finite difference of the eigenvalue nearest `lambda` of A + B K with respect to
+/// K[input, state], step h (relative 1e-6 of the gain, at least 1e-6): the independent
+/// check shown beside each analytic sensitivity. Truncation error O(h²·|∂³λ|).
+pub fn finite_difference(
+    a: &nalgebra::DMatrix<f64>,
+    b: &nalgebra::DMatrix<f64>,
+    k: &nalgebra::DMatrix<f64>,
+    lambda: C64,
+    input: usize,
+    state: usize,
+) -> Result<C64, CliError> {
+    let h = 1e-6 * k[(input, state)].abs().max(1.0);
+    let near = |delta: f64| -> Result<C64, CliError> {
+        let mut kk = k.clone();
+        kk[(input, state)] += delta;
+        let vals =
+            crate::linalg::eigenvalues(&(a + b * &kk)).map_err(crate::error::ModelError::from)?;
+        Ok(vals
+            .into_iter()
+            .min_by(|x, y| (x - lambda).norm().total_cmp(&(y - lambda).norm()))
+            .unwrap_or(lambda))
+    };
+    Ok((near(h)? - near(-h)?) / (2.0 * h))
+}
+
+fn parse_list<T>(
+    s: &Option<String>,
+    f: impl Fn(&str) -> Option<T>,
+    what: &str,
+) -> Result<Option<Vec<T>>, CliError> {
+    let Some(s) = s else { return Ok(None) };
+    s.split(',')
+        .map(|w| {
+            f(w.trim()).ok_or_else(|| {
+                CliError::Scenario(crate::error::ScenarioError {
+                    origin: "command line".into(),
+                    line: 0,
+                    column: 0,
+                    key: what.into(),
+                    message: format!("cannot read '{w}'"),
+                })
+            })
+        })
+        .collect::<Result<Vec<T>, CliError>>()
+        .map(Some)
+}
+
+/// `flexarm sensitivity`: ∂λ/∂k for chosen closed-loop poles (1-based) and gains (k17…).
+pub fn sensitivity(
+    s: &Scenario,
+    poles: &Option<String>,
+    gains: &Option<String>,
+    format: Format,
+) -> Result<String, CliError> {
+    let a = ArmAnalysis::new(s)?;
+    let k = a.gains.clone().ok_or_else(|| {
+        CliError::Model(crate::error::ModelError::Missing(
+            "the scenario has no controller: sensitivities to gains need [control]".into(),
+        ))
+    })?;
+    let cl = sensitivity::ClosedLoop::new(&a.linear.a, &a.linear.b, &k)?;
+    let n = cl.values().len();
+    let poles = match parse_list(
+        poles,
+        |w| w.parse::<usize>().ok().filter(|&i| i >= 1 && i <= n),
+        "--poles",
+    )? {
+        Some(p) => p.into_iter().map(|i| i - 1).collect(),
+        None => sensitivity::default_poles(cl.values()),
+    };
+    let gains = match parse_list(gains, design::parse_gain_name, "--gains")? {
+        Some(g) => g,
+        None => sensitivity::nonzero_gains(&k),
+    };
+    for &(i, j) in &gains {
+        if i >= k.nrows() || j >= k.ncols() {
+            return Err(CliError::Model(crate::error::ModelError::Missing(format!(
+                "gain {} does not exist for a {}-state model",
+                design::gain_name(i, j),
+                k.ncols()
+            ))));
+        }
+    }
+    let entries = cl.table(&poles, &gains);
+    let mut t = Table::new(
+        format!(
+            "pole sensitivities d(lambda)/dk: {} ({})",
+            s.name,
+            s.units.name()
+        ),
+        &[
+            ("pole", ""),
+            ("pole_re", ""),
+            ("pole_im", ""),
+            ("gain", ""),
+            ("re", ""),
+            ("im", ""),
+            ("fd_re", ""),
+            ("fd_im", ""),
+        ],
+    );
+    for e in &entries {
+        let (i, j) = design::parse_gain_name(&e.gain).unwrap_or((0, 0));
+        let fd = finite_difference(
+            &a.linear.a,
+            &a.linear.b,
+            &k,
+            C64::new(e.pole_re, e.pole_im),
+            i,
+            j,
+        )?;
+        t.rows.push(vec![
+            Cell::Int(e.pole as i64),
+            Cell::Num(e.pole_re),
+            Cell::Num(e.pole_im),
+            Cell::Text(e.gain.clone()),
+            Cell::Num(e.re),
+            Cell::Num(e.im),
+            Cell::Num(fd.re),
+            Cell::Num(fd.im),
+        ]);
+    }
+    Ok(render(&t, format, json!({ "entries": entries })))
+}
+
+/// `flexarm sweep`: root locus of the dominant poles against a scenario key.
+pub fn sweep(
+    s: &Scenario,
+    param: &str,
+    from: f64,
+    to: f64,
+    steps: usize,
+    format: Format,
+) -> Result<String, CliError> {
+    if steps < 1 || !from.is_finite() || !to.is_finite() {
+        return Err(CliError::Model(crate::error::ModelError::Missing(
+            "sweep needs finite --from, --to and --steps >= 1".into(),
+        )));
+    }
+    let values = sweep::linspace(from, to, steps);
+    let cancel = AtomicBool::new(false);
+    let points = sweep::sweep_key(s, param, &values, &mut |_, _| {}, &cancel)?;
+    let mut t = Table::new(
+        format!(
+            "root locus against {param}: {} ({})",
+            s.name,
+            s.units.name()
+        ),
+        &[
+            ("value", ""),
+            ("pole", ""),
+            ("re", ""),
+            ("im", ""),
+            ("magnitude", ""),
+            ("damping", ""),
+            ("max_re", ""),
+        ],
+    );
+    for p in &points {
+        for (i, pole) in p.poles.iter().enumerate() {
+            t.rows.push(vec![
+                Cell::Num(p.value),
+                Cell::Int(i as i64 + 1),
+                Cell::Num(pole.re),
+                Cell::Num(pole.im),
+                Cell::Num(pole.magnitude),
+                pole.damping.map(Cell::Num).unwrap_or(Cell::Empty),
+                Cell::Num(p.max_re),
+            ]);
+        }
+    }
+    Ok(render(
+        &t,
+        format,
+        json!({ "param": param, "points": points }),
+    ))
+}
+
+/// `flexarm bandwidth`: the thesis's arm bandwidth (sec. 4.3) for grg / rigid-diagonal.
+pub fn bandwidth(s: &Scenario, threshold: f64, format: Format) -> Result<String, CliError> {
+    let opts = bandwidth::BandwidthOptions {
+        threshold,
+        ..Default::default()
+    };
+    let cancel = AtomicBool::new(false);
+    let b = bandwidth::bandwidth(s, opts, &mut |_, _| {}, &cancel)?;
+    let mut t = Table::new(
+        format!(
+            "arm bandwidth (damping >= {threshold}): {} ({})",
+            s.name,
+            s.units.name()
+        ),
+        &[("quantity", ""), ("value", "")],
+    );
+    for (q, v) in [
+        ("bandwidth", b.bandwidth),
+        ("omega_c", b.omega_c),
+        ("ratio", b.ratio),
+        ("design omega", b.design_omega),
+    ] {
+        t.rows.push(vec![Cell::Text(q.into()), Cell::Num(v)]);
+    }
+    for (i, p) in b.dominant.iter().enumerate() {
+        t.rows.push(vec![
+            Cell::Text(format!("dominant {} re", i + 1)),
+            Cell::Num(p.re),
+        ]);
+        t.rows.push(vec![
+            Cell::Text(format!("dominant {} im", i + 1)),
+            Cell::Num(p.im),
+        ]);
+        t.rows.push(vec![
+            Cell::Text(format!("dominant {} damping", i + 1)),
+            p.damping.map(Cell::Num).unwrap_or(Cell::Empty),
+        ]);
+    }
+    Ok(render(
+        &t,
+        format,
+        serde_json::to_value(&b).unwrap_or_default(),
+    ))
+}
+
+/// `flexarm failures`: each cross-joint gain cut alone and all together (thesis 6.6).
+pub fn failures(s: &Scenario, format: Format) -> Result<String, CliError> {
+    let a = ArmAnalysis::new(s)?;
+    let k = a.gains.clone().ok_or_else(|| {
+        CliError::Model(crate::error::ModelError::Missing(
+            "the scenario has no controller".into(),
+        ))
+    })?;
+    let cases = failure::failure_analysis(&a.linear.a, &a.linear.b, &k)?;
+    let mut t = Table::new(
+        format!("cross-joint gain failures: {} ({})", s.name, s.units.name()),
+        &[
+            ("cut", ""),
+            ("stable", ""),
+            ("max_re", ""),
+            ("dominant 1", ""),
+            ("dominant 2", ""),
+        ],
+    );
+    let fmt = |p: Option<&crate::analysis::Pole>| {
+        p.map(|p| Cell::Text(crate::linalg::fmt_c(C64::new(p.re, p.im))))
+            .unwrap_or(Cell::Empty)
+    };
+    for c in &cases {
+        t.rows.push(vec![
+            Cell::Text(c.cut.clone()),
+            Cell::Text(if c.stable { "yes".into() } else { "NO".into() }),
+            Cell::Num(c.max_re),
+            fmt(c.dominant.first()),
+            fmt(c.dominant.get(1)),
+        ]);
+    }
+    Ok(render(
+        &t,
+        format,
+        serde_json::to_value(&cases).unwrap_or_default(),
+    ))
+}
+
+/// `flexarm compare`: the same controller in the 1974 and the consistent formulation.
+pub fn compare(s: &Scenario, format: Format) -> Result<String, CliError> {
+    let [old, new] = sweep::compare_formulations(s)?;
+    let mut t = Table::new(
+        format!("formulations compared: {} ({})", s.name, s.units.name()),
+        &[("pole", ""), ("maizza-neto-1974", ""), ("consistent", "")],
+    );
+    let n = old.poles.len().max(new.poles.len());
+    for i in 0..n {
+        let c = |v: &Vec<C64>| {
+            v.get(i)
+                .map(|z| Cell::Text(crate::linalg::fmt_c(*z)))
+                .unwrap_or(Cell::Empty)
+        };
+        t.rows
+            .push(vec![Cell::Int(i as i64 + 1), c(&old.poles), c(&new.poles)]);
+    }
+    let rows = |r: &sweep::FormulationResult| {
+        json!({"formulation": r.formulation, "dominant": r.dominant, "max_re": r.max_re,
+               "poles": crate::analysis::pole_rows(&r.poles)})
+    };
+    Ok(render(
+        &t,
+        format,
+        json!({"formulations": [rows(&old), rows(&new)]}),
+    ))
+}

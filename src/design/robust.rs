@@ -1,0 +1,276 @@
+//! Robust multi-input pole placement (Kautsky, Nichols & Van Dooren 1985, method 0): place
+//! every closed-loop pole of x' = A x + B u, u = K x, choosing the eigenvectors to make the
+//! eigenvector matrix X as well conditioned as the input freedom allows (each eigenvalue's
+//! condition number ≤ κ2(X); method 0 increases |det X| of the column-normalized X).
+//!
+//! With B = U0 Z (U0 orthonormal, Z square) and U1 the orthogonal complement of range B, the
+//! eigenvector for λ_j must lie in S_j = null(U1ᵀ (A − λ_j I)) (dimension m). Method 0 sweeps
+//! the columns: x_j := the projection onto S_j of the direction orthogonal to all other
+//! columns. Complex targets come in conjugate pairs; the partner column is kept as the
+//! conjugate (x_j*), so X Λ X⁻¹ and K = Z⁻¹ U0ᵀ (X Λ X⁻¹ − A) are real.
+//! Units: poles in rad/s (w_d), gains in the model's units.
+
+use super::DesignError;
+use crate::linalg::{self, C64};
+use nalgebra::DMatrix;
+
+/// Default number of method-0 sweeps over all columns.
+pub const DEFAULT_SWEEPS: usize = 60;
+
+/// A robust placement.
+#[derive(Debug, Clone)]
+pub struct Robust {
+    /// K (m × n).
+    pub gains: DMatrix<f64>,
+    /// The requested poles, conjugates included, in the order given.
+    pub requested: Vec<C64>,
+    /// The achieved poles (eigenvalues of A + B K), each matched to the requested one.
+    pub achieved: Vec<C64>,
+    /// Eigenvalue condition numbers κ_j of the achieved poles, in the same order.
+    pub condition: Vec<f64>,
+    /// |det X| of the column-normalized eigenvector matrix (1: orthogonal, 0: singular).
+    pub det_x: f64,
+    /// |det X| of the starting eigenvectors (projections of fixed pseudo-random vectors).
+    pub det_x_start: f64,
+    /// Sweeps done.
+    pub sweeps: usize,
+}
+
+/// Expand targets given as [re, im] (im > 0: the conjugate pair; im = 0: one real pole)
+/// into the full list.
+pub fn expand_targets(t: &[Vec<f64>]) -> Result<Vec<C64>, DesignError> {
+    let mut out = Vec::new();
+    for (i, v) in t.iter().enumerate() {
+        match v.as_slice() {
+            [re, im] if re.is_finite() && im.is_finite() => {
+                if *im == 0.0 {
+                    out.push(C64::new(*re, 0.0));
+                } else {
+                    out.push(C64::new(*re, im.abs()));
+                    out.push(C64::new(*re, -im.abs()));
+                }
+            }
+            _ => {
+                return Err(DesignError::BadInput(format!(
+                    "control.targets[{i}] must be [re, im] (finite numbers), got {v:?}"
+                )));
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Orthonormal basis of the full space from an SVD of `m` padded to n × n: columns sorted by
+/// descending singular value (the first rank(m) span range m).
+fn full_left_basis(m: &DMatrix<C64>) -> Option<(DMatrix<C64>, Vec<f64>)> {
+    let n = m.nrows();
+    let mut padded = DMatrix::<C64>::zeros(n, n);
+    let c = m.ncols().min(n);
+    padded.view_mut((0, 0), (n, c)).copy_from(&m.columns(0, c));
+    let svd = padded.svd(true, false);
+    let u = svd.u?;
+    let mut idx: Vec<usize> = (0..n).collect();
+    idx.sort_by(|&i, &j| svd.singular_values[j].total_cmp(&svd.singular_values[i]));
+    let basis = DMatrix::from_fn(n, n, |r, k| u[(r, idx[k])]);
+    let sv = idx.iter().map(|&i| svd.singular_values[i]).collect();
+    Some((basis, sv))
+}
+
+fn complexify(m: &DMatrix<f64>) -> DMatrix<C64> {
+    m.map(|x| C64::new(x, 0.0))
+}
+
+/// Deterministic pseudo-random start vector.
+fn start_vector(n: usize, seed: usize) -> nalgebra::DVector<C64> {
+    let mut s = (seed as u64)
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
+    nalgebra::DVector::from_fn(n, |_, _| {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        C64::new(((s >> 11) as f64) / ((1u64 << 53) as f64) - 0.5, 0.0)
+    })
+}
+
+/// Place the poles `targets` (conjugate pairs complete; see [`expand_targets`]) by KNV
+/// method 0 with at most `sweeps` sweeps.
+pub fn place(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    targets: &[C64],
+    sweeps: usize,
+) -> Result<Robust, DesignError> {
+    let (n, m) = (a.nrows(), b.ncols());
+    if !a.is_square() || b.nrows() != n || m == 0 || m > n {
+        return Err(DesignError::BadInput(format!(
+            "pole placement sizes: A {:?}, B {:?}",
+            a.shape(),
+            b.shape()
+        )));
+    }
+    if targets.len() != n {
+        return Err(DesignError::BadInput(format!(
+            "control.targets gives {} poles (conjugates counted); the model has {n} states",
+            targets.len()
+        )));
+    }
+    // Pair each complex target with its conjugate.
+    let mut partner: Vec<Option<usize>> = vec![None; n];
+    for i in 0..n {
+        if targets[i].im == 0.0 || partner[i].is_some() {
+            continue;
+        }
+        let j = (0..n)
+            .find(|&j| {
+                j != i
+                    && partner[j].is_none()
+                    && (targets[j] - targets[i].conj()).norm() <= 1e-12 * targets[i].norm()
+            })
+            .ok_or_else(|| {
+                DesignError::BadInput(format!(
+                    "target {} has no conjugate",
+                    linalg::fmt_c(targets[i])
+                ))
+            })?;
+        partner[i] = Some(j);
+        partner[j] = Some(i);
+    }
+    let (ub, sb) = full_left_basis(&complexify(b))
+        .ok_or_else(|| DesignError::BadInput("SVD of B failed".into()))?;
+    if sb[m - 1] <= 1e-12 * sb[0] {
+        return Err(DesignError::BadInput(
+            "B does not have full column rank".into(),
+        ));
+    }
+    let u0 = ub.columns(0, m).map(|z| z.re);
+    let u1 = ub.columns(m, n - m).map(|z| z.re);
+    let z = u0.transpose() * b;
+    // Admissible subspaces S_j (n × m, orthonormal).
+    let mut spaces: Vec<DMatrix<C64>> = Vec::with_capacity(n);
+    for (j, &lam) in targets.iter().enumerate() {
+        if let Some(p) = partner[j]
+            && p < j
+        {
+            let s = spaces[p].map(|z| z.conj());
+            spaces.push(s);
+            continue;
+        }
+        let shifted = complexify(a) - DMatrix::<C64>::identity(n, n) * lam;
+        let mj = complexify(&u1).transpose() * shifted; // (n−m) × n
+        let (basis, _) = full_left_basis(&mj.adjoint())
+            .ok_or_else(|| DesignError::BadInput("SVD failed".into()))?;
+        let mut s = basis.columns(n - m, m).into_owned();
+        if lam.im == 0.0 {
+            // A real basis of the (real) null space: real parts, re-orthonormalized.
+            let re = s.map(|z| z.re);
+            let im = s.map(|z| z.im);
+            let both = DMatrix::from_fn(
+                n,
+                2 * m,
+                |r, c| if c < m { re[(r, c)] } else { im[(r, c - m)] },
+            );
+            let (bb, _) = full_left_basis(&complexify(&both))
+                .ok_or_else(|| DesignError::BadInput("SVD failed".into()))?;
+            s = bb.columns(0, m).map(|z| C64::new(z.re, 0.0));
+        }
+        spaces.push(s);
+    }
+    // Start: projections of fixed pseudo-random vectors.
+    let mut x = DMatrix::<C64>::zeros(n, n);
+    for j in 0..n {
+        if let Some(p) = partner[j]
+            && p < j
+        {
+            let c = x.column(p).map(|z| z.conj());
+            x.set_column(j, &c);
+            continue;
+        }
+        let s = &spaces[j];
+        let mut v = s * (s.adjoint() * start_vector(n, j + 1));
+        if lam_is_complex(targets[j]) {
+            v += s * (s.adjoint() * start_vector(n, 1000 + j)) * C64::new(0.0, 1.0);
+        }
+        let nv = v.norm();
+        x.set_column(j, &(v.unscale(nv.max(1e-300))));
+    }
+    let det_x_start = x.determinant().norm();
+    let mut det_prev = det_x_start;
+    let mut done = 0;
+    for sweep in 0..sweeps {
+        done = sweep + 1;
+        for j in 0..n {
+            if let Some(p) = partner[j]
+                && p < j
+            {
+                continue;
+            }
+            let others = DMatrix::from_fn(n, n - 1, |r, c| x[(r, if c < j { c } else { c + 1 })]);
+            let Some((basis, _)) = full_left_basis(&others) else {
+                continue;
+            };
+            let y = basis.column(n - 1).into_owned();
+            let s = &spaces[j];
+            let mut v = s * (s.adjoint() * &y);
+            if targets[j].im == 0.0 {
+                let re = v.map(|z| C64::new(z.re, 0.0));
+                let im = v.map(|z| C64::new(z.im, 0.0));
+                v = if re.norm() >= im.norm() { re } else { im };
+            }
+            let nv = v.norm();
+            if nv <= 1e-12 {
+                continue;
+            }
+            let v = v.unscale(nv);
+            x.set_column(j, &v);
+            if let Some(p) = partner[j] {
+                x.set_column(p, &v.map(|z| z.conj()));
+            }
+        }
+        let det = x.determinant().norm();
+        if (det - det_prev).abs() <= 1e-10 * det.max(1e-300) {
+            break;
+        }
+        det_prev = det;
+    }
+    let det_x = x.determinant().norm();
+    let xinv = x.clone().try_inverse().ok_or_else(|| {
+        DesignError::BadInput("the eigenvector matrix is singular: targets not assignable".into())
+    })?;
+    let lam = DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(targets));
+    let target_a = (&x * lam * xinv).map(|z| z.re);
+    let zinv = z
+        .try_inverse()
+        .ok_or_else(|| DesignError::BadInput("B's range basis is singular".into()))?;
+    let gains = zinv * u0.transpose() * (target_a - a);
+    let cl = super::sensitivity::ClosedLoop::new(a, b, &gains)?;
+    let mut used = vec![false; n];
+    let mut achieved = Vec::with_capacity(n);
+    let mut condition = Vec::with_capacity(n);
+    for t in targets {
+        let k = (0..n)
+            .filter(|&k| !used[k])
+            .min_by(|&i, &j| {
+                (cl.values()[i] - t)
+                    .norm()
+                    .total_cmp(&(cl.values()[j] - t).norm())
+            })
+            .unwrap_or(0);
+        used[k] = true;
+        achieved.push(cl.values()[k]);
+        condition.push(cl.condition[k]);
+    }
+    Ok(Robust {
+        gains,
+        requested: targets.to_vec(),
+        achieved,
+        condition,
+        det_x,
+        det_x_start,
+        sweeps: done,
+    })
+}
+
+fn lam_is_complex(z: C64) -> bool {
+    z.im != 0.0
+}

@@ -1,0 +1,98 @@
+//! The real binary in a pseudo-terminal: it draws, takes keys, quits, and leaves the
+//! terminal as it found it (main screen, cursor visible). The screen is read through a
+//! vt100 emulator.
+#![cfg(feature = "tui")]
+
+use portable_pty::{CommandBuilder, PtySize, native_pty_system};
+use std::io::{Read, Write};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+fn wait_for(parser: &Arc<Mutex<vt100::Parser>>, what: &str, timeout: Duration) -> bool {
+    let start = Instant::now();
+    while start.elapsed() < timeout {
+        if parser.lock().unwrap().screen().contents().contains(what) {
+            return true;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    false
+}
+
+#[test]
+fn workbench_in_a_pty_draws_takes_keys_and_restores_the_terminal() {
+    let pty = native_pty_system();
+    let pair = pty
+        .openpty(PtySize {
+            rows: 24,
+            cols: 80,
+            pixel_width: 0,
+            pixel_height: 0,
+        })
+        .expect("openpty");
+    let mut cmd = CommandBuilder::new(env!("CARGO_BIN_EXE_flexarm"));
+    cmd.cwd(env!("CARGO_MANIFEST_DIR"));
+    cmd.env("TERM", "xterm-256color");
+    let mut child = pair.slave.spawn_command(cmd).expect("spawn");
+    drop(pair.slave);
+    let parser = Arc::new(Mutex::new(vt100::Parser::new(24, 80, 0)));
+    let mut reader = pair.master.try_clone_reader().expect("reader");
+    let p2 = parser.clone();
+    let raw = Arc::new(Mutex::new(Vec::<u8>::new()));
+    let raw2 = raw.clone();
+    std::thread::spawn(move || {
+        let mut buf = [0u8; 4096];
+        while let Ok(n) = reader.read(&mut buf) {
+            if n == 0 {
+                break;
+            }
+            p2.lock().unwrap().process(&buf[..n]);
+            raw2.lock().unwrap().extend_from_slice(&buf[..n]);
+        }
+    });
+    let mut writer = pair.master.take_writer().expect("writer");
+    // Wait generously: the first start under a loaded CI machine can be slow.
+    assert!(
+        wait_for(&parser, "1 Parameters", Duration::from_secs(30)),
+        "no first screen"
+    );
+    assert!(parser.lock().unwrap().screen().alternate_screen());
+    writer.write_all(b"\t").unwrap();
+    assert!(wait_for(
+        &parser,
+        "closed loop, maizza-neto-1974",
+        Duration::from_secs(10)
+    ));
+    assert!(
+        parser
+            .lock()
+            .unwrap()
+            .screen()
+            .contents()
+            .contains("-1362.168")
+    );
+    writer.write_all(b"?").unwrap();
+    assert!(wait_for(&parser, "Help - keys", Duration::from_secs(10)));
+    writer.write_all(b"?q").unwrap();
+    let start = Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s;
+        }
+        assert!(start.elapsed() < Duration::from_secs(10), "did not quit");
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    assert!(status.success());
+    std::thread::sleep(Duration::from_millis(200));
+    let screen = parser.lock().unwrap();
+    assert!(
+        !screen.screen().alternate_screen(),
+        "left in the alternate screen"
+    );
+    assert!(!screen.screen().hide_cursor(), "cursor left hidden");
+    // Raw mode off is not visible in the byte stream; leaving the alternate screen and
+    // showing the cursor are, and come from ratatui::restore.
+    let bytes = raw.lock().unwrap();
+    let text = String::from_utf8_lossy(&bytes);
+    assert!(text.contains("\u{1b}[?1049l"));
+}
