@@ -187,3 +187,27 @@ pub fn formulation_label(params: &ArmParams) -> String {
         .unwrap_or("custom formulation")
         .to_string()
 }
+
+/// Central finite difference of the eigenvalue of A + B K nearest `lambda` with respect to
+/// K[input, state], step h = 1e-6·max(1, |k|): the independent check shown beside each
+/// analytic sensitivity (truncation O(h²), round-off O(ε|λ|/h) ≈ 1e-10|λ|).
+pub fn finite_difference(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    k: &DMatrix<f64>,
+    lambda: C64,
+    input: usize,
+    state: usize,
+) -> Result<C64, ModelError> {
+    let h = 1e-6 * k[(input, state)].abs().max(1.0);
+    let near = |delta: f64| -> Result<C64, ModelError> {
+        let mut kk = k.clone();
+        kk[(input, state)] += delta;
+        let vals = linalg::eigenvalues(&(a + b * &kk))?;
+        Ok(vals
+            .into_iter()
+            .min_by(|x, y| (x - lambda).norm().total_cmp(&(y - lambda).norm()))
+            .unwrap_or(lambda))
+    };
+    Ok((near(h)? - near(-h)?) / (2.0 * h))
+}

@@ -443,3 +443,110 @@ fn typed_errors() {
     ));
     assert!(b.mode_shape(-3.0, 0).is_err());
 }
+
+/// TAPB3 (the thesis's sample-run input) to the 20th zero and pole, against a 160-digit
+/// mpmath evaluation of the thesis's own literal NUM and DEN (eq. 3.16, 3.21) on the same
+/// input: that reference needs no care with cancellation, so it is an independent check of
+/// the stabilized kernel. 1e-12 relative (we agree to 6e-16). The same 160-digit NUM has
+/// exactly 20 sign changes on a 4000-point grid over [1, 6700]: no root is missed or added.
+#[test]
+fn tapb3_to_the_20th_root_against_high_precision() {
+    let rows = [
+        (2.222222, 0.0716250, 0.0351563),
+        (4.444444, 0.0663194, 0.0279082),
+        (4.444444, 0.0610139, 0.0217318),
+        (4.444444, 0.0557083, 0.0165413),
+        (4.444444, 0.0504028, 0.0122510),
+        (4.444444, 0.0450972, 0.00877522),
+        (4.444444, 0.0397917, 0.00602816),
+        (4.444444, 0.0344861, 0.00392411),
+        (4.444444, 0.0291806, 0.00237733),
+        (2.222222, 0.0238750, 0.00130208),
+    ];
+    let els = rows.iter().map(|&(l, m, i)| Element {
+        length: l,
+        mass_per_length: m,
+        ei: i * 1e7,
+    });
+    let beam = Beam::new(els.collect(), Boundary::PinnedFree).unwrap();
+    let zeros = [
+        13.6439443503057,
+        56.6159303015355,
+        133.015466831864,
+        243.352204044145,
+        388.194987495712,
+        569.073774402042,
+        788.910302182469,
+        1027.50195050807,
+        1261.0291667153,
+        1640.35533560375,
+        1972.16936687299,
+        2329.90872212107,
+        2735.43625497783,
+        3178.90927646861,
+        3674.69243026414,
+        4242.62886772194,
+        4793.41687056293,
+        5316.53062218433,
+        6014.08249319398,
+        6635.18794763853,
+    ];
+    let poles = [
+        15.8900460928974,
+        46.0341963765112,
+        92.9036937564085,
+        156.636799128104,
+        237.384860663766,
+        335.676462250459,
+        452.411673319187,
+        579.983187177076,
+        722.154103238903,
+        888.749577947453,
+        1074.56667763837,
+        1272.3412826311,
+        1485.8824215453,
+        1716.87042492178,
+        1970.75931025296,
+        2249.50968829104,
+        2523.68545757,
+        2828.57754647319,
+        3143.18592130957,
+        3493.31361438449,
+    ];
+    let z = beam.zeros(1.0, 6700.0).unwrap();
+    let p = beam.poles(1.0, 3650.0).unwrap();
+    assert_eq!((z.count, p.count), (20, 20));
+    for (got, want) in z.roots.iter().zip(zeros).chain(p.roots.iter().zip(poles)) {
+        assert!((got - want).abs() < 1e-12 * want, "{got} vs {want}");
+    }
+}
+
+/// The plain overall transfer matrix (thesis eq. 3.15) has det T = 1, and the thesis's own
+/// literal NUM (eq. 3.16) and frequency determinant (eq. 3.21) built from it change sign at
+/// our first zero and first pole (the literal formulas are still accurate this low).
+#[test]
+fn literal_thesis_formulas_bracket_our_first_roots() {
+    let beam = Beam::uniform(L, MU, EI, 3, Boundary::PinnedFree)
+        .unwrap()
+        .with_point_elements(2.0, 0.0, 0.0)
+        .unwrap();
+    let z1 = beam.zeros(1.0, 30.0).unwrap().roots[0];
+    let p1 = beam.poles(1.0, 30.0).unwrap().roots[0];
+    let num = |s: f64| {
+        let t = beam.transfer_matrix(-s * s);
+        let b = |i: usize, j: usize| t[i - 1][j - 1];
+        b(1, 2) * b(4, 4) * b(3, 3) - b(1, 2) * b(3, 4) * b(4, 3) + b(1, 3) * b(3, 4) * b(4, 2)
+            - b(1, 3) * b(4, 4) * b(3, 2)
+            + b(1, 4) * b(4, 3) * b(3, 2)
+            - b(1, 4) * b(3, 3) * b(4, 2)
+    };
+    let den = |w: f64| {
+        let t = beam.transfer_matrix(w * w);
+        t[2][1] * t[3][3] - t[2][3] * t[3][1]
+    };
+    assert!(num(z1 * (1.0 - 1e-6)) * num(z1 * (1.0 + 1e-6)) < 0.0);
+    assert!(den(p1 * (1.0 - 1e-6)) * den(p1 * (1.0 + 1e-6)) < 0.0);
+    let t = beam.transfer_matrix(400.0);
+    let m = nalgebra::Matrix4::from_fn(|i, j| t[i][j]);
+    assert!((m.determinant() - 1.0).abs() < 1e-6, "det = {}", m.determinant());
+}

@@ -1,4 +1,6 @@
+use flexarm::model::taper::*;
 use flexarm::model::tmm::*;
+use std::time::Instant;
 fn tapb3() -> Beam {
     let rows = [
         (2.222222, 0.0716250, 0.0351563), (4.444444, 0.0663194, 0.0279082), (4.444444, 0.0610139, 0.0217318),
@@ -8,12 +10,29 @@ fn tapb3() -> Beam {
     ];
     Beam::new(rows.iter().map(|&(l, m, i)| Element { length: l, mass_per_length: m, ei: i * 1e7 }).collect(), Boundary::PinnedFree).unwrap()
 }
+fn time<T>(label: &str, reps: usize, f: impl Fn() -> T) {
+    let t = Instant::now();
+    for _ in 0..reps { std::hint::black_box(f()); }
+    println!("{label}: {:.3} ms", t.elapsed().as_secs_f64() * 1e3 / reps as f64);
+}
 #[test]
-fn dump() {
+fn timing() {
     let b = tapb3();
-    let z = b.zeros(1.0, 12000.0).unwrap();
-    let p = b.poles(1.0, 8000.0).unwrap();
-    println!("Z {:?}", z.roots);
-    println!("P {:?}", p.roots);
-    println!("counts {} {} evals {} {}", z.count, p.count, z.evaluations, p.evaluations);
+    time("TAPB3 zeros [1,400] + poles [1,300]", 50, || (b.zeros(1.0, 400.0).unwrap(), b.poles(1.0, 300.0).unwrap()));
+    time("TAPB3 20 zeros + 20 poles", 20, || (b.zeros(1.0, 6700.0).unwrap(), b.poles(1.0, 3650.0).unwrap()));
+    let t = LinearTaper { length: 40.0, base_width: 0.75, tip_width: 0.25, height: 1.0, youngs_modulus: 1e7, density: 9.55e-2 };
+    let b80 = t.beam(80, Discretization::HalfEnd, Boundary::PinnedFree).unwrap();
+    time("80-el taper 5 zeros + 5 poles", 20, || (b80.zeros(1.0, 420.0).unwrap(), b80.poles(1.0, 300.0).unwrap()));
+    time("80-el taper 20 zeros + 20 poles", 10, || (b80.zeros(1.0, 7000.0).unwrap(), b80.poles(1.0, 3700.0).unwrap()));
+    let mu = 9.55e-2 * 0.5; let ei = 1e7 * 0.125 / 12.0;
+    let u = Beam::uniform(40.0, mu, ei, 10_000, Boundary::PinnedFree).unwrap();
+    let p = u.poles(1.0, 1.0e4).unwrap(); let z = u.zeros(1.0, 1.5e4).unwrap();
+    println!("10k: {} poles {} zeros, evals {} {}", p.count, z.count, p.evaluations, z.evaluations);
+    time("10k uniform 20+ poles [1,1e4]", 3, || u.poles(1.0, 1.0e4).unwrap());
+    time("10k uniform 20+ zeros [1,1.5e4]", 3, || u.zeros(1.0, 1.5e4).unwrap());
+    let tt = t.beam(10_000, Discretization::HalfEnd, Boundary::PinnedFree).unwrap();
+    time("10k taper 20 poles", 3, || tt.poles(1.0, 3700.0).unwrap());
+    time("10k taper 20 zeros", 3, || tt.zeros(1.0, 7000.0).unwrap());
+    let pr = b80.poles(1.0, 300.0).unwrap();
+    time("80-el mode shapes x5 (9 interior)", 20, || b80.mode_shapes(&pr, 9).unwrap());
 }

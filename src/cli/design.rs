@@ -19,31 +19,6 @@ impl From<DesignError> for CliError {
     }
 }
 
-/// Central finite difference of the eigenvalue nearest `lambda` of A + B K with respect to
-/// K[input, state], step h (relative 1e-6 of the gain, at least 1e-6): the independent
-/// check shown beside each analytic sensitivity. Truncation error O(h²·|∂³λ|).
-pub fn finite_difference(
-    a: &nalgebra::DMatrix<f64>,
-    b: &nalgebra::DMatrix<f64>,
-    k: &nalgebra::DMatrix<f64>,
-    lambda: C64,
-    input: usize,
-    state: usize,
-) -> Result<C64, CliError> {
-    let h = 1e-6 * k[(input, state)].abs().max(1.0);
-    let near = |delta: f64| -> Result<C64, CliError> {
-        let mut kk = k.clone();
-        kk[(input, state)] += delta;
-        let vals =
-            crate::linalg::eigenvalues(&(a + b * &kk)).map_err(crate::error::ModelError::from)?;
-        Ok(vals
-            .into_iter()
-            .min_by(|x, y| (x - lambda).norm().total_cmp(&(y - lambda).norm()))
-            .unwrap_or(lambda))
-    };
-    Ok((near(h)? - near(-h)?) / (2.0 * h))
-}
-
 fn parse_list<T>(
     s: &Option<String>,
     f: impl Fn(&str) -> Option<T>,
@@ -122,7 +97,7 @@ pub fn sensitivity(
     );
     for e in &entries {
         let (i, j) = design::parse_gain_name(&e.gain).unwrap_or((0, 0));
-        let fd = finite_difference(
+        let fd = crate::analysis::finite_difference(
             &a.linear.a,
             &a.linear.b,
             &k,

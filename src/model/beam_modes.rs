@@ -143,12 +143,20 @@ impl AssumedModes {
         }
         let mut output = vec![l];
         output.extend(&lm.tip);
-        Ok(ModalMatrices { mass: m, stiffness: k, output })
+        Ok(ModalMatrices {
+            mass: m,
+            stiffness: k,
+            output,
+        })
     }
 
     /// The state-space model (2N+2 states; input hub torque, output tip displacement).
     pub fn state_space(&self) -> Result<StateSpace, BeamError> {
-        let ModalMatrices { mass: m, stiffness: k, output: cy } = self.matrices()?;
+        let ModalMatrices {
+            mass: m,
+            stiffness: k,
+            output: cy,
+        } = self.matrices()?;
         let n = m.nrows();
         let chol = m.clone().cholesky().ok_or_else(|| {
             BeamError::Missing("the assumed-modes mass matrix is not positive definite".into())
@@ -207,7 +215,11 @@ impl AssumedModes {
 
     /// Natural frequencies ω > 0 (rad/s) of K v = ω² M v, ascending (rigid mode dropped).
     pub fn natural_frequencies(&self) -> Result<Vec<f64>, BeamError> {
-        let ModalMatrices { mass: m, stiffness: k, .. } = self.matrices()?;
+        let ModalMatrices {
+            mass: m,
+            stiffness: k,
+            ..
+        } = self.matrices()?;
         let vals = generalized_eigenvalues(&k, &m)?;
         let top = vals.iter().fold(0.0f64, |a, l| a.max(l.norm()));
         let mut w: Vec<f64> = vals

@@ -133,13 +133,18 @@ impl Boundary {
     }
 
     /// Base free state components and tip zero components (0 = z, 1 = ψ, 2 = M, 3 = V).
-    fn pole_det(self) -> Det {
-        let (cols, rows) = match self {
+    fn pole_sets(self) -> ((usize, usize), (usize, usize)) {
+        match self {
             Boundary::PinnedFree => ((1, 3), (2, 3)),
             Boundary::ClampedFree => ((2, 3), (2, 3)),
             Boundary::PinnedPinned => ((1, 3), (0, 2)),
             Boundary::FreeFree => ((0, 1), (2, 3)),
-        };
+        }
+    }
+
+    /// The frequency determinant det T[tip zeros, base free] (eq. 3.21 generalized).
+    fn pole_det(self) -> Det {
+        let (cols, rows) = self.pole_sets();
         Det::Minor2 { cols, rows }
     }
 }
@@ -472,10 +477,7 @@ impl Beam {
                 reason: "a natural frequency must be finite and > 0",
             });
         }
-        let (cols, rows) = match self.boundary.pole_det() {
-            Det::Minor2 { cols, rows } => (cols, rows),
-            Det::ZeroNum => ((1, 3), (2, 3)),
-        };
+        let (cols, rows) = self.boundary.pole_sets();
         let phi = self.phase_coefficient * omega.sqrt();
         let scale = [
             self.length,

@@ -5,7 +5,7 @@ use super::app::{App, Mode, Pane};
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
 /// What the user asked for.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Action {
     /// Quit (asks first when there are unsaved changes).
     Quit,
@@ -23,6 +23,10 @@ pub enum Action {
     Up,
     /// Move the selection down.
     Down,
+    /// Previous item across (Sensitivity: previous pole).
+    Left,
+    /// Next item across (Sensitivity: next pole).
+    Right,
     /// Page up.
     PageUp,
     /// Page down.
@@ -49,6 +53,10 @@ pub enum Action {
     ToggleLoop,
     /// Save the scenario to its file.
     Save,
+    /// A job reported progress (fraction done).
+    JobProgress(f64),
+    /// A job finished.
+    JobDone(Result<super::worker::JobOutput, String>),
 }
 
 /// (keys, what they do) as shown in the help overlay, in order.
@@ -56,10 +64,14 @@ pub const KEYS: &[(&str, &str)] = &[
     ("q / Ctrl-C", "quit (q asks when there are unsaved changes)"),
     ("?", "this help"),
     ("Tab / Shift-Tab", "next / previous pane"),
-    ("1 2 3 4", "Parameters, Poles, Gains, Log"),
+    (
+        "1 .. 7",
+        "Parameters Poles Gains Sensitivity Controllab. Locus Log",
+    ),
     ("Up Down / k j", "move the selection (PgUp PgDn: by a page)"),
+    ("Left Right / h l", "Sensitivity: previous / next pole"),
     ("Enter", "edit the selected value / apply the edit"),
-    ("Esc", "cancel the edit or command, close help"),
+    ("Esc", "cancel the edit, command or running job; close help"),
     (":", "command bar (Tab completes, Up/Down history)"),
     ("o", "poles: toggle open / closed loop"),
     ("x", "export the focused table (prefills :export)"),
@@ -104,6 +116,8 @@ pub fn map_key(app: &App, key: KeyEvent) -> Option<Action> {
             KeyCode::Char('0') => Some(Action::FocusPane(9)),
             KeyCode::Up | KeyCode::Char('k') => Some(Action::Up),
             KeyCode::Down | KeyCode::Char('j') => Some(Action::Down),
+            KeyCode::Left | KeyCode::Char('h') => Some(Action::Left),
+            KeyCode::Right | KeyCode::Char('l') => Some(Action::Right),
             KeyCode::PageUp => Some(Action::PageUp),
             KeyCode::PageDown => Some(Action::PageDown),
             KeyCode::Enter => Some(Action::Enter),
@@ -133,6 +147,8 @@ pub fn hints(app: &App) -> String {
             let pane = match app.focus {
                 Pane::Parameters => "Enter edit  ",
                 Pane::Poles => "o open/closed  ",
+                Pane::Sensitivity => "h/l pole  ",
+                Pane::RootLocus => ":sweep KEY A B N  ",
                 _ => "",
             };
             format!("q quit  ? help  : command  Tab pane  j/k move  {pane}x export  u undo  w save")

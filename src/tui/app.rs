@@ -2,7 +2,10 @@
 //! (never in render): the parameter list, the pole and gain tables, the log.
 
 use crate::analysis::{self, ArmAnalysis, Loop};
+use crate::design::sensitivity::ClosedLoop;
+use crate::design::sweep::SweepPoint;
 use crate::error::ScenarioError;
+use crate::linalg::C64;
 use crate::scenario::Scenario;
 use crate::table::{Cell, Table};
 use crate::units::{Dim, UnitSystem};
@@ -17,19 +20,36 @@ pub enum Pane {
     Poles,
     /// The controller's gain matrix.
     Gains,
+    /// Pole sensitivities to gains, with a finite-difference check.
+    Sensitivity,
+    /// Mode controllability |Pᵀ| = |Wᴴ B| and eigenvalue condition numbers.
+    Controllability,
+    /// Root locus of the dominant poles from the last sweep.
+    RootLocus,
     /// Every action with its result or error.
     Log,
 }
 
 impl Pane {
     /// All panes in Tab order.
-    pub const ALL: [Pane; 4] = [Pane::Parameters, Pane::Poles, Pane::Gains, Pane::Log];
+    pub const ALL: [Pane; 7] = [
+        Pane::Parameters,
+        Pane::Poles,
+        Pane::Gains,
+        Pane::Sensitivity,
+        Pane::Controllability,
+        Pane::RootLocus,
+        Pane::Log,
+    ];
     /// Title shown on the pane.
     pub fn title(&self) -> &'static str {
         match self {
             Pane::Parameters => "Parameters",
             Pane::Poles => "Poles",
             Pane::Gains => "Gains",
+            Pane::Sensitivity => "Sensitivity",
+            Pane::Controllability => "Controllability",
+            Pane::RootLocus => "Root locus",
             Pane::Log => "Log",
         }
     }
@@ -51,6 +71,9 @@ impl Pane {
             Pane::Parameters => "params",
             Pane::Poles => "poles",
             Pane::Gains => "gains",
+            Pane::Sensitivity => "sensitivity",
+            Pane::Controllability => "controllability",
+            Pane::RootLocus => "locus",
             Pane::Log => "log",
         }
     }
@@ -116,6 +139,16 @@ pub struct App {
     pub closed_table: Option<Table>,
     /// Gain matrix as a table (states as rows, inputs as columns).
     pub gains_table: Option<Table>,
+    /// Analytic sensitivities of the closed loop (or why there are none).
+    pub sens: Result<SensData, String>,
+    /// Finite-difference check for one pole: (pole index, dλ/dk per gain of `sens.gains`).
+    pub sens_fd: Option<(usize, Vec<C64>)>,
+    /// Mode-controllability table.
+    pub modal_table: Option<Table>,
+    /// The last root locus: key and points.
+    pub locus: Option<(String, Vec<SweepPoint>)>,
+    /// The job running on the worker thread: label and fraction done.
+    pub busy: Option<(String, f64)>,
     /// Which loop the Poles pane shows.
     pub show_loop: Loop,
     /// Focused pane.
@@ -158,6 +191,11 @@ impl App {
             open_table: None,
             closed_table: None,
             gains_table: None,
+            sens: Err(String::new()),
+            sens_fd: None,
+            modal_table: None,
+            locus: None,
+            busy: None,
             show_loop: Loop::Closed,
             focus: Pane::Parameters,
             secondary: Pane::Gains,
@@ -231,6 +269,8 @@ impl App {
             self.open_table = None;
             self.closed_table = None;
             self.gains_table = None;
+            self.modal_table = None;
+            self.sens = Err(msg.clone());
             return Err(msg);
         }
         match ArmAnalysis::new(&self.scenario) {
@@ -252,6 +292,29 @@ impl App {
                     Loop::Open
                 };
                 self.gains_table = Some(gains_table(&self.scenario, &a));
+                self.sens_fd = None;
+                let k = a
+                    .gains
+                    .clone()
+                    .unwrap_or_else(|| nalgebra::DMatrix::zeros(2, a.linear.a.nrows()));
+                match ClosedLoop::new(&a.linear.a, &a.linear.b, &k) {
+                    Ok(cl) => {
+                        self.modal_table = Some(modal_table(&self.scenario, &cl));
+                        self.sens = Ok(SensData::of(&cl, &a.linear.a, &a.linear.b, &k));
+                    }
+                    Err(e) => {
+                        let msg = format!(
+                            "{}: no sensitivities or mode controllability here ({e})",
+                            if a.gains.is_some() {
+                                "closed loop"
+                            } else {
+                                "open loop"
+                            }
+                        );
+                        self.modal_table = None;
+                        self.sens = Err(msg);
+                    }
+                }
                 self.results = Ok(a);
                 Ok(())
             }
@@ -293,6 +356,15 @@ impl App {
             }
             Pane::Poles => self.pole_table().cloned(),
             Pane::Gains => self.gains_table.clone(),
+            Pane::Sensitivity => self.sens.as_ref().ok().map(|d| {
+                d.table(
+                    &self.scenario,
+                    self.selected(Pane::Sensitivity),
+                    self.sens_fd.as_ref(),
+                )
+            }),
+            Pane::Controllability => self.modal_table.clone(),
+            Pane::RootLocus => self.locus.as_ref().map(|(k, pts)| locus_table(k, pts)),
             Pane::Log => {
                 let mut t = Table::new("log", &[("index", ""), ("action", ""), ("result", "")]);
                 for (i, e) in self.log.iter().enumerate() {
@@ -317,6 +389,9 @@ impl App {
             Pane::Parameters => self.fields.len(),
             Pane::Poles => self.pole_table().map(|t| t.rows.len()).unwrap_or(0),
             Pane::Gains => self.gains_table.as_ref().map(|t| t.rows.len()).unwrap_or(0),
+            Pane::Sensitivity => self.sens.as_ref().map(|d| d.poles.len()).unwrap_or(0),
+            Pane::Controllability => self.modal_table.as_ref().map(|t| t.rows.len()).unwrap_or(0),
+            Pane::RootLocus => self.locus.as_ref().map(|(_, p)| p.len()).unwrap_or(0),
             Pane::Log => self.log.len(),
         }
     }
@@ -423,4 +498,164 @@ fn walk(v: &toml::Value, key: &str, units: UnitSystem, out: &mut Vec<Field>) {
             });
         }
     }
+}
+
+/// Analytic pole sensitivities of one loop: every pole against every nonzero gain.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SensData {
+    /// Sorted eigenvalues.
+    pub poles: Vec<C64>,
+    /// Nonzero gains (input, state), 0-based.
+    pub gains: Vec<(usize, usize)>,
+    /// ∂λ/∂k, `values[pole][gain]`.
+    pub values: Vec<Vec<C64>>,
+    /// The loop matrices, for the finite-difference check: A, B, K.
+    pub abk: (
+        nalgebra::DMatrix<f64>,
+        nalgebra::DMatrix<f64>,
+        nalgebra::DMatrix<f64>,
+    ),
+}
+
+impl SensData {
+    /// From a decomposed loop and its gains.
+    pub fn of(
+        cl: &ClosedLoop,
+        a: &nalgebra::DMatrix<f64>,
+        b: &nalgebra::DMatrix<f64>,
+        k: &nalgebra::DMatrix<f64>,
+    ) -> SensData {
+        let gains = crate::design::sensitivity::nonzero_gains(k);
+        let poles = cl.values().to_vec();
+        let values = (0..poles.len())
+            .map(|p| {
+                gains
+                    .iter()
+                    .map(|&(i, j)| cl.sensitivity(p, i, j))
+                    .collect()
+            })
+            .collect();
+        SensData {
+            poles,
+            gains,
+            values,
+            abk: (a.clone(), b.clone(), k.clone()),
+        }
+    }
+
+    /// Central finite differences of one pole against every gain (the independent check).
+    pub fn finite_differences(&self, pole: usize) -> Vec<C64> {
+        let (a, b, k) = &self.abk;
+        let Some(z) = self.poles.get(pole) else {
+            return Vec::new();
+        };
+        self.gains
+            .iter()
+            .map(|&(i, j)| {
+                crate::analysis::finite_difference(a, b, k, *z, i, j)
+                    .unwrap_or(C64::new(f64::NAN, f64::NAN))
+            })
+            .collect()
+    }
+
+    /// The table for one pole: gain, analytic ∂λ/∂k, and the finite difference when known.
+    pub fn table(&self, s: &Scenario, pole: usize, fd: Option<&(usize, Vec<C64>)>) -> Table {
+        let z = self.poles.get(pole).copied().unwrap_or_default();
+        let mut t = Table::new(
+            format!(
+                "d(lambda)/dk for pole {} = {}: {}",
+                pole + 1,
+                crate::linalg::fmt_c(z),
+                s.name
+            ),
+            &[
+                ("gain", ""),
+                ("re", ""),
+                ("im", ""),
+                ("fd_re", ""),
+                ("fd_im", ""),
+            ],
+        );
+        let fd = fd.filter(|(p, _)| *p == pole).map(|(_, v)| v);
+        for (g, &(i, j)) in self.gains.iter().enumerate() {
+            let v = self
+                .values
+                .get(pole)
+                .and_then(|r| r.get(g))
+                .copied()
+                .unwrap_or_default();
+            let (fr, fi) = match fd.and_then(|f| f.get(g)) {
+                Some(c) => (Cell::Num(c.re), Cell::Num(c.im)),
+                None => (Cell::Empty, Cell::Empty),
+            };
+            t.rows.push(vec![
+                Cell::Text(crate::design::gain_name(i, j)),
+                Cell::Num(v.re),
+                Cell::Num(v.im),
+                fr,
+                fi,
+            ]);
+        }
+        t
+    }
+}
+
+/// Mode controllability |pᵢₖ| = |wᵢᴴ bₖ| (thesis 3.5) and condition numbers, per pole.
+pub fn modal_table(s: &Scenario, cl: &ClosedLoop) -> Table {
+    let mut t = Table::new(
+        format!(
+            "mode controllability |W^H B|: {} ({})",
+            s.name,
+            s.units.name()
+        ),
+        &[
+            ("index", ""),
+            ("pole", ""),
+            ("shoulder", ""),
+            ("elbow", ""),
+            ("condition", ""),
+        ],
+    );
+    for (i, z) in cl.values().iter().enumerate() {
+        t.rows.push(vec![
+            Cell::Int(i as i64 + 1),
+            Cell::Text(crate::linalg::fmt_c(*z)),
+            Cell::Num(cl.controllability[(i, 0)].norm()),
+            Cell::Num(cl.controllability[(i, 1)].norm()),
+            Cell::Num(cl.condition[i]),
+        ]);
+    }
+    t
+}
+
+/// A root locus as a table: one row per value, the two dominant poles and max Re.
+pub fn locus_table(key: &str, points: &[SweepPoint]) -> Table {
+    let mut t = Table::new(
+        format!("root locus against {key}"),
+        &[
+            ("value", ""),
+            ("pole1_re", ""),
+            ("pole1_im", ""),
+            ("pole2_re", ""),
+            ("pole2_im", ""),
+            ("max_re", ""),
+        ],
+    );
+    for p in points {
+        let c = |i: usize, im: bool| {
+            p.poles
+                .get(i)
+                .map(|q| Cell::Num(if im { q.im } else { q.re }))
+                .unwrap_or(Cell::Empty)
+        };
+        t.rows.push(vec![
+            Cell::Num(p.value),
+            c(0, false),
+            c(0, true),
+            c(1, false),
+            c(1, true),
+            Cell::Num(p.max_re),
+        ]);
+    }
+    t
 }

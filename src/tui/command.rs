@@ -39,12 +39,14 @@ pub const COMMANDS: &[(&str, &str)] = &[
 ];
 
 /// What a command asks of its caller beyond the state change.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Outcome {
     /// Done; show the message.
     Done(String),
     /// Write a text snapshot of the screen under this name.
     Snapshot(String),
+    /// Start a long job on the worker.
+    Start(super::worker::Job),
 }
 
 /// Replace the scenario by `f(scenario)` if it validates and the model can be computed;
@@ -139,6 +141,87 @@ pub fn execute(app: &mut App, line: &str) -> Result<Outcome, String> {
                 Ok(s)
             })?;
             done(format!("formulation {}", args[0]))
+        }
+        "shift" => {
+            let nums: Vec<f64> = args
+                .iter()
+                .map(|a| {
+                    a.parse::<f64>()
+                        .map_err(|_| format!("'{a}' is not a number"))
+                })
+                .collect::<Result<_, _>>()?;
+            let [fr, fi, tr, ti] = nums.as_slice() else {
+                return Err("usage: shift RE IM RE2 IM2 (a complex pair; IM > 0)".into());
+            };
+            let (fr, fi, tr, ti) = (*fr, fi.abs(), *tr, ti.abs());
+            transition(app, |s| {
+                let mut s = s.clone();
+                let c = s
+                    .control
+                    .get_or_insert_with(|| crate::scenario::ControlSpec {
+                        method: crate::scenario::Method::None,
+                        omega: None,
+                        zeta: None,
+                        design_theta2: None,
+                        angle_feedback: None,
+                        gains: None,
+                        base: None,
+                        shift: Vec::new(),
+                        targets: None,
+                        q: None,
+                        r: None,
+                    });
+                if c.method != crate::scenario::Method::SimonMitter {
+                    c.base = Some(match c.method {
+                        crate::scenario::Method::Grg => crate::scenario::Base::Grg,
+                        crate::scenario::Method::Gains => crate::scenario::Base::Gains,
+                        crate::scenario::Method::None => crate::scenario::Base::None,
+                        other => {
+                            return Err(format!(
+                                "shifts start from none, grg or gains, not {}",
+                                other.name()
+                            ));
+                        }
+                    });
+                    c.method = crate::scenario::Method::SimonMitter;
+                }
+                c.shift.push(crate::scenario::ShiftSpec {
+                    from: Some(vec![fr, fi]),
+                    to: Some(vec![tr, ti]),
+                    from_real: None,
+                    to_real: None,
+                });
+                Ok(s)
+            })?;
+            app.focus = Pane::Poles;
+            done(format!("shifted {fr}+{fi}j to {tr}+{ti}j"))
+        }
+        "sweep" => {
+            let [key, a, b, n] = args.as_slice() else {
+                return Err("usage: sweep KEY A B N".into());
+            };
+            let a: f64 = a
+                .parse()
+                .map_err(|_| format!("A = '{a}' is not a number"))?;
+            let b: f64 = b
+                .parse()
+                .map_err(|_| format!("B = '{b}' is not a number"))?;
+            let n: usize = n
+                .parse()
+                .map_err(|_| format!("N = '{n}' is not a whole number"))?;
+            if !(1..=100_000).contains(&n) {
+                return Err("N must be 1..=100000".into());
+            }
+            // Check the key once before starting: a bad key fails here, not in the worker.
+            app.scenario
+                .with_overrides(&[format!("{key}={a:?}")])
+                .map_err(|e| format!("{}: {}", e.key, e.message))?;
+            app.focus = Pane::RootLocus;
+            Ok(Outcome::Start(super::worker::Job::Sweep {
+                scenario: app.scenario.clone(),
+                key: key.to_string(),
+                values: crate::design::sweep::linspace(a, b, n),
+            }))
         }
         "loop" => {
             app.show_loop = match args.as_slice() {

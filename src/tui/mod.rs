@@ -10,6 +10,7 @@ pub mod panes;
 pub mod script;
 pub mod update;
 pub mod view;
+pub mod worker;
 
 use std::io::IsTerminal;
 use std::path::Path;
@@ -61,13 +62,50 @@ pub fn run(path: Option<&Path>, ascii: bool) -> Result<(), TuiError> {
 
 fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut app::App) -> Result<(), TuiError> {
     use crossterm::event::{self, Event, KeyEventKind};
+    use std::time::Duration;
+    let mut running: Option<worker::Running> = None;
     terminal.draw(|f| view::render(app, f))?;
     while !app.quit {
-        match event::read()? {
-            Event::Key(k) if k.kind != KeyEventKind::Release => {
-                if let Some(a) = action::map_key(app, k)
-                    && let Some(name) = update::update(app, a)
-                {
+        let mut effects = Vec::new();
+        // Block on input when idle; poll while a job runs so its progress shows.
+        let ready = match running {
+            Some(_) => event::poll(Duration::from_millis(50))?,
+            None => true,
+        };
+        if ready {
+            match event::read()? {
+                Event::Key(k) if k.kind != KeyEventKind::Release => {
+                    if let Some(a) = action::map_key(app, k) {
+                        effects.push(update::update(app, a));
+                    }
+                }
+                Event::Resize(_, _) => {}
+                _ => continue,
+            }
+        }
+        if let Some(r) = &running {
+            while let Ok(msg) = r.rx.try_recv() {
+                let a = match msg {
+                    worker::Msg::Progress(f) => action::Action::JobProgress(f),
+                    worker::Msg::Done(res) => {
+                        effects.push(update::update(app, action::Action::JobDone(res)));
+                        running = None;
+                        break;
+                    }
+                };
+                effects.push(update::update(app, a));
+            }
+        }
+        for e in effects {
+            match e {
+                update::Effect::None => {}
+                update::Effect::Cancel => {
+                    if let Some(r) = &running {
+                        r.cancel.store(true, std::sync::atomic::Ordering::Relaxed);
+                    }
+                }
+                update::Effect::Start(job) => running = Some(worker::spawn(job)),
+                update::Effect::Snapshot(name) => {
                     let size = terminal.size()?;
                     let text = script::screen_text(app, size.width, size.height);
                     let path = std::path::PathBuf::from(format!("{name}.txt"));
@@ -77,10 +115,11 @@ fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut app::App) -> Re
                     app.record(format!("snapshot {name}"), r);
                 }
             }
-            Event::Resize(_, _) => {}
-            _ => continue,
         }
         terminal.draw(|f| view::render(app, f))?;
+    }
+    if let Some(r) = running {
+        r.cancel.store(true, std::sync::atomic::Ordering::Relaxed);
     }
     Ok(())
 }

@@ -129,14 +129,16 @@ pub fn run_script(
             let mut snap = None;
             for ev in events {
                 if let Some(a) = map_key(app, ev) {
-                    snap = update(app, a).or(snap);
+                    let e = update(app, a);
+                    snap = effect(app, e).or(snap);
                 }
             }
             snap
         } else {
             let before = app.log.len();
-            let snap = update(app, super::action::Action::Run(line.to_string()));
-            if let Some(entry) = app.log.get(before)
+            let e = update(app, super::action::Action::Run(line.to_string()));
+            let snap = effect(app, e);
+            if let Some(entry) = app.log.iter().skip(before).find(|e| e.result.is_err())
                 && let Err(e) = &entry.result
             {
                 return Err(fail(e.clone()));
@@ -157,4 +159,19 @@ pub fn run_script(
         }
     }
     Ok(count)
+}
+
+/// Carry out an effect headless: jobs run to completion here (deterministic snapshots).
+fn effect(app: &mut App, e: super::update::Effect) -> Option<String> {
+    use super::update::Effect;
+    match e {
+        Effect::None | Effect::Cancel => None,
+        Effect::Snapshot(name) => Some(name),
+        Effect::Start(job) => {
+            let cancel = std::sync::atomic::AtomicBool::new(false);
+            let result = super::worker::run_job(&job, &mut |_| {}, &cancel);
+            let e = update(app, super::action::Action::JobDone(result));
+            effect(app, e)
+        }
+    }
 }

@@ -1,13 +1,27 @@
-//! The only place that changes the workbench state.
+//! The only place that changes the workbench state. It returns an [`Effect`] for what only
+//! the caller can do (it owns the terminal and the worker thread).
 
 use super::action::Action;
 use super::app::{App, Mode, Pane};
 use super::command::{self, Outcome};
+use super::worker::{Job, JobOutput};
 use crate::analysis::Loop;
 
-/// Apply an action. Returns a snapshot name when a command asked for one (the caller,
-/// which owns the terminal size, writes it).
-pub fn update(app: &mut App, action: Action) -> Option<String> {
+/// What the caller must do after an update.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Effect {
+    /// Nothing.
+    None,
+    /// Write a text snapshot of the screen under this name.
+    Snapshot(String),
+    /// Start a job on the worker.
+    Start(Job),
+    /// Cancel the running job.
+    Cancel,
+}
+
+/// Apply an action.
+pub fn update(app: &mut App, action: Action) -> Effect {
     match action {
         Action::ForceQuit => app.quit = true,
         Action::Quit => {
@@ -27,13 +41,17 @@ pub fn update(app: &mut App, action: Action) -> Option<String> {
             };
         }
         Action::Cancel => {
-            match app.mode {
+            let was = std::mem::replace(&mut app.mode, Mode::Normal);
+            match was {
                 Mode::Editing { .. } => app.status = "edit cancelled".into(),
                 Mode::Command { .. } => app.status = "command cancelled".into(),
                 Mode::ConfirmQuit => app.status = "quit cancelled".into(),
+                Mode::Normal if app.busy.is_some() => {
+                    app.status = "cancelling...".into();
+                    return Effect::Cancel;
+                }
                 _ => {}
             }
-            app.mode = Mode::Normal;
         }
         Action::NextPane | Action::PrevPane => {
             let n = Pane::ALL.len();
@@ -55,7 +73,7 @@ pub fn update(app: &mut App, action: Action) -> Option<String> {
         }
         Action::Up | Action::Down | Action::PageUp | Action::PageDown => {
             if matches!(app.mode, Mode::Editing { .. }) {
-                return None;
+                return Effect::None;
             }
             let step: isize = match action {
                 Action::Up => -1,
@@ -63,9 +81,22 @@ pub fn update(app: &mut App, action: Action) -> Option<String> {
                 Action::PageUp => -10,
                 _ => 10,
             };
-            let len = app.rows(app.focus);
-            let sel = &mut app.selection[app.focus.index()];
-            *sel = (*sel as isize + step).clamp(0, len.saturating_sub(1) as isize) as usize;
+            // In Sensitivity, up/down scroll the gains; the pole moves with h/l.
+            let pane = app.focus;
+            if pane == Pane::Sensitivity {
+                return Effect::None;
+            }
+            move_selection(app, pane, step);
+        }
+        Action::Left | Action::Right => {
+            if app.focus == Pane::Sensitivity && app.mode == Mode::Normal {
+                move_selection(
+                    app,
+                    Pane::Sensitivity,
+                    if action == Action::Left { -1 } else { 1 },
+                );
+                refresh_fd(app);
+            }
         }
         Action::ToggleLoop => {
             app.show_loop = match app.show_loop {
@@ -117,8 +148,49 @@ pub fn update(app: &mut App, action: Action) -> Option<String> {
         Action::Undo => return run(app, "undo"),
         Action::Redo => return run(app, "redo"),
         Action::Save => return run(app, "save"),
+        Action::JobProgress(f) => {
+            if let Some((label, _)) = &app.busy {
+                let label = label.clone();
+                app.status = format!("{label}: {:.0} % (Esc cancels)", 100.0 * f);
+                app.busy = Some((label, f));
+            }
+        }
+        Action::JobDone(result) => {
+            let label = app
+                .busy
+                .take()
+                .map(|(l, _)| l)
+                .unwrap_or_else(|| "job".into());
+            match result {
+                Ok(JobOutput::Sweep { key, points }) => {
+                    let n = points.len();
+                    let sel = Pane::RootLocus.index();
+                    app.selection[sel] = app.selection[sel].min(n.saturating_sub(1));
+                    app.locus = Some((key, points));
+                    app.record(label, Ok(format!("root locus: {n} points")));
+                }
+                Err(e) => app.record(label, Err(e)),
+            }
+        }
     }
-    None
+    Effect::None
+}
+
+fn move_selection(app: &mut App, pane: Pane, step: isize) {
+    let len = app.rows(pane);
+    let sel = &mut app.selection[pane.index()];
+    *sel = (*sel as isize + step).clamp(0, len.saturating_sub(1) as isize) as usize;
+}
+
+/// Compute the finite-difference check for the selected pole of the Sensitivity pane.
+fn refresh_fd(app: &mut App) {
+    let pole = app.selected(Pane::Sensitivity);
+    if app.sens_fd.as_ref().is_some_and(|(p, _)| *p == pole) {
+        return;
+    }
+    if let Ok(d) = &app.sens {
+        app.sens_fd = Some((pole, d.finite_differences(pole)));
+    }
 }
 
 fn focus(app: &mut App, p: Pane) {
@@ -126,13 +198,16 @@ fn focus(app: &mut App, p: Pane) {
         app.secondary = app.focus;
     }
     app.focus = p;
+    if p == Pane::Sensitivity {
+        refresh_fd(app);
+    }
 }
 
 /// Run a command line, record it in the history and the log.
-fn run(app: &mut App, line: &str) -> Option<String> {
+fn run(app: &mut App, line: &str) -> Effect {
     let line = line.trim().to_string();
     if line.is_empty() {
-        return None;
+        return Effect::None;
     }
     if app.history.last() != Some(&line) {
         app.history.push(line.clone());
@@ -141,11 +216,21 @@ fn run(app: &mut App, line: &str) -> Option<String> {
         Ok(Outcome::Done(msg)) => app.record(line, Ok(msg)),
         Ok(Outcome::Snapshot(name)) => {
             app.record(line, Ok(format!("snapshot {name}")));
-            return Some(name);
+            return Effect::Snapshot(name);
+        }
+        Ok(Outcome::Start(job)) => {
+            if let Some((label, _)) = &app.busy {
+                app.record(line, Err(format!("busy with {label}: wait or press Esc")));
+                return Effect::None;
+            }
+            app.busy = Some((job.label(), 0.0));
+            app.status = format!("{}: started (Esc cancels)", job.label());
+            app.history_pos = None;
+            return Effect::Start(job);
         }
         Err(e) => app.record(line, Err(e)),
     }
-    None
+    Effect::None
 }
 
 fn browse_history(app: &mut App, older: bool) {

@@ -1,10 +1,14 @@
 //! One file per pane, each with `render(app, frame, area, focused)`; [`render`] dispatches
 //! on the [`Pane`] enum.
 
+pub mod controllability;
 pub mod gains;
+pub mod locus;
 pub mod log;
 pub mod params;
 pub mod poles;
+pub mod sensitivity;
+pub mod table_view;
 
 use super::app::{App, Pane};
 use ratatui::Frame;
@@ -16,6 +20,9 @@ pub fn render(pane: Pane, app: &App, f: &mut Frame, area: Rect, focused: bool) {
         Pane::Parameters => params::render(app, f, area, focused),
         Pane::Poles => poles::render(app, f, area, focused),
         Pane::Gains => gains::render(app, f, area, focused),
+        Pane::Sensitivity => sensitivity::render(app, f, area, focused),
+        Pane::Controllability => controllability::render(app, f, area, focused),
+        Pane::RootLocus => locus::render(app, f, area, focused),
         Pane::Log => log::render(app, f, area, focused),
     }
 }

@@ -1,0 +1,36 @@
+//! Mode-controllability pane: |pᵢₖ| = |wᵢᴴ bₖ| for each pole and input (thesis 3.5: a small
+//! entry means the input barely moves that mode) and the eigenvalue condition numbers.
+
+use super::table_view::render_table;
+use crate::tui::app::{App, Pane};
+use crate::tui::view::block;
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::widgets::{Paragraph, Wrap};
+
+/// Draw the mode-controllability table.
+pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
+    match &app.modal_table {
+        None => {
+            let msg = app.sens.as_ref().err().cloned().unwrap_or_default();
+            f.render_widget(
+                Paragraph::new(msg).wrap(Wrap { trim: true }).block(block(
+                    app,
+                    "5 Controllability".into(),
+                    focused,
+                )),
+                area,
+            );
+        }
+        Some(t) => render_table(
+            app,
+            f,
+            area,
+            focused,
+            "5 Controllability - |W^H B|, condition".into(),
+            t,
+            &[5, 22, 10, 10, 10],
+            Some(app.selected(Pane::Controllability)),
+        ),
+    }
+}

@@ -1,0 +1,34 @@
+//! Sensitivity pane: ∂λ/∂k of the selected pole (h/l choose it) against every nonzero gain,
+//! from left and right eigenvectors (thesis 3.26-3.30), with the central finite difference
+//! beside each entry as an independent check.
+
+use super::table_view::render_table;
+use crate::tui::app::{App, Pane};
+use crate::tui::view::block;
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::widgets::{Paragraph, Wrap};
+
+/// Draw the sensitivity table of the selected pole.
+pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
+    match &app.sens {
+        Err(e) => f.render_widget(
+            Paragraph::new(e.clone())
+                .wrap(Wrap { trim: true })
+                .block(block(app, "4 Sensitivity".into(), focused)),
+            area,
+        ),
+        Ok(d) => {
+            let pole = app.selected(Pane::Sensitivity);
+            let t = d.table(&app.scenario, pole, app.sens_fd.as_ref());
+            let z = d.poles.get(pole).copied().unwrap_or_default();
+            let title = format!(
+                "4 Sensitivity - pole {}/{} = {} (h/l)",
+                pole + 1,
+                d.poles.len(),
+                crate::linalg::fmt_c(z)
+            );
+            render_table(app, f, area, focused, title, &t, &[6, 12, 12, 12, 12], None);
+        }
+    }
+}

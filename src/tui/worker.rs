@@ -1,0 +1,107 @@
+//! Long work off the UI thread: a job runs on a worker thread, reports progress through a
+//! channel, and stops when its cancel flag is set (Esc). The state's previous results stay
+//! until the new ones arrive. Scripts run the same jobs synchronously ([`run_job`]), so
+//! their snapshots are deterministic.
+
+use crate::design::sweep::{self, SweepPoint};
+use crate::scenario::Scenario;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+use std::sync::mpsc::{Receiver, Sender, channel};
+
+/// A unit of long work, with everything it needs (owned: it crosses threads).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Job {
+    /// Root locus of the dominant poles against a key.
+    Sweep {
+        /// The scenario at the start of the sweep.
+        scenario: Scenario,
+        /// Key path varied.
+        key: String,
+        /// Values.
+        values: Vec<f64>,
+    },
+}
+
+impl Job {
+    /// A short label for the status line and the log.
+    pub fn label(&self) -> String {
+        match self {
+            Job::Sweep { key, values, .. } => format!("sweep {key} ({} points)", values.len()),
+        }
+    }
+}
+
+/// What a job produced.
+#[derive(Debug, Clone, PartialEq)]
+pub enum JobOutput {
+    /// A root locus.
+    Sweep {
+        /// Key path varied.
+        key: String,
+        /// The points.
+        points: Vec<SweepPoint>,
+    },
+}
+
+/// A message from the worker.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Msg {
+    /// Fraction done, 0..=1.
+    Progress(f64),
+    /// Finished (or failed, or cancelled).
+    Done(Result<JobOutput, String>),
+}
+
+/// Run a job to the end on this thread.
+pub fn run_job(
+    job: &Job,
+    progress: &mut dyn FnMut(f64),
+    cancel: &AtomicBool,
+) -> Result<JobOutput, String> {
+    match job {
+        Job::Sweep {
+            scenario,
+            key,
+            values,
+        } => {
+            let mut p = |done: usize, total: usize| progress(done as f64 / total.max(1) as f64);
+            let points = sweep::sweep_key(scenario, key, values, &mut p, cancel)
+                .map_err(|e| e.to_string())?;
+            Ok(JobOutput::Sweep {
+                key: key.clone(),
+                points,
+            })
+        }
+    }
+}
+
+/// A running job: its messages and its cancel flag.
+#[derive(Debug)]
+pub struct Running {
+    /// Messages from the worker thread.
+    pub rx: Receiver<Msg>,
+    /// Set to stop the job.
+    pub cancel: Arc<AtomicBool>,
+}
+
+/// Start a job on a new thread.
+pub fn spawn(job: Job) -> Running {
+    let (tx, rx): (Sender<Msg>, Receiver<Msg>) = channel();
+    let cancel = Arc::new(AtomicBool::new(false));
+    let flag = cancel.clone();
+    std::thread::spawn(move || {
+        let ptx = tx.clone();
+        let mut last = -1.0;
+        let mut progress = |f: f64| {
+            // Throttle: one message per percent.
+            if f - last >= 0.01 || f >= 1.0 {
+                last = f;
+                let _ = ptx.send(Msg::Progress(f));
+            }
+        };
+        let result = run_job(&job, &mut progress, &flag);
+        let _ = tx.send(Msg::Done(result));
+    });
+    Running { rx, cancel }
+}
