@@ -548,5 +548,9 @@ fn literal_thesis_formulas_bracket_our_first_roots() {
     assert!(den(p1 * (1.0 - 1e-6)) * den(p1 * (1.0 + 1e-6)) < 0.0);
     let t = beam.transfer_matrix(400.0);
     let m = nalgebra::Matrix4::from_fn(|i, j| t[i][j]);
-    assert!((m.determinant() - 1.0).abs() < 1e-6, "det = {}", m.determinant());
+    assert!(
+        (m.determinant() - 1.0).abs() < 1e-6,
+        "det = {}",
+        m.determinant()
+    );
 }

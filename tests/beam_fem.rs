@@ -85,7 +85,12 @@ fn fem_poles(f: &Fem) -> Vec<f64> {
     let a = 0.5 * (&a + a.transpose());
     let vals: Vec<f64> = a.symmetric_eigenvalues().iter().copied().collect();
     let top = vals.iter().fold(0.0f64, |m, l| m.max(l.abs()));
-    sorted(vals.into_iter().filter(|l| *l > 1e-12 * top).map(f64::sqrt).collect())
+    sorted(
+        vals.into_iter()
+            .filter(|l| *l > 1e-12 * top)
+            .map(f64::sqrt)
+            .collect(),
+    )
 }
 
 /// Real zeros s > 0 of tip displacement / base torque of the FE model.

@@ -46,7 +46,7 @@ pub enum Outcome {
     /// Write a text snapshot of the screen under this name.
     Snapshot(String),
     /// Start a long job on the worker.
-    Start(super::worker::Job),
+    Start(Box<super::worker::Job>),
 }
 
 /// Replace the scenario by `f(scenario)` if it validates and the model can be computed;
@@ -217,11 +217,11 @@ pub fn execute(app: &mut App, line: &str) -> Result<Outcome, String> {
                 .with_overrides(&[format!("{key}={a:?}")])
                 .map_err(|e| format!("{}: {}", e.key, e.message))?;
             app.focus = Pane::RootLocus;
-            Ok(Outcome::Start(super::worker::Job::Sweep {
+            Ok(Outcome::Start(Box::new(super::worker::Job::Sweep {
                 scenario: app.scenario.clone(),
                 key: key.to_string(),
                 values: crate::design::sweep::linspace(a, b, n),
-            }))
+            })))
         }
         "loop" => {
             app.show_loop = match args.as_slice() {

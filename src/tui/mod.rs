@@ -104,7 +104,7 @@ fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut app::App) -> Re
                         r.cancel.store(true, std::sync::atomic::Ordering::Relaxed);
                     }
                 }
-                update::Effect::Start(job) => running = Some(worker::spawn(job)),
+                update::Effect::Start(job) => running = Some(worker::spawn(*job)),
                 update::Effect::Snapshot(name) => {
                     let size = terminal.size()?;
                     let text = script::screen_text(app, size.width, size.height);

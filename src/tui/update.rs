@@ -15,7 +15,7 @@ pub enum Effect {
     /// Write a text snapshot of the screen under this name.
     Snapshot(String),
     /// Start a job on the worker.
-    Start(Job),
+    Start(Box<Job>),
     /// Cancel the running job.
     Cancel,
 }

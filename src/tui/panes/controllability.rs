@@ -1,7 +1,7 @@
 //! Mode-controllability pane: |pᵢₖ| = |wᵢᴴ bₖ| for each pole and input (thesis 3.5: a small
 //! entry means the input barely moves that mode) and the eigenvalue condition numbers.
 
-use super::table_view::render_table;
+use super::table_view::{View, render_table};
 use crate::tui::app::{App, Pane};
 use crate::tui::view::block;
 use ratatui::Frame;
@@ -27,10 +27,12 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
             f,
             area,
             focused,
-            "5 Controllability - |W^H B|, condition".into(),
             t,
-            &[5, 22, 10, 10, 10],
-            Some(app.selected(Pane::Controllability)),
+            View {
+                title: "5 Controllability - |W^H B|, condition".into(),
+                widths: &[5, 22, 10, 10, 10],
+                selected: Some(app.selected(Pane::Controllability)),
+            },
         ),
     }
 }

@@ -1,7 +1,7 @@
 //! Root-locus pane: the dominant poles of the last `:sweep` on a Canvas (Re horizontal,
 //! Im vertical; the selected value's poles drawn bold), and the table below it.
 
-use super::table_view::render_table;
+use super::table_view::{View, render_table};
 use crate::tui::app::{App, Pane, locus_table};
 use crate::tui::view::block;
 use ratatui::Frame;
@@ -98,9 +98,11 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         f,
         table,
         focused,
-        format!("{} points", points.len()),
         &t,
-        &[8, 10, 10, 10, 10, 9],
-        Some(sel),
+        View {
+            title: format!("{} points", points.len()),
+            widths: &[8, 10, 10, 10, 10, 9],
+            selected: Some(sel),
+        },
     );
 }

@@ -2,7 +2,7 @@
 //! from left and right eigenvectors (thesis 3.26-3.30), with the central finite difference
 //! beside each entry as an independent check.
 
-use super::table_view::render_table;
+use super::table_view::{View, render_table};
 use crate::tui::app::{App, Pane};
 use crate::tui::view::block;
 use ratatui::Frame;
@@ -28,7 +28,18 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
                 d.poles.len(),
                 crate::linalg::fmt_c(z)
             );
-            render_table(app, f, area, focused, title, &t, &[6, 12, 12, 12, 12], None);
+            render_table(
+                app,
+                f,
+                area,
+                focused,
+                &t,
+                View {
+                    title,
+                    widths: &[6, 12, 12, 12, 12],
+                    selected: None,
+                },
+            );
         }
     }
 }

@@ -9,17 +9,23 @@ use ratatui::layout::{Constraint, Rect};
 use ratatui::style::{Modifier, Style};
 use ratatui::widgets::{Cell, Row, TableState};
 
-/// Draw `t` with `title`; `widths[j]` is column j's width in characters.
-pub fn render_table(
-    app: &App,
-    f: &mut Frame,
-    area: Rect,
-    focused: bool,
-    title: String,
-    t: &Table,
-    widths: &[u16],
-    selected: Option<usize>,
-) {
+/// How to show a table: title, column widths in characters, selected row.
+pub struct View<'a> {
+    /// Pane title.
+    pub title: String,
+    /// Width of each column.
+    pub widths: &'a [u16],
+    /// Highlighted row.
+    pub selected: Option<usize>,
+}
+
+/// Draw `t` as `view` says.
+pub fn render_table(app: &App, f: &mut Frame, area: Rect, focused: bool, t: &Table, view: View) {
+    let View {
+        title,
+        widths,
+        selected,
+    } = view;
     let header = Row::new(
         t.columns
             .iter()
