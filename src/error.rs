@@ -48,4 +48,7 @@ pub enum ModelError {
     /// A linear-algebra failure.
     #[error(transparent)]
     Linalg(#[from] crate::linalg::LinalgError),
+    /// A transfer-matrix beam failure.
+    #[error(transparent)]
+    Beam(#[from] crate::model::tmm::BeamError),
 }

@@ -7,13 +7,16 @@
 //! - [`scenario`]: the TOML scenario format: load, validate, override, save.
 //! - [`linalg`]: the one bridge to faer: sorted, normalized eigen-decompositions.
 //! - [`model`]: clamped-free modes, the two-link arm, the rigid pendulum, beams.
-//! - [`design`]: controllers (u = K x): explicit gains, general rigid gains.
+//! - [`design`]: controllers (u = K x) and studies: general rigid gains, Simon-Mitter,
+//!   robust placement, LQR, sensitivities, root loci, bandwidth, failure analysis.
 //! - [`analysis`]: pole tables and other results shared by CLI and workbench.
+//! - [`beam`]: a scenario's `[beam]` as a transfer-matrix chain; root and shape tables.
 //! - [`table`]: one table type rendered as aligned text, CSV and JSON.
 //! - [`plot`]: textplots charts as strings.
 #![forbid(unsafe_code)]
 
 pub mod analysis;
+pub mod beam;
 pub mod cli;
 pub mod design;
 pub mod error;

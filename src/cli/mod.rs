@@ -11,6 +11,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use serde_json::json;
 use std::path::{Path, PathBuf};
 
+pub mod beam;
 pub mod design;
 
 /// flexarm: a terminal workbench for modelling and controlling flexible robot arms.
@@ -119,6 +120,16 @@ pub enum Command {
     Failures(Common),
     /// The scenario's controller in the 1974 and the consistent formulation side by side.
     Compare(Common),
+    /// Transfer-matrix poles and zeros of a beam scenario.
+    Beam {
+        #[command(flatten)]
+        common: Common,
+        /// Also print the mode shape at every pole.
+        #[arg(long)]
+        mode_shapes: bool,
+    },
+    /// Taper tools: the constant-I_y family and the normalized-zero design.
+    Taper(beam::TaperArgs),
     /// Run workbench commands headless (one per line), writing `snapshot NAME` screens.
     Script {
         /// The scenario to start from.
@@ -257,6 +268,17 @@ pub fn execute(cmd: &Command) -> Result<(String, Option<PathBuf>), CliError> {
             design::compare(&load(&c.scenario, &c.sets)?, c.format)?,
             c.out.clone(),
         )),
+        Command::Beam {
+            common: c,
+            mode_shapes,
+        } => {
+            let s = load(&c.scenario, &c.sets)?;
+            Ok((
+                beam::beam_command(&s, *mode_shapes, c.format)?,
+                c.out.clone(),
+            ))
+        }
+        Command::Taper(a) => Ok((beam::taper_command(a)?, None)),
         Command::Completions { shell } => {
             use clap::CommandFactory;
             let mut buf = Vec::new();
