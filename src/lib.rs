@@ -11,6 +11,8 @@
 //!   robust placement, LQR, sensitivities, root loci, bandwidth, failure analysis.
 //! - [`analysis`]: pole tables and other results shared by CLI and workbench.
 //! - [`beam`]: a scenario's `[beam]` as a transfer-matrix chain; root and shape tables.
+//! - [`sim`]: nonlinear and linear time simulation (RK4, Dopri5/Dop853, exact), inputs,
+//!   outputs (tip, deflection, energy, nonlinear share).
 //! - [`table`]: one table type rendered as aligned text, CSV and JSON.
 //! - [`plot`]: textplots charts as strings.
 #![forbid(unsafe_code)]
@@ -24,6 +26,7 @@ pub mod linalg;
 pub mod model;
 pub mod plot;
 pub mod scenario;
+pub mod sim;
 pub mod table;
 #[cfg(feature = "tui")]
 pub mod tui;

@@ -1,7 +1,7 @@
 //! ASCII time plots through textplots, returned as a String (textplots' `display()` prints,
 //! which the workbench must never do). Sizes are clamped so that tiny areas never panic.
 
-use textplots::{Chart, Plot, Shape};
+use textplots::{Chart, LabelBuilder, LabelFormat, Plot, Shape};
 
 /// A line chart of `points` (x, y) in a text area of `cols` × `rows` characters.
 pub fn line_chart(points: &[(f64, f64)], cols: u16, rows: u16) -> String {
@@ -22,6 +22,9 @@ pub fn line_chart(points: &[(f64, f64)], cols: u16, rows: u16) -> String {
     let shape = Shape::Lines(&pts);
     let mut chart = Chart::new(w, h, xmin as f32, xmax as f32);
     let c = chart.lineplot(&shape);
+    c.x_label_format(LabelFormat::Custom(Box::new(|x| {
+        crate::table::fmt_num(x as f64)
+    })));
     c.axis();
     c.figures();
     c.to_string()

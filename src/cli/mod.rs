@@ -13,6 +13,7 @@ use std::path::{Path, PathBuf};
 
 pub mod beam;
 pub mod design;
+pub mod sim;
 
 /// flexarm: a terminal workbench for modelling and controlling flexible robot arms.
 #[derive(Debug, Parser)]
@@ -130,6 +131,8 @@ pub enum Command {
     },
     /// Taper tools: the constant-I_y family and the normalized-zero design.
     Taper(beam::TaperArgs),
+    /// Time response of the scenario's [simulation] (CSV by default).
+    Simulate(sim::SimArgs),
     /// Run workbench commands headless (one per line), writing `snapshot NAME` screens.
     Script {
         /// The scenario to start from.
@@ -279,6 +282,7 @@ pub fn execute(cmd: &Command) -> Result<(String, Option<PathBuf>), CliError> {
             ))
         }
         Command::Taper(a) => Ok((beam::taper_command(a)?, None)),
+        Command::Simulate(a) => Ok((sim::simulate_command(a)?, a.out.clone())),
         Command::Completions { shell } => {
             use clap::CommandFactory;
             let mut buf = Vec::new();

@@ -21,6 +21,81 @@ use crate::error::ModelError;
 use crate::model::arm::{ArmParams, KineticEnergy};
 use crate::model::modes::LinkModes;
 use nalgebra::{DMatrix, DVector};
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// The arithmetic the mass-matrix assembly needs: `f64`, and the forward-mode dual numbers
+/// of the simulator (so that ∂M/∂ξ comes from the very code that builds M).
+pub trait MassScalar:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+{
+    /// A constant (zero derivative part).
+    fn cst(x: f64) -> Self;
+    /// (sin x, cos x).
+    fn sin_cos(self) -> (Self, Self);
+    /// Exactly zero, derivative parts included (terms with a zero factor are skipped).
+    fn is_zero(self) -> bool;
+}
+
+impl MassScalar for f64 {
+    fn cst(x: f64) -> f64 {
+        x
+    }
+    fn sin_cos(self) -> (f64, f64) {
+        f64::sin_cos(self)
+    }
+    fn is_zero(self) -> bool {
+        self == 0.0
+    }
+}
+
+/// A consumer of the mass-matrix terms of [`TwoLink::assemble_mass`].
+pub trait MassSink<T> {
+    /// M += c r sᵀ (r, s of length 2N + 2).
+    fn outer(&mut self, c: T, r: &[T], s: &[T]);
+    /// M_ii += v.
+    fn diag(&mut self, i: usize, v: T);
+}
+
+/// The sink that accumulates M itself.
+struct MatrixSink(DMatrix<f64>);
+
+impl MassSink<f64> for MatrixSink {
+    fn outer(&mut self, c: f64, r: &[f64], s: &[f64]) {
+        // Same operation order as nalgebra's `ger`: m_ij += (c s_j) r_i.
+        for (j, sj) in s.iter().enumerate() {
+            let v = c * sj;
+            if v != 0.0 {
+                for (i, ri) in r.iter().enumerate() {
+                    self.0[(i, j)] += v * ri;
+                }
+            }
+        }
+    }
+    fn diag(&mut self, i: usize, v: f64) {
+        self.0[(i, i)] += v;
+    }
+}
+
+/// Σ_k c_k · ρ_k over rows, elementwise.
+fn comb<T: MassScalar>(terms: &[(&Vec<T>, T)]) -> Vec<T> {
+    let n = terms.first().map(|t| t.0.len()).unwrap_or(0);
+    (0..n)
+        .map(|i| {
+            let mut acc = terms[0].0[i] * terms[0].1;
+            for (r, c) in &terms[1..] {
+                acc = acc + r[i] * *c;
+            }
+            acc
+        })
+        .collect()
+}
+
+/// Σ a_i x_i with constant a.
+fn dot_t<T: MassScalar>(a: &[f64], x: &[T]) -> T {
+    a.iter()
+        .zip(x)
+        .fold(T::cst(0.0), |acc, (ai, xi)| acc + T::cst(*ai) * *xi)
+}
 
 /// A two-link arm with its modal constants precomputed.
 #[derive(Debug, Clone)]
@@ -89,12 +164,8 @@ impl TwoLink {
         r
     }
 
-    fn dot(a: &[f64], b: &[f64]) -> f64 {
-        a.iter().zip(b).map(|(x, y)| x * y).sum()
-    }
-
     /// Modal coordinates of link 1 and link 2 within ξ.
-    fn split<'a>(&self, xi: &'a [f64]) -> (&'a [f64], &'a [f64]) {
+    fn split<'a, T>(&self, xi: &'a [T]) -> (&'a [T], &'a [T]) {
         let n = self.n();
         (&xi[2..2 + n], &xi[2 + n..2 + 2 * n])
     }
@@ -102,91 +173,121 @@ impl TwoLink {
     /// Mass matrix M(ξ), (2N+2) square, symmetric [kg m² … kg]; depends on θ2 and the modal
     /// coordinates only. `xi` has length 2N + 2.
     pub fn mass_matrix(&self, xi: &[f64]) -> DMatrix<f64> {
+        let n = self.dof();
+        let mut sink = MatrixSink(DMatrix::zeros(n, n));
+        self.assemble_mass(xi, &mut sink);
+        sink.0
+    }
+
+    /// The mass-matrix assembly over any [`MassScalar`], fed term by term to a [`MassSink`]:
+    /// the same code gives M (f64), and with forward-mode dual numbers ∂M/∂ξ, Ṁ ξ̇ or
+    /// ∂(ξ̇ᵀMξ̇)/∂ξ exactly (the simulator's Christoffel terms). Every term is
+    /// `c r sᵀ` (rows r, s over ξ) or a diagonal entry.
+    pub fn assemble_mass<T: MassScalar, S: MassSink<T>>(&self, xi: &[T], sink: &mut S) {
         let p = &self.params;
         let [k1, k2] = &self.links;
         let [l1p, l2p] = p.links;
         let (l1, l2) = (l1p.length, l2p.length);
         let (m1, m2, mj, mp) = (l1p.mass(), l2p.mass(), p.joint_mass, p.payload.mass);
         let full = p.formulation.kinetic_energy == KineticEnergy::Full;
+        let c = T::cst;
         let (s2, c2) = xi[1].sin_cos();
         let (q1, q2) = self.split(xi);
-        let w = Self::dot(&k1.tip, q1);
-        let u2e = Self::dot(&k2.tip, q2);
-        let beta = Self::dot(&k2.slope, q2);
-        let s2int = Self::dot(&k2.nq, q2);
+        let w = dot_t(&k1.tip, q1);
+        let u2e = dot_t(&k2.tip, q2);
+        let beta = dot_t(&k2.slope, q2);
+        let s2int = dot_t(&k2.nq, q2);
 
-        let e1 = self.unit(0);
-        let psi = &e1 + self.unit(1);
-        let a = &e1 * (-w);
-        let b = &e1 * l1 + self.modal_row(0, &k1.tip);
-        let nw1 = self.modal_row(0, &k1.nw);
-        let nw2 = self.modal_row(1, &k2.nw);
-        let u2dot = self.modal_row(1, &k2.tip);
-        let betar = self.modal_row(1, &k2.slope);
-        let s2dot = self.modal_row(1, &k2.nq);
+        let e1 = self.unit_t::<T>(0);
+        let psi = comb(&[(&e1, c(1.0)), (&self.unit_t(1), c(1.0))]);
+        let a = comb(&[(&e1, -w)]);
+        let b = comb(&[(&e1, c(l1)), (&self.modal_row_t(0, &k1.tip), c(1.0))]);
+        let nw1 = self.modal_row_t::<T>(0, &k1.nw);
+        let nw2 = self.modal_row_t::<T>(1, &k2.nw);
+        let u2dot = self.modal_row_t::<T>(1, &k2.tip);
+        let betar = self.modal_row_t::<T>(1, &k2.slope);
+        let s2dot = self.modal_row_t::<T>(1, &k2.nq);
 
-        let n = self.dof();
-        let mut m = DMatrix::<f64>::zeros(n, n);
-        let add = |m: &mut DMatrix<f64>, c: f64, r: &DVector<f64>| {
-            if c != 0.0 {
-                m.ger(c, r, r, 1.0);
+        let add = |m: &mut S, c: T, r: &[T]| {
+            if !c.is_zero() {
+                m.outer(c, r, r);
             }
         };
-        let sym = |m: &mut DMatrix<f64>, c: f64, r: &DVector<f64>, s: &DVector<f64>| {
-            if c != 0.0 {
-                m.ger(c, r, s, 1.0);
-                m.ger(c, s, r, 1.0);
+        let sym = |m: &mut S, c: T, r: &[T], s: &[T]| {
+            if !c.is_zero() {
+                m.outer(c, r, s);
+                m.outer(c, s, r);
             }
         };
-        let q1sq: f64 = q1.iter().map(|x| x * x).sum();
-        let q2sq: f64 = q2.iter().map(|x| x * x).sum();
+        let sq = |q: &[T]| q.iter().fold(c(0.0), |acc, x| acc + *x * *x);
+        let (q1sq, q2sq) = (sq(q1), sq(q2));
+        let zero = c(0.0);
 
         // Link 1 and the shoulder motor rotor.
-        let i1 = l1p.root_inertia() + p.motor_inertia + if full { m1 * q1sq } else { 0.0 };
-        add(&mut m, i1, &e1);
-        sym(&mut m, 1.0, &e1, &nw1);
+        let i1 = c(l1p.root_inertia() + p.motor_inertia) + if full { c(m1) * q1sq } else { zero };
+        add(sink, i1, &e1);
+        sym(sink, c(1.0), &e1, &nw1);
         for i in 0..self.n() {
-            m[(2 + i, 2 + i)] += k1.modal_mass;
-            m[(2 + self.n() + i, 2 + self.n() + i)] += k2.modal_mass;
+            sink.diag(2 + i, c(k1.modal_mass));
+            sink.diag(2 + self.n() + i, c(k2.modal_mass));
         }
         // Elbow lumped mass.
-        add(&mut m, mj, &b);
+        add(sink, c(mj), &b);
         if full {
-            add(&mut m, mj, &a);
+            add(sink, c(mj), &a);
         }
         // Link 2.
-        add(&mut m, m2, &a);
-        add(&mut m, m2, &b);
+        add(sink, c(m2), &a);
+        add(sink, c(m2), &b);
         add(
-            &mut m,
-            l2p.root_inertia() + if full { m2 * q2sq } else { 0.0 },
+            sink,
+            c(l2p.root_inertia()) + if full { c(m2) * q2sq } else { zero },
             &psi,
         );
-        sym(&mut m, 1.0, &psi, &nw2);
-        let ca = &a * c2 + &b * s2;
-        let cb = &a * (-s2) + &b * c2;
-        sym(&mut m, -s2int, &ca, &psi);
-        sym(&mut m, 1.0, &cb, &(s2dot + &psi * (0.5 * m2 * l2)));
+        sym(sink, c(1.0), &psi, &nw2);
+        let ca = comb(&[(&a, c2), (&b, s2)]);
+        let cb = comb(&[(&a, -s2), (&b, c2)]);
+        sym(sink, -s2int, &ca, &psi);
+        sym(
+            sink,
+            c(1.0),
+            &cb,
+            &comb(&[(&s2dot, c(1.0)), (&psi, c(0.5 * m2 * l2))]),
+        );
         // Payload: translation of the tip of link 2 ...
-        let pr = &ca - &psi * u2e;
-        let qr = &cb + &u2dot + &psi * l2;
-        add(&mut m, mp, &pr);
-        add(&mut m, mp, &qr);
+        let pr = comb(&[(&ca, c(1.0)), (&psi, -u2e)]);
+        let qr = comb(&[(&cb, c(1.0)), (&u2dot, c(1.0)), (&psi, c(l2))]);
+        add(sink, c(mp), &pr);
+        add(sink, c(mp), &qr);
         // ... and its rotation and centre-of-mass offset.
         let pay = p.payload;
         let d = pay.offset();
         if full {
-            let phip = &psi + &betar;
+            let phip = comb(&[(&psi, c(1.0)), (&betar, c(1.0))]);
             let (sb, cbeta) = beta.sin_cos();
-            let e = &pr * (-sb) + &qr * cbeta;
-            sym(&mut m, mp * d, &phip, &e);
-            add(&mut m, pay.inertia + mp * d * d, &phip);
+            let e = comb(&[(&pr, -sb), (&qr, cbeta)]);
+            sym(sink, c(mp * d), &phip, &e);
+            add(sink, c(pay.inertia + mp * d * d), &phip);
         } else {
-            add(&mut m, -mp * u2e * u2e, &psi);
-            add(&mut m, mp * (2.0 * l2 * d + d * d) + pay.inertia, &psi);
-            add(&mut m, pay.tip_inertia(), &betar);
+            add(sink, c(-mp) * u2e * u2e, &psi);
+            add(sink, c(mp * (2.0 * l2 * d + d * d) + pay.inertia), &psi);
+            add(sink, c(pay.tip_inertia()), &betar);
         }
-        m
+    }
+
+    fn unit_t<T: MassScalar>(&self, i: usize) -> Vec<T> {
+        let mut r = vec![T::cst(0.0); self.dof()];
+        r[i] = T::cst(1.0);
+        r
+    }
+
+    fn modal_row_t<T: MassScalar>(&self, link: usize, values: &[f64]) -> Vec<T> {
+        let mut r = vec![T::cst(0.0); self.dof()];
+        let off = 2 + link * self.n();
+        for (i, v) in values.iter().enumerate() {
+            r[off + i] = T::cst(*v);
+        }
+        r
     }
 
     /// Kinetic energy ½ ξ̇ᵀ M(ξ) ξ̇ [J].

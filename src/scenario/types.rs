@@ -357,6 +357,10 @@ pub struct SimulationSpec {
     /// dopri5 absolute tolerance.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub atol: Option<f64>,
+    /// Symmetric torque limit per joint [shoulder, elbow] (flexarm extension), in the
+    /// scenario's torque unit.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub torque_limit: Option<Vec<f64>>,
     /// The input.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub input: Option<InputSpec>,

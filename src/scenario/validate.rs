@@ -96,6 +96,17 @@ impl Scenario {
             if let Some(a) = s.atol {
                 positive("simulation.atol", a)?;
             }
+            if let Some(l) = &s.torque_limit {
+                if l.len() != 2 {
+                    return err(
+                        "simulation.torque_limit",
+                        format!("needs 2 values (got {})", l.len()),
+                    );
+                }
+                for (i, x) in l.iter().enumerate() {
+                    positive(&format!("simulation.torque_limit[{i}]"), *x)?;
+                }
+            }
             if let Some(i) = &s.input {
                 finite("simulation.input.magnitude", i.magnitude)?;
                 if let Some(st) = &i.state {

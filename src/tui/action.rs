@@ -149,6 +149,7 @@ pub fn hints(app: &App) -> String {
                 Pane::Poles => "o open/closed  ",
                 Pane::Sensitivity => "h/l pole  ",
                 Pane::RootLocus => ":sweep KEY A B N  ",
+                Pane::Beam => "j/k mode shape  ",
                 _ => "",
             };
             format!("q quit  ? help  : command  Tab pane  j/k move  {pane}x export  u undo  w save")

@@ -26,19 +26,22 @@ pub enum Pane {
     Controllability,
     /// Root locus of the dominant poles from the last sweep.
     RootLocus,
+    /// Transfer-matrix beam: elements, poles and zeros, pole-zero map, mode shape.
+    Beam,
     /// Every action with its result or error.
     Log,
 }
 
 impl Pane {
     /// All panes in Tab order.
-    pub const ALL: [Pane; 7] = [
+    pub const ALL: [Pane; 8] = [
         Pane::Parameters,
         Pane::Poles,
         Pane::Gains,
         Pane::Sensitivity,
         Pane::Controllability,
         Pane::RootLocus,
+        Pane::Beam,
         Pane::Log,
     ];
     /// Title shown on the pane.
@@ -50,6 +53,7 @@ impl Pane {
             Pane::Sensitivity => "Sensitivity",
             Pane::Controllability => "Controllability",
             Pane::RootLocus => "Root locus",
+            Pane::Beam => "Beam",
             Pane::Log => "Log",
         }
     }
@@ -74,6 +78,7 @@ impl Pane {
             Pane::Sensitivity => "sensitivity",
             Pane::Controllability => "controllability",
             Pane::RootLocus => "locus",
+            Pane::Beam => "beam",
             Pane::Log => "log",
         }
     }
@@ -147,6 +152,8 @@ pub struct App {
     pub modal_table: Option<Table>,
     /// The last root locus: key and points.
     pub locus: Option<(String, Vec<SweepPoint>)>,
+    /// The beam views, for a `[beam]` scenario (or why they could not be computed).
+    pub beam: Option<Result<BeamView, String>>,
     /// The job running on the worker thread: label and fraction done.
     pub busy: Option<(String, f64)>,
     /// Which loop the Poles pane shows.
@@ -196,6 +203,7 @@ impl App {
             modal_table: None,
             locus: None,
             busy: None,
+            beam: None,
             show_loop: Loop::Closed,
             focus: Pane::Parameters,
             secondary: Pane::Gains,
@@ -263,8 +271,26 @@ impl App {
         self.fields = fields(&self.scenario);
         let p = Pane::Parameters.index();
         self.selection[p] = self.selection[p].min(self.fields.len().saturating_sub(1));
+        self.beam = self
+            .scenario
+            .beam
+            .as_ref()
+            .map(|_| BeamView::of(&self.scenario));
+        if self.beam.is_some() && self.focus != Pane::Parameters && self.focus != Pane::Log {
+            self.focus = Pane::Beam;
+        }
+        if let Some(Err(e)) = &self.beam {
+            let e = e.clone();
+            self.results = Err(e.clone());
+            self.open_table = None;
+            self.closed_table = None;
+            self.gains_table = None;
+            self.modal_table = None;
+            self.sens = Err(e.clone());
+            return Err(e);
+        }
         if self.scenario.arm.is_none() {
-            let msg = "this scenario describes a beam: the arm panes do not apply".to_string();
+            let msg = "this scenario describes a beam: see the Beam pane (8)".to_string();
             self.results = Err(msg.clone());
             self.open_table = None;
             self.closed_table = None;
@@ -365,6 +391,10 @@ impl App {
             }),
             Pane::Controllability => self.modal_table.clone(),
             Pane::RootLocus => self.locus.as_ref().map(|(k, pts)| locus_table(k, pts)),
+            Pane::Beam => match &self.beam {
+                Some(Ok(b)) => Some(b.roots.clone()),
+                _ => None,
+            },
             Pane::Log => {
                 let mut t = Table::new("log", &[("index", ""), ("action", ""), ("result", "")]);
                 for (i, e) in self.log.iter().enumerate() {
@@ -392,6 +422,10 @@ impl App {
             Pane::Sensitivity => self.sens.as_ref().map(|d| d.poles.len()).unwrap_or(0),
             Pane::Controllability => self.modal_table.as_ref().map(|t| t.rows.len()).unwrap_or(0),
             Pane::RootLocus => self.locus.as_ref().map(|(_, p)| p.len()).unwrap_or(0),
+            Pane::Beam => match &self.beam {
+                Some(Ok(b)) => b.shapes.len(),
+                _ => 0,
+            },
             Pane::Log => self.log.len(),
         }
     }
@@ -658,4 +692,55 @@ pub fn locus_table(key: &str, points: &[SweepPoint]) -> Table {
         ]);
     }
     t
+}
+
+/// Everything the Beam pane shows, computed when the scenario changes.
+#[derive(Debug, Clone)]
+pub struct BeamView {
+    /// Poles, zeros, z/p1, collocated zeros.
+    pub roots: Table,
+    /// The element chain.
+    pub elements: Table,
+    /// Order of poles and zeros, e.g. "z1 p1 p2 z2", and where it breaks.
+    pub pattern: (String, Vec<usize>),
+    /// Poles ω and zeros s (rad/s) for the pole-zero map.
+    pub poles: Vec<f64>,
+    /// Non-collocated zeros s (real axis).
+    pub zeros: Vec<f64>,
+    /// Mode shape at each pole: (x, displacement) points.
+    pub shapes: Vec<(f64, Vec<(f64, f64)>)>,
+    /// Beam length.
+    pub length: f64,
+}
+
+impl BeamView {
+    /// Search the beam of a scenario and prepare its views.
+    pub fn of(s: &Scenario) -> Result<BeamView, String> {
+        let a = crate::beam::analyze(s).map_err(|e| e.to_string())?;
+        let shapes = a
+            .beam
+            .mode_shapes(&a.poles, 4)
+            .map_err(|e| e.to_string())?
+            .into_iter()
+            .map(|m| {
+                (
+                    m.omega,
+                    m.points.iter().map(|p| (p.x, p.displacement)).collect(),
+                )
+            })
+            .collect();
+        Ok(BeamView {
+            roots: crate::beam::roots_table(s, &a),
+            elements: crate::beam::elements_table(&a),
+            pattern: crate::beam::pattern(&a),
+            poles: a.poles.roots.clone(),
+            zeros: a
+                .zeros
+                .as_ref()
+                .map(|z| z.roots.clone())
+                .unwrap_or_default(),
+            shapes,
+            length: a.beam.length(),
+        })
+    }
 }

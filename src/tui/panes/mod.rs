@@ -1,6 +1,7 @@
 //! One file per pane, each with `render(app, frame, area, focused)`; [`render`] dispatches
 //! on the [`Pane`] enum.
 
+pub mod beam;
 pub mod controllability;
 pub mod gains;
 pub mod locus;
@@ -23,6 +24,7 @@ pub fn render(pane: Pane, app: &App, f: &mut Frame, area: Rect, focused: bool) {
         Pane::Sensitivity => sensitivity::render(app, f, area, focused),
         Pane::Controllability => controllability::render(app, f, area, focused),
         Pane::RootLocus => locus::render(app, f, area, focused),
+        Pane::Beam => beam::render(app, f, area, focused),
         Pane::Log => log::render(app, f, area, focused),
     }
 }

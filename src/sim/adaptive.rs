@@ -1,0 +1,195 @@
+//! Adaptive integration with ode_solvers 0.6 (Dormand-Prince 5(4) `Dopri5` and 8(5,3)
+//! `Dop853`, Hairer's codes), output every `dt` (each interval integrated to its end). The cancel
+//! flag and the progress callback are served at every accepted step (`solout`); a failure
+//! of the right-hand side (a mass matrix that is no longer positive definite) stops the
+//! integration and is returned as the error. Time in the scenario's time unit.
+
+use super::SimError;
+use super::outputs::{SimStats, Trajectory};
+use ode_solvers::{DVector, Dop853, Dopri5, OutputType, System};
+use std::cell::{Cell, RefCell};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Which Dormand-Prince pair.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// 5(4), ode_solvers `Dopri5`.
+    Dopri5,
+    /// 8(5,3), ode_solvers `Dop853`.
+    Dop853,
+}
+
+/// The right-hand side x' = f(t, x) of a simulation.
+pub type Rhs<'a> = dyn Fn(f64, &[f64], &mut [f64]) -> Result<(), SimError> + 'a;
+
+struct Sys<'a, 'b> {
+    f: &'a Rhs<'a>,
+    error: RefCell<Option<SimError>>,
+    evals: Cell<u64>,
+    cancel: &'a AtomicBool,
+    progress: &'b mut dyn FnMut(f64),
+    t_end: f64,
+    last_reported: f64,
+    stopped_at: Option<f64>,
+}
+
+impl System<f64, DVector<f64>> for Sys<'_, '_> {
+    fn system(&self, t: f64, y: &DVector<f64>, dy: &mut DVector<f64>) {
+        self.evals.set(self.evals.get() + 1);
+        if self.error.borrow().is_some() {
+            dy.fill(0.0);
+            return;
+        }
+        if let Err(e) = (self.f)(t, y.as_slice(), dy.as_mut_slice()) {
+            dy.fill(0.0);
+            *self.error.borrow_mut() = Some(e);
+        }
+    }
+
+    fn solout(&mut self, t: f64, y: &DVector<f64>, _dy: &DVector<f64>) -> bool {
+        let frac = (t / self.t_end).clamp(0.0, 1.0);
+        if frac - self.last_reported >= 0.01 {
+            (self.progress)(frac);
+            self.last_reported = frac;
+        }
+        let stop = self.cancel.load(Ordering::Relaxed)
+            || self.error.borrow().is_some()
+            || y.iter().any(|v| !v.is_finite());
+        if stop {
+            self.stopped_at = Some(t);
+        }
+        stop
+    }
+}
+
+/// ode_solvers takes its system by value: lend it through a reference.
+struct SysRef<'r, 'a, 'b>(&'r mut Sys<'a, 'b>);
+
+impl System<f64, DVector<f64>> for SysRef<'_, '_, '_> {
+    fn system(&self, t: f64, y: &DVector<f64>, dy: &mut DVector<f64>) {
+        self.0.system(t, y, dy)
+    }
+    fn solout(&mut self, t: f64, y: &DVector<f64>, dy: &DVector<f64>) -> bool {
+        self.0.solout(t, y, dy)
+    }
+}
+
+/// Integrate x' = f(t, x) from 0 to `t_end`, output every `dt`; returns (times, states).
+///
+/// Each output interval is integrated on its own (sparse output, the step size carried
+/// over), so every output is a true step point: ode_solvers 0.6.2's dense output was
+/// measured to be wrong by ~3e-7 relative whatever the tolerance (the energy of a
+/// conservative arm drifted by 3e-7 at dense points and by 1e-13 at step points).
+#[allow(clippy::too_many_arguments)]
+pub fn integrate(
+    f: &Rhs<'_>,
+    x0: &[f64],
+    t_end: f64,
+    dt: f64,
+    rtol: f64,
+    atol: f64,
+    method: Method,
+    progress: &mut dyn FnMut(f64),
+    cancel: &AtomicBool,
+) -> Result<Trajectory, SimError> {
+    let mut sys = Sys {
+        f,
+        error: RefCell::new(None),
+        evals: Cell::new(0),
+        cancel,
+        progress,
+        t_end,
+        last_reported: 0.0,
+        stopped_at: None,
+    };
+    let segments = (t_end / dt).round().max(1.0) as usize;
+    let mut times = Vec::with_capacity(segments + 1);
+    let mut states = Vec::with_capacity(segments + 1);
+    times.push(0.0);
+    states.push(x0.to_vec());
+    let mut y = DVector::from_column_slice(x0);
+    let mut h = 0.0;
+    let mut stats = SimStats::default();
+    for k in 0..segments {
+        let (t0, t1) = (k as f64 * dt, ((k + 1) as f64 * dt).min(t_end.max(dt)));
+        let span = t1 - t0;
+        let (result, x_out, y_out) = match method {
+            Method::Dopri5 => {
+                let mut s = Dopri5::from_param(
+                    SysRef(&mut sys),
+                    t0,
+                    t1,
+                    span,
+                    y.clone(),
+                    rtol,
+                    atol,
+                    0.9,
+                    0.04,
+                    0.2,
+                    10.0,
+                    span,
+                    h,
+                    1_000_000,
+                    1000,
+                    OutputType::Sparse,
+                );
+                let r = s.integrate();
+                (r, s.x_out().clone(), s.y_out().clone())
+            }
+            Method::Dop853 => {
+                let mut s = Dop853::from_param(
+                    SysRef(&mut sys),
+                    t0,
+                    t1,
+                    span,
+                    y.clone(),
+                    rtol,
+                    atol,
+                    0.9,
+                    0.0,
+                    0.333,
+                    6.0,
+                    span,
+                    h,
+                    1_000_000,
+                    1000,
+                    OutputType::Sparse,
+                );
+                let r = s.integrate();
+                (r, s.x_out().clone(), s.y_out().clone())
+            }
+        };
+        if let Some(e) = sys.error.borrow_mut().take() {
+            return Err(e);
+        }
+        if let Some(t) = sys.stopped_at {
+            if cancel.load(Ordering::Relaxed) {
+                return Err(SimError::Cancelled { t });
+            }
+            return Err(SimError::Diverged { t });
+        }
+        let st = result.map_err(|e| SimError::Integration(e.to_string()))?;
+        stats.steps += st.accepted_steps as u64;
+        stats.rejected += st.rejected_steps as u64;
+        let n = x_out.len();
+        let Some(last) = y_out.last() else {
+            return Err(SimError::Integration(format!("no step taken at t = {t0}")));
+        };
+        y = last.clone();
+        if n >= 2 {
+            h = x_out[n - 1] - x_out[n - 2];
+        }
+        times.push(t1);
+        states.push(y.as_slice().to_vec());
+        if cancel.load(Ordering::Relaxed) {
+            return Err(SimError::Cancelled { t: t1 });
+        }
+    }
+    (sys.progress)(1.0);
+    stats.rhs_evals = sys.evals.get();
+    Ok(Trajectory {
+        times,
+        states,
+        stats,
+    })
+}

@@ -1,0 +1,95 @@
+//! Time simulation of the controlled two-link flexible arm (Maizza-Neto 1974, ch. V and the
+//! EQSIM program of Appendix A), with the equations of motion derived from the Lagrangian
+//! for N modes per link rather than the thesis's hand-expanded F1..F6 (errata M12).
+//!
+//! - [`eom`]: M(q) q̈ + h(q, q̇) + K q + g(q) + C q̇ = Q τ, h from forward-mode derivatives
+//!   of the mass matrix (Christoffel symbols), energy T + V.
+//! - [`rk4`]: the thesis's fixed-step classic Runge-Kutta, and its stability check against
+//!   the closed-loop poles.
+//! - [`adaptive`]: Dopri5 / Dop853 (ode_solvers) with output every dt.
+//! - [`linear`]: the linear model x' = A x + B u stepped exactly by the matrix exponential.
+//! - [`inputs`]: impulses, step torques, initial states, the double parabola.
+//! - [`outputs`]: the output columns (tip position, end-point deflection, energy, the
+//!   nonlinear share of the joint forces), settling time and overshoot.
+//! - [`run`]: [`simulate`] a scenario (or a [`SimPlan`]) with progress and cancellation.
+//!
+//! Units: internal (SI, or the nondimensional groups); time in the scenario's time unit
+//! (seconds, or 1/w_d for nondimensional scenarios). Output angles are in degrees.
+
+pub mod adaptive;
+pub mod control;
+pub mod eom;
+pub mod inputs;
+pub mod linear;
+pub mod outputs;
+pub mod rk4;
+pub mod run;
+
+pub use eom::Eom;
+pub use inputs::{DoubleParabola, Input, Joint};
+pub use outputs::{Column, SimResult, SimStats, overshoot, settling_time};
+pub use run::{Integrator, Model, SimOptions, SimPlan, run, simulate};
+
+use crate::error::ModelError;
+use thiserror::Error;
+
+/// Why a simulation could not be run or did not finish.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum SimError {
+    /// The scenario has no `[simulation]` section (and the options give no plan).
+    #[error("the scenario has no [simulation] section; add one (see spec/scenario.md)")]
+    NoSimulation,
+    /// A simulation setting has a value the simulator cannot use.
+    #[error("simulation.{key}: {message}")]
+    BadSetting {
+        /// Key below `simulation`, e.g. `input.kind`.
+        key: String,
+        /// What is wrong and what is expected.
+        message: String,
+    },
+    /// The RK4 step would be unstable for a closed-loop pole (|R(h λ)| > 1).
+    #[error(
+        "RK4 step dt = {dt:e} is unstable for the pole {pole_re:.6} {pole_im:+.6}j \
+         (h|λ| = {h_lambda:.3}; RK4 needs h|λ| below about 2.8 on the imaginary axis and 2.785 \
+         on the real axis): use dt <= {dt_max:.4e} or integrator = \"dopri5\""
+    )]
+    UnstableStep {
+        /// The requested step.
+        dt: f64,
+        /// Real part of the offending pole.
+        pole_re: f64,
+        /// Imaginary part of the offending pole.
+        pole_im: f64,
+        /// dt · |λ|.
+        h_lambda: f64,
+        /// The largest stable step for all poles (slightly below the limit).
+        dt_max: f64,
+    },
+    /// The mass matrix is not positive definite at some state.
+    #[error("the mass matrix is not positive definite at t = {t} (deflections too large?)")]
+    SingularMass {
+        /// Time of the failure.
+        t: f64,
+    },
+    /// The state became non-finite.
+    #[error("the state diverged (non-finite values) at t = {t}; reduce dt or use dopri5")]
+    Diverged {
+        /// Time of the failure.
+        t: f64,
+    },
+    /// The adaptive integrator gave up.
+    #[error("the adaptive integrator stopped: {0}")]
+    Integration(String),
+    /// A combination of settings that is not available.
+    #[error("{0}")]
+    Unsupported(String),
+    /// The run was cancelled through the cancel flag.
+    #[error("simulation cancelled at t = {t}")]
+    Cancelled {
+        /// Time reached.
+        t: f64,
+    },
+    /// Building the model or the controller failed.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+}

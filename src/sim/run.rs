@@ -1,0 +1,353 @@
+//! Running a simulation (Maizza-Neto 1974, ch. V): a scenario's `[simulation]` resolved
+//! into a [`SimPlan`], the model (nonlinear equations of motion, or the linearization at
+//! the operating point) integrated with RK4, Dopri5/Dop853 or (linear only) the matrix
+//! exponential, and the output columns of [`super::outputs`]. The cancel flag is polled at
+//! every step; progress is reported as a fraction in [0, 1] at least every 1 %.
+//! Internal units (SI or nondimensional), time in the scenario's time unit.
+
+use super::SimError;
+use super::adaptive::{self, Method};
+use super::control::Control;
+use super::eom::Eom;
+use super::inputs::{self, Input};
+use super::linear;
+use super::outputs::{self, SimResult, SimStats, Trajectory};
+use super::rk4::{self, Rk4Work};
+use crate::analysis::ArmAnalysis;
+use crate::scenario::{Scenario, to_internal};
+use crate::units::{Dim, UnitSystem};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Which model is simulated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Model {
+    /// The full nonlinear equations of motion ([`Eom`]).
+    Nonlinear,
+    /// x' = A x + B u about the operating point.
+    Linear,
+}
+
+/// Which integrator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Integrator {
+    /// Fixed-step classic RK4 with step dt (the thesis's).
+    Rk4,
+    /// Adaptive Dormand-Prince 5(4), output every dt.
+    Dopri5,
+    /// Adaptive Dormand-Prince 8(5,3), output every dt.
+    Dop853,
+    /// The matrix exponential (linear model only).
+    Exact,
+}
+
+impl Integrator {
+    /// The name used in files: "rk4", "dopri5", "dop853", "exact".
+    pub fn name(&self) -> &'static str {
+        match self {
+            Integrator::Rk4 => "rk4",
+            Integrator::Dopri5 => "dopri5",
+            Integrator::Dop853 => "dop853",
+            Integrator::Exact => "exact",
+        }
+    }
+}
+
+/// Caller's options over the scenario's `[simulation]` (CLI flags, workbench settings).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SimOptions {
+    /// Override the scenario's model.
+    pub model: Option<Model>,
+    /// Override the scenario's integrator.
+    pub integrator: Option<Integrator>,
+    /// Symmetric torque limit per joint [shoulder, elbow], in the scenario's torque unit
+    /// (N m, lbf ft, nondimensional); proposed scenario key `simulation.torque_limit`.
+    pub torque_limit: Option<[f64; 2]>,
+    /// Add the static gravity torques at the reference configuration to the feedback.
+    pub gravity_feedforward: bool,
+}
+
+/// A fully resolved simulation, internal units.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimPlan {
+    /// Model.
+    pub model: Model,
+    /// Integrator.
+    pub integrator: Integrator,
+    /// End time (> 0).
+    pub t_end: f64,
+    /// RK4 step and output interval (> 0).
+    pub dt: f64,
+    /// Adaptive relative tolerance.
+    pub rtol: f64,
+    /// Adaptive absolute tolerance.
+    pub atol: f64,
+    /// The input.
+    pub input: Input,
+    /// Torque limits per joint [N m].
+    pub torque_limit: Option<[f64; 2]>,
+    /// Gravity feed-forward on.
+    pub gravity_feedforward: bool,
+    /// Unit system of the outputs.
+    pub units: UnitSystem,
+}
+
+fn bad(key: &str, message: String) -> SimError {
+    SimError::BadSetting {
+        key: key.into(),
+        message,
+    }
+}
+
+impl SimPlan {
+    /// Resolve a scenario's `[simulation]` with the caller's options.
+    pub fn from_scenario(scenario: &Scenario, options: &SimOptions) -> Result<SimPlan, SimError> {
+        let s = scenario.simulation.as_ref().ok_or(SimError::NoSimulation)?;
+        let model = match (options.model, s.model.as_deref()) {
+            (Some(m), _) => m,
+            (None, None | Some("nonlinear")) => Model::Nonlinear,
+            (None, Some("linear")) => Model::Linear,
+            (None, Some(o)) => {
+                return Err(bad(
+                    "model",
+                    format!("expected \"nonlinear\" or \"linear\" (got \"{o}\")"),
+                ));
+            }
+        };
+        let integrator = match (options.integrator, s.integrator.as_deref()) {
+            (Some(i), _) => i,
+            (None, None | Some("rk4")) => Integrator::Rk4,
+            (None, Some("dopri5")) => Integrator::Dopri5,
+            (None, Some("dop853")) => Integrator::Dop853,
+            (None, Some("exact")) => Integrator::Exact,
+            (None, Some(o)) => {
+                return Err(bad(
+                    "integrator",
+                    format!("expected \"rk4\", \"dopri5\", \"dop853\" or \"exact\" (got \"{o}\")"),
+                ));
+            }
+        };
+        let dof = scenario.arm_params()?.dof();
+        let torque =
+            to_internal(scenario.units, Dim::Stiffness) / to_internal(scenario.units, Dim::Length);
+        let limit = options.torque_limit.or(match s.torque_limit.as_deref() {
+            Some([a, b]) => Some([*a, *b]),
+            _ => None,
+        });
+        if let Some(l) = limit
+            && !l.iter().all(|v| v.is_finite() && *v > 0.0)
+        {
+            return Err(bad(
+                "torque_limit",
+                format!("both limits must be finite and > 0 (got {l:?})"),
+            ));
+        }
+        Ok(SimPlan {
+            model,
+            integrator,
+            t_end: s.t_end,
+            dt: s.dt,
+            rtol: s.rtol.unwrap_or(1e-8),
+            atol: s.atol.unwrap_or(1e-12),
+            input: inputs::resolve(s.input.as_ref(), scenario.units, dof)?,
+            torque_limit: limit.map(|l| [l[0] * torque, l[1] * torque]),
+            gravity_feedforward: options.gravity_feedforward,
+            units: scenario.units,
+        })
+    }
+}
+
+/// Simulate a scenario: build its model and controller, resolve `[simulation]`, run.
+pub fn simulate(
+    scenario: &Scenario,
+    options: &SimOptions,
+    progress: &mut dyn FnMut(f64),
+    cancel: &AtomicBool,
+) -> Result<SimResult, SimError> {
+    let plan = SimPlan::from_scenario(scenario, options)?;
+    let analysis = ArmAnalysis::new(scenario)?;
+    run(&analysis, &plan, progress, cancel)
+}
+
+/// Report progress when it advanced by at least 1 % (and at the end).
+pub(crate) fn report(progress: &mut dyn FnMut(f64), last: &mut f64, frac: f64) {
+    if frac - *last >= 0.01 || (frac >= 1.0 && *last < 1.0) {
+        progress(frac);
+        *last = frac;
+    }
+}
+
+/// Run a resolved plan on an analysed arm (model, linearization, gains).
+pub fn run(
+    analysis: &ArmAnalysis,
+    plan: &SimPlan,
+    progress: &mut dyn FnMut(f64),
+    cancel: &AtomicBool,
+) -> Result<SimResult, SimError> {
+    if !(plan.t_end > 0.0 && plan.dt > 0.0 && plan.dt.is_finite() && plan.t_end.is_finite()) {
+        return Err(bad(
+            "dt",
+            format!(
+                "t_end and dt must be finite and > 0 (got {}, {})",
+                plan.t_end, plan.dt
+            ),
+        ));
+    }
+    if plan.integrator == Integrator::Exact && plan.model == Model::Nonlinear {
+        return Err(SimError::Unsupported(
+            "integrator \"exact\" (matrix exponential) needs model = \"linear\"".into(),
+        ));
+    }
+    let eom = Eom::new(analysis.arm.clone());
+    let arm = &eom.arm;
+    let dof = eom.dof();
+    let mut op = vec![0.0; dof];
+    op[0] = analysis.params.theta1;
+    op[1] = analysis.params.theta2;
+    let mut control = Control {
+        gains: analysis.gains.clone(),
+        op: op.clone(),
+        parabola: None,
+        step: [0.0; 2],
+        limit: plan.torque_limit,
+        gravity_feedforward: plan.gravity_feedforward,
+    };
+    // Absolute initial state.
+    let mut x0: Vec<f64> = op
+        .iter()
+        .copied()
+        .chain(std::iter::repeat_n(0.0, dof))
+        .collect();
+    match &plan.input {
+        Input::None => {}
+        Input::Impulse { joint, magnitude } => {
+            let m = match plan.model {
+                Model::Nonlinear => eom.mass_matrix(&x0[..dof]),
+                Model::Linear => analysis.linear.mass.clone(),
+            };
+            let mut tau = [0.0; 2];
+            tau[joint.index()] = *magnitude;
+            let dv = m
+                .cholesky()
+                .ok_or(SimError::SingularMass { t: 0.0 })?
+                .solve(&eom.generalized_forces(tau));
+            for i in 0..dof {
+                x0[dof + i] += dv[i];
+            }
+        }
+        Input::Step { joint, torque } => control.step[joint.index()] = *torque,
+        Input::DoubleParabola(p) => {
+            control.parabola = Some(*p);
+            x0[1] = p.start;
+        }
+        Input::Initial(x) => {
+            if x.len() != 2 * dof {
+                return Err(bad(
+                    "input.state",
+                    format!("needs {} values, got {}", 2 * dof, x.len()),
+                ));
+            }
+            x0.clone_from(x);
+        }
+    }
+    if plan.integrator == Integrator::Rk4 {
+        let poles = analysis.closed.as_deref().unwrap_or(&analysis.open);
+        rk4::check_stability(plan.dt, poles)?;
+    }
+    let lin = &analysis.linear;
+    let ns = 2 * dof;
+    // Right-hand sides: nonlinear on absolute states, linear on deviations.
+    let rhs_nl = |t: f64, x: &[f64], dx: &mut [f64]| -> Result<(), SimError> {
+        let tau = control.torque(arm, t, x);
+        let a = eom
+            .accelerations(&x[..dof], &x[dof..], tau)
+            .ok_or(SimError::SingularMass { t })?;
+        dx[..dof].copy_from_slice(&x[dof..]);
+        dx[dof..].copy_from_slice(a.acc.as_slice());
+        Ok(())
+    };
+    let rhs_lin = |t: f64, x: &[f64], dx: &mut [f64]| -> Result<(), SimError> {
+        let tau = control.torque_dev(arm, t, x);
+        for (i, d) in dx.iter_mut().enumerate().take(ns) {
+            let mut v = lin.b[(i, 0)] * tau[0] + lin.b[(i, 1)] * tau[1];
+            for (j, xj) in x.iter().enumerate() {
+                v += lin.a[(i, j)] * xj;
+            }
+            *d = v;
+        }
+        Ok(())
+    };
+    let rhs: &adaptive::Rhs = match plan.model {
+        Model::Nonlinear => &rhs_nl,
+        Model::Linear => &rhs_lin,
+    };
+    let start: Vec<f64> = match plan.model {
+        Model::Nonlinear => x0.clone(),
+        Model::Linear => x0
+            .iter()
+            .enumerate()
+            .map(|(i, v)| if i < dof { v - op[i] } else { *v })
+            .collect(),
+    };
+    let traj = match plan.integrator {
+        Integrator::Rk4 => fixed_rk4(rhs, &start, plan.t_end, plan.dt, progress, cancel)?,
+        Integrator::Dopri5 | Integrator::Dop853 => {
+            let method = if plan.integrator == Integrator::Dopri5 {
+                Method::Dopri5
+            } else {
+                Method::Dop853
+            };
+            adaptive::integrate(
+                rhs, &start, plan.t_end, plan.dt, plan.rtol, plan.atol, method, progress, cancel,
+            )?
+        }
+        Integrator::Exact => {
+            linear::simulate_exact(lin, &control, &start, plan.t_end, plan.dt, progress, cancel)?
+        }
+    };
+    let mut result = outputs::table(&eom, analysis, plan, &control, &traj.times, &traj.states);
+    result.stats = traj.stats;
+    Ok(result)
+}
+
+/// The RK4 loop: output at every step.
+fn fixed_rk4(
+    f: &adaptive::Rhs,
+    x0: &[f64],
+    t_end: f64,
+    dt: f64,
+    progress: &mut dyn FnMut(f64),
+    cancel: &AtomicBool,
+) -> Result<Trajectory, SimError> {
+    let steps = (t_end / dt).round().max(1.0) as usize;
+    let mut work = Rk4Work::new(x0.len());
+    let mut x = x0.to_vec();
+    let mut times = Vec::with_capacity(steps + 1);
+    let mut states = Vec::with_capacity(steps + 1);
+    times.push(0.0);
+    states.push(x.clone());
+    let mut last = 0.0;
+    let mut g = |t: f64, x: &[f64], dx: &mut [f64]| f(t, x, dx);
+    for k in 0..steps {
+        let t = k as f64 * dt;
+        if cancel.load(Ordering::Relaxed) {
+            return Err(SimError::Cancelled { t });
+        }
+        rk4::rk4_step(&mut g, t, dt, &mut x, &mut work)?;
+        if x.iter().any(|v| !v.is_finite()) {
+            return Err(SimError::Diverged { t: t + dt });
+        }
+        times.push((k + 1) as f64 * dt);
+        states.push(x.clone());
+        report(progress, &mut last, (k + 1) as f64 / steps as f64);
+    }
+    let stats = SimStats {
+        rhs_evals: 4 * steps as u64,
+        steps: steps as u64,
+        rejected: 0,
+    };
+    Ok(Trajectory {
+        times,
+        states,
+        stats,
+    })
+}
