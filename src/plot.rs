@@ -21,10 +21,10 @@ pub fn line_chart(points: &[(f64, f64)], cols: u16, rows: u16) -> String {
     let pts: Vec<(f32, f32)> = points.iter().map(|(x, y)| (*x as f32, *y as f32)).collect();
     let shape = Shape::Lines(&pts);
     let mut chart = Chart::new(w, h, xmin as f32, xmax as f32);
-    let c = chart.lineplot(&shape);
-    c.x_label_format(LabelFormat::Custom(Box::new(|x| {
+    let labelled = chart.x_label_format(LabelFormat::Custom(Box::new(|x| {
         crate::table::fmt_num(x as f64)
     })));
+    let c = labelled.lineplot(&shape);
     c.axis();
     c.figures();
     c.to_string()

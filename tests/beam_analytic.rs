@@ -198,37 +198,41 @@ fn zeros_ignore_hub_and_tip_mass() {
 /// Point elements against exact frequency equations: a clamped-free uniform beam with a
 /// tip mass m has 1 + cos x cosh x + (m/μL) x (cos x sinh x − sin x cosh x) = 0; with a hub
 /// inertia J, the pinned-free beam's collocated zeros (clamped-free frequencies) stay put.
+/// A tip mass 10⁶ times the beam's puts the first root at βL ≈ 0.059 (ω ≈ 0.0032 rad/s):
+/// still found when searching from 0.
 #[test]
 fn tip_mass_frequency_equation() {
     let c = (EI / (MU * L.powi(4))).sqrt();
-    let r = 0.8; // tip mass / beam mass
-    let f = |x: f64| (x.cos() + 1.0 / x.cosh()) + r * x * (x.cos() * x.tanh() - x.sin());
-    // Roots are isolated near (k − ½)π for k >= 2 and below 1.875 for k = 1.
-    let mut want = vec![bisect(f, 0.3, 1.875)];
-    want.extend((2..=8).map(|k| bisect(f, (k as f64 - 1.0) * PI, (k as f64 - 0.5) * PI)));
-    let want: Vec<f64> = want.iter().map(|x| x * x * c).collect();
-    let b = Beam::uniform(L, MU, EI, 3, Boundary::ClampedFree)
-        .unwrap()
-        .with_point_elements(10.0, r * MU * L, 0.0)
-        .unwrap();
-    check(
-        &b,
-        RootKind::Poles,
-        &want[..7],
-        want[7],
-        "clamped-free + tip mass",
-    );
-    let pf = Beam::uniform(L, MU, EI, 3, Boundary::PinnedFree)
-        .unwrap()
-        .with_point_elements(10.0, r * MU * L, 0.0)
-        .unwrap();
-    check(
-        &pf,
-        RootKind::CollocatedZeros,
-        &want[..7],
-        want[7],
-        "collocated + hub",
-    );
+    for r in [0.8, 1e6] {
+        // r = tip mass / beam mass; equation divided by cosh x.
+        let f = |x: f64| (x.cos() + 1.0 / x.cosh()) + r * x * (x.cos() * x.tanh() - x.sin());
+        // Roots are isolated in ((k − 1)π, (k − ½)π) for k >= 2 and below 1.875 for k = 1.
+        let mut want = vec![bisect(f, 1e-3, 1.875)];
+        want.extend((2..=8).map(|k| bisect(f, (k as f64 - 1.0) * PI, (k as f64 - 0.5) * PI)));
+        let want: Vec<f64> = want.iter().map(|x| x * x * c).collect();
+        let b = Beam::uniform(L, MU, EI, 3, Boundary::ClampedFree)
+            .unwrap()
+            .with_point_elements(10.0, r * MU * L, 0.0)
+            .unwrap();
+        check(
+            &b,
+            RootKind::Poles,
+            &want[..7],
+            want[7],
+            "clamped-free + tip mass",
+        );
+        let pf = Beam::uniform(L, MU, EI, 3, Boundary::PinnedFree)
+            .unwrap()
+            .with_point_elements(10.0, r * MU * L, 0.0)
+            .unwrap();
+        check(
+            &pf,
+            RootKind::CollocatedZeros,
+            &want[..7],
+            want[7],
+            "collocated + hub",
+        );
+    }
 }
 
 /// Method 2 converges as NE⁻² toward the continuous taper: the observed order from

@@ -183,7 +183,11 @@ pub fn simulate_command(a: &SimArgs) -> Result<String, CliError> {
                     .find(|c| &c.name == sig)
                     .map(|c| c.unit.clone())
                     .unwrap_or_default();
-                out.push_str(&format!("\n{sig} [{unit}] against t\n"));
+                let t_end = series.last().map(|p| p.0).unwrap_or(0.0);
+                out.push_str(&format!(
+                    "\n{sig} [{unit}] against t from 0 to {}\n",
+                    crate::table::fmt_num(t_end)
+                ));
                 out.push_str(&crate::plot::line_chart(&series, 100, 24));
                 out.push('\n');
             }

@@ -178,8 +178,9 @@ pub struct RootSet {
     pub kind: RootKind,
     /// Roots in rad/s, ascending (ω for poles and collocated zeros, s for zeros).
     pub roots: Vec<f64>,
-    /// Lower end actually searched (rad/s): the requested one, or the smallest frequency the
-    /// search resolves (phase 0.05) when 0 was asked, which excludes the rigid-body poles.
+    /// Lower end actually searched (rad/s): the requested one, or, when 0 was asked, the
+    /// smallest frequency the search resolves (phase 0.05 where the determinant has a
+    /// rigid-body root at 0, which this excludes; phase 0.001 otherwise).
     pub from: f64,
     /// Upper end searched (rad/s).
     pub to: f64,
@@ -191,8 +192,12 @@ pub struct RootSet {
     pub evaluations: usize,
 }
 
-/// Smallest phase searched (|β| summed over the beam): 0.05 ≈ 1e-4 of the first root.
-const PHI_MIN: f64 = 0.05;
+/// Smallest phase searched (|β| summed over the beam) when the determinant has a
+/// rigid-body root at 0 (pinned-free and free-free poles): 0.05, where that root's φ⁴ or
+/// φ⁸ is still far above round-off; 1e-3 otherwise (a root there would need a tip mass
+/// ~10¹² times the beam's).
+const PHI_MIN_RIGID: f64 = 0.05;
+const PHI_MIN: f64 = 1e-3;
 
 /// A single flexible link as a transfer-matrix chain, validated and ready to search.
 #[derive(Debug, Clone, PartialEq)]
@@ -376,7 +381,10 @@ impl Beam {
             return Err(BeamError::InvalidRange { from, to });
         }
         let r = self.phase_coefficient;
-        let lo = (r * from.sqrt()).max(PHI_MIN);
+        let rigid = self.det_for(kind).is_some_and(|(d, _)| {
+            d == Boundary::PinnedFree.pole_det() || d == Boundary::FreeFree.pole_det()
+        });
+        let lo = (r * from.sqrt()).max(if rigid { PHI_MIN_RIGID } else { PHI_MIN });
         let hi = r * to.sqrt();
         let eff_from = (lo / r).powi(2).max(from);
         let empty = |evaluations| RootSet {

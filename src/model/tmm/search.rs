@@ -282,13 +282,6 @@ pub(crate) fn find<F: PhaseFunction>(f: &F, lo: f64, hi: f64) -> Result<Found, S
             accepted.extend(br);
             continue;
         }
-        if std::env::var("DBG").is_ok() {
-            eprintln!(
-                "mismatch [{a}, {b}] step {step} depth {depth}: counted {counted:?} br {} {:?}",
-                br.len(),
-                br.iter().map(|x| x.0).collect::<Vec<_>>()
-            );
-        }
         if depth >= MAX_DEPTH || xs.len() < 3 {
             // Last resort: a lower rectangle separates roots off the real axis.
             let low = c.count(a, b, fa, fb, HEIGHT / 64.0);
