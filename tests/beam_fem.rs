@@ -178,3 +178,46 @@ fn stepped_chain_with_point_elements_matches_fem() {
         compare(&format!("{label} zeros"), &z.roots, &fz, 5);
     }
 }
+
+/// A huge tip rotary inertia (10³ times the link's base inertia) creates a pair of zeros
+/// off the real s axis near the origin (here on the imaginary axis). The certified search must not report them as real
+/// zeros: it returns the real ones (matching the FE model's) and counts the pair as
+/// `off_axis`; the FE pencil shows the same pair as eigenvalues ω² that are not negative
+/// real, of small magnitude.
+#[test]
+fn off_axis_zero_pair_is_recognised() {
+    let (mu, ei, l) = (0.04775, 1.0e7 * 0.125 / 12.0, 40.0);
+    let els = vec![
+        Element {
+            length: l / 5.0,
+            mass_per_length: mu,
+            ei
+        };
+        5
+    ];
+    let jt = 1e3 * mu * l.powi(3) / 3.0;
+    let f = fem(&els, 0.0, 0.0, jt);
+    let fz = fem_zeros(&f);
+    let k = f.k.clone().remove_row(f.theta0).remove_column(f.w_tip);
+    let m = f.m.clone().remove_row(f.theta0).remove_column(f.w_tip);
+    let vals = k.lu().solve(&m).unwrap().complex_eigenvalues();
+    let top = vals.iter().fold(0.0f64, |t, l| t.max(l.norm()));
+    let off: Vec<_> = vals
+        .iter()
+        .filter(|l| l.norm() > 1e-9 * top && !(l.re < 0.0 && l.im.abs() <= 1e-8 * l.norm()))
+        .filter(|l| 1.0 / l.norm() < 100.0f64.powi(2))
+        .collect();
+    let beam = Beam::new(els, Boundary::PinnedFree)
+        .unwrap()
+        .with_point_elements(0.0, 0.0, jt);
+    let z = beam.unwrap().zeros(0.0, 100.0).unwrap();
+    // One FE eigenvalue ω² > 0 (a zero pair s = ±iω, ω ≈ 0.07 rad/s) = two roots s.
+    assert_eq!(
+        (z.count, z.off_axis, off.len()),
+        (2, 2, 1),
+        "{:?} {off:?}",
+        z.roots
+    );
+    assert!(off[0].re > 0.0 && off[0].im == 0.0);
+    compare("huge tip inertia zeros", &z.roots, &fz, 2);
+}

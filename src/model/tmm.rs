@@ -18,8 +18,8 @@
 //! boundary terms), so the hub is the base torque's point of application: M(0⁺) = τ − ω²J_h ψ.
 //!
 //! The thesis's NUM/DEN formulas lose accuracy from the 5th zero (notes/errata.md); the
-//! kernel ([`element`]) and the certified search ([`search`]) avoid that. Mode shapes
-//! ([`shapes`]) use orthonormalized marching, stable at any frequency.
+//! kernel (`element`) and the certified search (`search`) avoid that. Mode shapes
+//! (`shapes`) use orthonormalized marching, stable at any frequency.
 
 mod element;
 mod search;
@@ -186,7 +186,9 @@ pub struct RootSet {
     pub to: f64,
     /// Number of roots found (= roots.len()), proved complete by the argument principle.
     pub count: usize,
-    /// Roots of the analytic continuation found near, but off, the searched axis (not roots).
+    /// Roots of the determinant's continuation proved to lie near, but off, the searched
+    /// axis, each counted once (a conjugate pair, e.g. zeros at s = ±iω, counts 2); they are
+    /// not in `roots`.
     pub off_axis: usize,
     /// Function evaluations used.
     pub evaluations: usize,
@@ -375,7 +377,8 @@ impl Beam {
     }
 
     /// Every root of one kind in [from, to] (rad/s), certified complete (module doc of
-    /// `search`). Zeros of a pinned-pinned or free-free beam are not defined: empty set.
+    /// `search`). Zeros of either kind are not defined here for a pinned-pinned or free-free
+    /// beam: empty set.
     pub fn roots(&self, kind: RootKind, from: f64, to: f64) -> Result<RootSet, BeamError> {
         if !(from.is_finite() && to.is_finite() && from >= 0.0 && from < to) {
             return Err(BeamError::InvalidRange { from, to });

@@ -98,7 +98,7 @@ fn dot_t<T: MassScalar>(a: &[f64], x: &[T]) -> T {
 }
 
 /// A two-link arm with its modal constants precomputed.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct TwoLink {
     /// The physical parameters.
     pub params: ArmParams,
@@ -476,6 +476,8 @@ impl TwoLink {
     /// modes (no stiffness) give 0.
     pub fn natural_frequencies(&self, theta1: f64, theta2: f64) -> Result<Vec<f64>, ModelError> {
         let lin = self.linearize(theta1, theta2)?;
+        // QZ keeps the rigid-body eigenvalues exactly 0 and resolves spectra spread over
+        // many decades (stiff links); the arm's pencils are at most 18 x 18.
         let vals = crate::linalg::generalized_eigenvalues(&lin.stiffness, &lin.mass)?;
         let mut w: Vec<f64> = vals.iter().map(|v| v.re.max(0.0).sqrt()).collect();
         w.sort_by(f64::total_cmp);

@@ -53,6 +53,8 @@ pub enum Action {
     ToggleLoop,
     /// Save the scenario to its file.
     Save,
+    /// Zoom the time plots by this factor (< 1 zooms in).
+    Zoom(f64),
     /// A job reported progress (fraction done).
     JobProgress(f64),
     /// A job finished.
@@ -69,7 +71,11 @@ pub const KEYS: &[(&str, &str)] = &[
         "Parameters Poles Gains Sensitivity Controllab. Locus Log",
     ),
     ("Up Down / k j", "move the selection (PgUp PgDn: by a page)"),
-    ("Left Right / h l", "Sensitivity: previous / next pole"),
+    (
+        "Left Right / h l",
+        "pole (Sensitivity), scroll (Time plots), scrub (Arm)",
+    ),
+    ("+ -", "Time plots: zoom in / out"),
     ("Enter", "edit the selected value / apply the edit"),
     ("Esc", "cancel the edit, command or running job; close help"),
     (":", "command bar (Tab completes, Up/Down history)"),
@@ -123,6 +129,8 @@ pub fn map_key(app: &App, key: KeyEvent) -> Option<Action> {
             KeyCode::Enter => Some(Action::Enter),
             KeyCode::Esc => Some(Action::Cancel),
             KeyCode::Char('o') => Some(Action::ToggleLoop),
+            KeyCode::Char('+') | KeyCode::Char('=') => Some(Action::Zoom(0.5)),
+            KeyCode::Char('-') => Some(Action::Zoom(2.0)),
             KeyCode::Char('x') => Some(Action::CommandBar(format!(
                 "export {} {}.csv",
                 app.focus.table_name(),
@@ -150,6 +158,8 @@ pub fn hints(app: &App) -> String {
                 Pane::Sensitivity => "h/l pole  ",
                 Pane::RootLocus => ":sweep KEY A B N  ",
                 Pane::Beam => "j/k mode shape  ",
+                Pane::TimePlots => "j/k signal  h/l scroll  +/- zoom  ",
+                Pane::ArmView => "h/l scrub  ",
                 _ => "",
             };
             format!("q quit  ? help  : command  Tab pane  j/k move  {pane}x export  u undo  w save")

@@ -26,6 +26,10 @@ pub enum Pane {
     Controllability,
     /// Root locus of the dominant poles from the last sweep.
     RootLocus,
+    /// Time plots of the last simulation, linear overlaid.
+    TimePlots,
+    /// The deflected arm at a chosen time of the last simulation.
+    ArmView,
     /// Transfer-matrix beam: elements, poles and zeros, pole-zero map, mode shape.
     Beam,
     /// Every action with its result or error.
@@ -34,13 +38,15 @@ pub enum Pane {
 
 impl Pane {
     /// All panes in Tab order.
-    pub const ALL: [Pane; 8] = [
+    pub const ALL: [Pane; 10] = [
         Pane::Parameters,
         Pane::Poles,
         Pane::Gains,
         Pane::Sensitivity,
         Pane::Controllability,
         Pane::RootLocus,
+        Pane::TimePlots,
+        Pane::ArmView,
         Pane::Beam,
         Pane::Log,
     ];
@@ -53,6 +59,8 @@ impl Pane {
             Pane::Sensitivity => "Sensitivity",
             Pane::Controllability => "Controllability",
             Pane::RootLocus => "Root locus",
+            Pane::TimePlots => "Time plots",
+            Pane::ArmView => "Arm view",
             Pane::Beam => "Beam",
             Pane::Log => "Log",
         }
@@ -78,6 +86,8 @@ impl Pane {
             Pane::Sensitivity => "sensitivity",
             Pane::Controllability => "controllability",
             Pane::RootLocus => "locus",
+            Pane::TimePlots => "plots",
+            Pane::ArmView => "arm",
             Pane::Beam => "beam",
             Pane::Log => "log",
         }
@@ -154,6 +164,8 @@ pub struct App {
     pub locus: Option<(String, Vec<SweepPoint>)>,
     /// The beam views, for a `[beam]` scenario (or why they could not be computed).
     pub beam: Option<Result<BeamView, String>>,
+    /// The last simulation and how it is viewed.
+    pub sim: Option<SimView>,
     /// The job running on the worker thread: label and fraction done.
     pub busy: Option<(String, f64)>,
     /// Which loop the Poles pane shows.
@@ -204,6 +216,7 @@ impl App {
             locus: None,
             busy: None,
             beam: None,
+            sim: None,
             show_loop: Loop::Closed,
             focus: Pane::Parameters,
             secondary: Pane::Gains,
@@ -391,6 +404,7 @@ impl App {
             }),
             Pane::Controllability => self.modal_table.clone(),
             Pane::RootLocus => self.locus.as_ref().map(|(k, pts)| locus_table(k, pts)),
+            Pane::TimePlots | Pane::ArmView => self.sim.as_ref().map(|v| v.table()),
             Pane::Beam => match &self.beam {
                 Some(Ok(b)) => Some(b.roots.clone()),
                 _ => None,
@@ -422,6 +436,12 @@ impl App {
             Pane::Sensitivity => self.sens.as_ref().map(|d| d.poles.len()).unwrap_or(0),
             Pane::Controllability => self.modal_table.as_ref().map(|t| t.rows.len()).unwrap_or(0),
             Pane::RootLocus => self.locus.as_ref().map(|(_, p)| p.len()).unwrap_or(0),
+            Pane::TimePlots => self.sim.as_ref().map(|v| v.signals.len()).unwrap_or(0),
+            Pane::ArmView => self
+                .sim
+                .as_ref()
+                .map(|v| v.out.main.rows.len())
+                .unwrap_or(0),
             Pane::Beam => match &self.beam {
                 Some(Ok(b)) => b.shapes.len(),
                 _ => 0,
@@ -742,5 +762,114 @@ impl BeamView {
             shapes,
             length: a.beam.length(),
         })
+    }
+}
+
+/// A finished simulation and the view settings of the Time-plots and Arm-view panes.
+#[derive(Debug, Clone)]
+pub struct SimView {
+    /// The runs.
+    pub out: crate::tui::worker::SimOutput,
+    /// Plottable column names (all but t).
+    pub signals: Vec<String>,
+    /// Shown time window as a fraction of the run (1 = all), zoomed with + and -.
+    pub zoom: f64,
+    /// Start of the shown window as a fraction of the run, scrolled with h and l.
+    pub offset: f64,
+    /// Sample shown in the Arm view (h/l scrub).
+    pub sample: usize,
+    /// The deflected arm at `sample`: points along link 1 then link 2 (x, y).
+    pub shape: Vec<(f64, f64)>,
+    /// The rigid arm with the same angles: shoulder, elbow, tip.
+    pub rigid: Vec<(f64, f64)>,
+}
+
+impl SimView {
+    /// A view of a new simulation.
+    pub fn new(out: crate::tui::worker::SimOutput) -> SimView {
+        let signals = out
+            .main
+            .header()
+            .iter()
+            .skip(1)
+            .map(|s| s.to_string())
+            .collect();
+        let mut v = SimView {
+            out,
+            signals,
+            zoom: 1.0,
+            offset: 0.0,
+            sample: 0,
+            shape: Vec::new(),
+            rigid: Vec::new(),
+        };
+        v.set_sample(0);
+        v
+    }
+
+    /// Move the Arm view to sample `i` and recompute the drawn shape.
+    pub fn set_sample(&mut self, i: usize) {
+        let rows = &self.out.main.rows;
+        if rows.is_empty() {
+            return;
+        }
+        self.sample = i.min(rows.len() - 1);
+        let r = &self.out.main;
+        let get = |name: &str| r.index(name).map(|j| rows[self.sample][j]).unwrap_or(0.0);
+        let arm = &self.out.arm;
+        let n = arm.params.modes_per_link;
+        let q =
+            |link: usize| -> Vec<f64> { (1..=n).map(|m| get(&format!("q{link}{m}"))).collect() };
+        let (q1, q2) = (q(1), q(2));
+        let (t1, t2) = (get("theta1").to_radians(), get("theta2").to_radians());
+        let psi = t1 + t2;
+        let rot = |a: f64, x: f64, y: f64| (x * a.cos() - y * a.sin(), x * a.sin() + y * a.cos());
+        let [l1, l2] = [arm.params.links[0].length, arm.params.links[1].length];
+        let mut shape = Vec::new();
+        for k in 0..=40 {
+            let x = l1 * k as f64 / 40.0;
+            shape.push(rot(t1, x, arm.links[0].deflection(&q1, x)));
+        }
+        let e = *shape.last().unwrap_or(&(0.0, 0.0));
+        for k in 0..=40 {
+            let x = l2 * k as f64 / 40.0;
+            let (dx, dy) = rot(psi, x, arm.links[1].deflection(&q2, x));
+            shape.push((e.0 + dx, e.1 + dy));
+        }
+        let re = rot(t1, l1, 0.0);
+        let rt = rot(psi, l2, 0.0);
+        self.rigid = vec![(0.0, 0.0), re, (re.0 + rt.0, re.1 + rt.1)];
+        self.shape = shape;
+    }
+
+    /// Time of the Arm view's sample.
+    pub fn time(&self) -> f64 {
+        self.out
+            .main
+            .rows
+            .get(self.sample)
+            .map(|r| r[0])
+            .unwrap_or(0.0)
+    }
+
+    /// A summary table (for export): the settling figures of the run.
+    pub fn table(&self) -> Table {
+        let mut t = Table::new(
+            format!("simulation: {}", self.out.main.label),
+            &[("quantity", ""), ("value", "")],
+        );
+        t.rows.push(vec![
+            Cell::Text("samples".into()),
+            Cell::Int(self.out.main.rows.len() as i64),
+        ]);
+        t.rows.push(vec![
+            Cell::Text("rhs evaluations".into()),
+            Cell::Int(self.out.main.stats.rhs_evals as i64),
+        ]);
+        if let Some(s) = self.out.main.nonlinear_share_peak() {
+            t.rows
+                .push(vec![Cell::Text("nonlinear share".into()), Cell::Num(s)]);
+        }
+        t
     }
 }

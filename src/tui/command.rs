@@ -223,6 +223,19 @@ pub fn execute(app: &mut App, line: &str) -> Result<Outcome, String> {
                 values: crate::design::sweep::linspace(a, b, n),
             })))
         }
+        "simulate" => {
+            if app.scenario.simulation.is_none() {
+                return Err(
+                    "the scenario has no [simulation] section (see scenarios/fig5_1.toml)".into(),
+                );
+            }
+            let overlay = args.first() != Some(&"nonlinear");
+            app.focus = Pane::TimePlots;
+            Ok(Outcome::Start(Box::new(super::worker::Job::Simulate {
+                scenario: app.scenario.clone(),
+                overlay,
+            })))
+        }
         "loop" => {
             app.show_loop = match args.as_slice() {
                 ["open"] => Loop::Open,

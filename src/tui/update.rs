@@ -89,13 +89,25 @@ pub fn update(app: &mut App, action: Action) -> Effect {
             move_selection(app, pane, step);
         }
         Action::Left | Action::Right => {
-            if app.focus == Pane::Sensitivity && app.mode == Mode::Normal {
-                move_selection(
-                    app,
-                    Pane::Sensitivity,
-                    if action == Action::Left { -1 } else { 1 },
-                );
-                refresh_fd(app);
+            let dir = if action == Action::Left { -1.0 } else { 1.0 };
+            if app.mode != Mode::Normal {
+                return Effect::None;
+            }
+            match (app.focus, &mut app.sim) {
+                (Pane::Sensitivity, _) => {
+                    move_selection(app, Pane::Sensitivity, dir as isize);
+                    refresh_fd(app);
+                }
+                (Pane::TimePlots, Some(v)) => {
+                    v.offset = (v.offset + dir * 0.1 * v.zoom).clamp(0.0, 1.0 - v.zoom);
+                }
+                (Pane::ArmView, Some(v)) => {
+                    let n = v.out.main.rows.len().max(1);
+                    let step = (n / 100).max(1) as f64;
+                    let i = (v.sample as f64 + dir * step).clamp(0.0, (n - 1) as f64) as usize;
+                    v.set_sample(i);
+                }
+                _ => {}
             }
         }
         Action::ToggleLoop => {
@@ -169,7 +181,22 @@ pub fn update(app: &mut App, action: Action) -> Effect {
                     app.locus = Some((key, points));
                     app.record(label, Ok(format!("root locus: {n} points")));
                 }
+                Ok(JobOutput::Simulate(out)) => {
+                    let n = out.main.rows.len();
+                    let msg = format!(
+                        "{}: {n} samples, {} rhs evaluations",
+                        out.main.label, out.main.stats.rhs_evals
+                    );
+                    app.sim = Some(super::app::SimView::new(*out));
+                    app.record(label, Ok(msg));
+                }
                 Err(e) => app.record(label, Err(e)),
+            }
+        }
+        Action::Zoom(factor) => {
+            if let Some(v) = &mut app.sim {
+                v.zoom = (v.zoom * factor).clamp(1e-3, 1.0);
+                v.offset = v.offset.clamp(0.0, 1.0 - v.zoom);
             }
         }
     }

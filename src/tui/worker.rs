@@ -21,6 +21,13 @@ pub enum Job {
         /// Values.
         values: Vec<f64>,
     },
+    /// The scenario's simulation, and the linear model's beside it when `overlay`.
+    Simulate {
+        /// The scenario to simulate.
+        scenario: Scenario,
+        /// Also run the linear model (exact matrix exponential) for comparison.
+        overlay: bool,
+    },
 }
 
 impl Job {
@@ -28,6 +35,16 @@ impl Job {
     pub fn label(&self) -> String {
         match self {
             Job::Sweep { key, values, .. } => format!("sweep {key} ({} points)", values.len()),
+            Job::Simulate { overlay, .. } => {
+                format!(
+                    "simulate{}",
+                    if *overlay {
+                        " (with linear overlay)"
+                    } else {
+                        ""
+                    }
+                )
+            }
         }
     }
 }
@@ -42,6 +59,19 @@ pub enum JobOutput {
         /// The points.
         points: Vec<SweepPoint>,
     },
+    /// A simulation (boxed: it is large).
+    Simulate(Box<SimOutput>),
+}
+
+/// A finished simulation and its optional linear counterpart.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimOutput {
+    /// The scenario's run.
+    pub main: crate::sim::SimResult,
+    /// The linear model's run (exact integration), for the overlay.
+    pub linear: Option<crate::sim::SimResult>,
+    /// The arm model, to draw the deflected shape.
+    pub arm: crate::model::twolink::TwoLink,
 }
 
 /// A message from the worker.
@@ -72,6 +102,31 @@ pub fn run_job(
                 key: key.clone(),
                 points,
             })
+        }
+        Job::Simulate { scenario, overlay } => {
+            let opts = crate::sim::SimOptions::default();
+            let main = crate::sim::simulate(scenario, &opts, &mut *progress, cancel)
+                .map_err(|e| e.to_string())?;
+            let linear = if *overlay {
+                let lin = crate::sim::SimOptions {
+                    model: Some(crate::sim::Model::Linear),
+                    integrator: Some(crate::sim::Integrator::Exact),
+                    ..Default::default()
+                };
+                Some(
+                    crate::sim::simulate(scenario, &lin, &mut |_| {}, cancel)
+                        .map_err(|e| e.to_string())?,
+                )
+            } else {
+                None
+            };
+            let params = scenario.arm_params().map_err(|e| e.to_string())?;
+            let arm = crate::model::twolink::TwoLink::new(params);
+            Ok(JobOutput::Simulate(Box::new(SimOutput {
+                main,
+                linear,
+                arm,
+            })))
         }
     }
 }

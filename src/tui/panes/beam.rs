@@ -20,7 +20,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
             f.render_widget(
                 Paragraph::new(e.clone())
                     .wrap(Wrap { trim: true })
-                    .block(block(app, "7 Beam".into(), focused)),
+                    .block(block(app, "9 Beam".into(), focused)),
                 area,
             );
             return;
@@ -30,7 +30,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
             f.render_widget(
                 Paragraph::new(msg).wrap(Wrap { trim: true }).block(block(
                     app,
-                    "7 Beam".into(),
+                    "9 Beam".into(),
                     focused,
                 )),
                 area,
@@ -72,7 +72,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         focused,
         &b.roots,
         View {
-            title: format!("7 Beam - {}{swaps}", words.join(" ")),
+            title: format!("9 Beam - {}{swaps}", words.join(" ")),
             widths: &[3, 11, 11, 9, 11],
             selected: Some(sel),
         },

@@ -41,7 +41,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     .header(
         Row::new(vec!["  #", "action", "result"]).style(Style::new().add_modifier(Modifier::BOLD)),
     )
-    .block(block(app, "8 Log".into(), focused))
+    .block(block(app, "0 Log".into(), focused))
     .row_highlight_style(app_style(
         app,
         Style::new().add_modifier(Modifier::REVERSED),

@@ -1,6 +1,7 @@
 //! One file per pane, each with `render(app, frame, area, focused)`; [`render`] dispatches
 //! on the [`Pane`] enum.
 
+pub mod armview;
 pub mod beam;
 pub mod controllability;
 pub mod gains;
@@ -10,6 +11,7 @@ pub mod params;
 pub mod poles;
 pub mod sensitivity;
 pub mod table_view;
+pub mod timeplot;
 
 use super::app::{App, Pane};
 use ratatui::Frame;
@@ -24,6 +26,8 @@ pub fn render(pane: Pane, app: &App, f: &mut Frame, area: Rect, focused: bool) {
         Pane::Sensitivity => sensitivity::render(app, f, area, focused),
         Pane::Controllability => controllability::render(app, f, area, focused),
         Pane::RootLocus => locus::render(app, f, area, focused),
+        Pane::TimePlots => timeplot::render(app, f, area, focused),
+        Pane::ArmView => armview::render(app, f, area, focused),
         Pane::Beam => beam::render(app, f, area, focused),
         Pane::Log => log::render(app, f, area, focused),
     }

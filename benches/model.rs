@@ -1,0 +1,99 @@
+//! Model build, linearization and eigenvalues of Example 3 (scenarios/example3.toml, GRG at
+//! ω = 4, ζ = 0.7) at 2 and 8 modes per link (12x12 and 36x36 state matrices).
+//! Issue 7 target: `analysis` ≤ 10 µs at 2 modes; Python/numpy: 12x12 eigenvalues 25-50 µs.
+//! Run: `cargo bench --bench model`.
+
+use divan::{Bencher, black_box};
+use flexarm::analysis::ArmAnalysis;
+use flexarm::design::grg::rigid_gains;
+use flexarm::linalg::eigenvalues;
+use flexarm::model::twolink::TwoLink;
+use flexarm::scenario::{AngleFeedback, Scenario};
+use std::path::Path;
+
+fn main() {
+    divan::main()
+}
+
+/// Example 3 with `n` modes per link.
+fn example3(n: usize) -> Scenario {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/example3.toml");
+    let s = Scenario::load(&path).expect("example3.toml loads");
+    s.with_overrides(&[format!("arm.modes_per_link={n}")])
+        .expect("modes override is valid")
+}
+
+/// Example 3's model at `n` modes per link.
+fn arm(n: usize) -> TwoLink {
+    TwoLink::new(example3(n).arm_params().expect("valid arm"))
+}
+
+/// Whole pipeline: scenario resolution, model, linearization, GRG gains, open and closed eigenvalues.
+#[divan::bench(args = [2, 8])]
+fn analysis(bencher: Bencher, n: usize) {
+    let s = example3(n);
+    bencher.bench_local(|| ArmAnalysis::new(black_box(&s)).expect("analysis"));
+}
+
+/// Scenario resolution alone: `Scenario::arm_params` (units, formulation, validation).
+#[divan::bench(args = [2, 8])]
+fn arm_params(bencher: Bencher, n: usize) {
+    let s = example3(n);
+    bencher.bench_local(|| black_box(&s).arm_params().expect("params"));
+}
+
+/// Model build: `TwoLink::new` (mode roots and modal constants of both links).
+#[divan::bench(args = [2, 8])]
+fn twolink_new(bencher: Bencher, n: usize) {
+    let p = example3(n).arm_params().expect("params");
+    bencher
+        .with_inputs(|| p.clone())
+        .bench_local_values(TwoLink::new);
+}
+
+/// Linearization at θ = 0: mass matrix, stiffness, Cholesky solves, A and B.
+#[divan::bench(args = [2, 8])]
+fn linearize(bencher: Bencher, n: usize) {
+    let a = arm(n);
+    bencher.bench_local(|| black_box(&a).linearize(0.0, 0.0).expect("linearize"));
+}
+
+/// GRG gains alone: `rigid_gains` at ω = 4, ζ = 0.7 (2 × (4N+4) matrix).
+#[divan::bench(args = [2, 8])]
+fn grg_gains(bencher: Bencher, n: usize) {
+    let a = arm(n);
+    bencher.bench_local(|| {
+        rigid_gains(
+            black_box(&a),
+            [4.0, 4.0],
+            [0.7, 0.7],
+            0.0,
+            false,
+            AngleFeedback::Flexible,
+        )
+    });
+}
+
+/// Open-loop eigenvalues of A ((4N+4) square, sorted), `linalg::eigenvalues`.
+#[divan::bench(args = [2, 8])]
+fn open_eigen(bencher: Bencher, n: usize) {
+    let lin = arm(n).linearize(0.0, 0.0).expect("linearize");
+    bencher.bench_local(|| eigenvalues(black_box(&lin.a)).expect("eigen"));
+}
+
+/// Closed-loop A + B K and its eigenvalues (the 12x12 figure to set against numpy at N = 2).
+#[divan::bench(args = [2, 8])]
+fn closed_eigen(bencher: Bencher, n: usize) {
+    let a = arm(n);
+    let lin = a.linearize(0.0, 0.0).expect("linearize");
+    let k = rigid_gains(
+        &a,
+        [4.0, 4.0],
+        [0.7, 0.7],
+        0.0,
+        false,
+        AngleFeedback::Flexible,
+    );
+    bencher
+        .bench_local(|| eigenvalues(&(black_box(&lin.a) + &lin.b * black_box(&k))).expect("eigen"));
+}
