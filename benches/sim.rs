@@ -1,8 +1,9 @@
 //! Nonlinear simulation of Example 3 (scenarios/example3.toml, GRG ω = 4, ζ = 0.7, 2 modes per
 //! link) for 10 time units from θ1 = θ2 = 10° at rest: RK4 at dt = 1e-4 and Dopri5 / Dop853 at
-//! rtol 1e-10, and one right-hand-side evaluation (torque law + `Eom::accelerations`) with its
+//! rtol 1e-10 (output every 1e-4 and every 1e-2), and one right-hand-side evaluation (torque law + `Eom::accelerations`) with its
 //! parts. Before the benchmarks, each simulation is run once and its right-hand-side
-//! evaluations per second are printed to stderr. Issue 7 target: ≥ 2·10⁶ evaluations/s at
+//! evaluations per second are printed to stderr, with the heap allocations of one evaluation
+//! (a counting global allocator: one relaxed atomic add per allocation). Issue 7 target: ≥ 2·10⁶ evaluations/s at
 //! 2 modes; Python/numpy: Dop853 ~7 s for ~14k evaluations.
 //! Run: `cargo bench --bench sim`.
 
@@ -11,8 +12,9 @@ use flexarm::analysis::ArmAnalysis;
 use flexarm::scenario::Scenario;
 use flexarm::sim::control::Control;
 use flexarm::sim::{Eom, SimOptions, simulate};
+use std::alloc::{GlobalAlloc, Layout, System};
 use std::path::Path;
-use std::sync::atomic::AtomicBool;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::time::Instant;
 
 fn main() {
@@ -22,24 +24,22 @@ fn main() {
     divan::main()
 }
 
-/// Example 3 at `n` modes per link with a 10-unit unforced simulation from θ1 = θ2 = 10°.
-fn scenario(n: usize, integrator: &str) -> Scenario {
+/// Example 3 at `n` modes per link with a 10-unit unforced simulation from θ1 = θ2 = 10°,
+/// RK4 step or adaptive output interval `dt` (a `[simulation]` table appended to the file: overrides validate one key at a time).
+fn scenario(n: usize, integrator: &str, dt: f64) -> Scenario {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/example3.toml");
-    let s = Scenario::load(&path).expect("example3.toml loads");
-    let mut state = vec![0.0; 4 * n + 4];
-    state[0] = 10.0;
-    state[1] = 10.0;
-    let state: Vec<String> = state.iter().map(|v| format!("{v:?}")).collect();
-    s.with_overrides(&[
-        format!("arm.modes_per_link={n}"),
-        "simulation.t_end=10.0".into(),
-        "simulation.dt=1.0e-4".into(),
-        format!("simulation.integrator=\"{integrator}\""),
-        "simulation.rtol=1.0e-10".into(),
-        "simulation.input.kind=\"initial\"".into(),
-        format!("simulation.input.state=[{}]", state.join(", ")),
-    ])
-    .expect("simulation overrides are valid")
+    let text = std::fs::read_to_string(&path).expect("example3.toml reads");
+    let mut state = vec!["0.0"; 4 * n + 4];
+    state[0] = "10.0";
+    state[1] = "10.0";
+    let text = format!(
+        "{text}\n[simulation]\nt_end = 10.0\ndt = {dt:?}\nintegrator = \"{integrator}\"\n\
+         rtol = 1.0e-10\n\n[simulation.input]\nkind = \"initial\"\nstate = [{}]\n",
+        state.join(", ")
+    );
+    let s = Scenario::from_toml_str(&text, "example3 + [simulation]").expect("scenario parses");
+    s.with_overrides(&[format!("arm.modes_per_link={n}")])
+        .expect("modes override is valid")
 }
 
 /// One simulation; returns its right-hand-side evaluation count.
@@ -54,38 +54,88 @@ fn run(s: &Scenario) -> u64 {
     r.stats.rhs_evals
 }
 
-/// Print right-hand-side evaluations per second of each integrator (one run each).
+/// Print right-hand-side evaluations per second of each integrator (one run each), and the
+/// heap allocations of one right-hand-side evaluation.
 fn report_rates() {
-    for integrator in ["rk4", "dopri5", "dop853"] {
-        let s = scenario(2, integrator);
+    for (integrator, dt) in [
+        ("rk4", 1e-4),
+        ("dopri5", 1e-4),
+        ("dop853", 1e-4),
+        ("dopri5", 1e-2),
+        ("dop853", 1e-2),
+    ] {
+        let s = scenario(2, integrator, dt);
         let t0 = Instant::now();
         let evals = run(&s);
-        let dt = t0.elapsed().as_secs_f64();
+        let secs = t0.elapsed().as_secs_f64();
         eprintln!(
-            "{integrator:>6}: {evals} RHS evaluations in {dt:.3} s = {:.3e} evaluations/s",
-            evals as f64 / dt
+            "{integrator:>6} dt {dt:.0e}: {evals:>8} RHS evaluations in {secs:.3} s = \
+             {:.3e} evaluations/s",
+            evals as f64 / secs
         );
     }
+    for n in [2, 8] {
+        let (eom, control) = model(n);
+        let (xi, xi_dot) = state(n);
+        let x: Vec<f64> = xi.iter().chain(&xi_dot).copied().collect();
+        let before = ALLOCATIONS.load(Ordering::Relaxed);
+        let tau = control.torque(&eom.arm, 0.0, &x);
+        black_box(eom.accelerations(&xi, &xi_dot, tau));
+        let rhs = ALLOCATIONS.load(Ordering::Relaxed) - before;
+        let before = ALLOCATIONS.load(Ordering::Relaxed);
+        black_box(eom.velocity_terms(&xi, &xi_dot));
+        let h = ALLOCATIONS.load(Ordering::Relaxed) - before;
+        eprintln!("N = {n}: {rhs} heap allocations per RHS evaluation ({h} in velocity_terms)");
+    }
 }
+
+/// Heap allocations so far (counted by [`Counting`]).
+static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
+
+/// The system allocator, counting allocations (one relaxed atomic add each).
+struct Counting;
+
+// SAFETY: forwards every call unchanged to the system allocator.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        // SAFETY: same contract as the caller's.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: same contract as the caller's.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        // SAFETY: same contract as the caller's.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
 
 /// RK4, dt = 1e-4, 10 time units (100,000 steps, 400,000 RHS evaluations), whole `simulate`.
 #[divan::bench(sample_count = 5, sample_size = 1)]
 fn rk4_dt_1e4(bencher: Bencher) {
-    let s = scenario(2, "rk4");
+    let s = scenario(2, "rk4", 1e-4);
     bencher.bench_local(|| run(black_box(&s)));
 }
 
-/// Dopri5 at rtol 1e-10 (atol 1e-12), output every 1e-4, 10 time units, whole `simulate`.
-#[divan::bench(sample_count = 5, sample_size = 1)]
-fn dopri5_rtol_1e10(bencher: Bencher) {
-    let s = scenario(2, "dopri5");
+/// Dopri5 at rtol 1e-10 (atol 1e-12), output interval `dt` (each interval restarts the
+/// integrator), 10 time units, whole `simulate`.
+#[divan::bench(args = [1e-4, 1e-2], sample_count = 3, sample_size = 1)]
+fn dopri5_rtol_1e10(bencher: Bencher, dt: f64) {
+    let s = scenario(2, "dopri5", dt);
     bencher.bench_local(|| run(black_box(&s)));
 }
 
-/// Dop853 at rtol 1e-10 (atol 1e-12), output every 1e-4, 10 time units, whole `simulate`.
-#[divan::bench(sample_count = 5, sample_size = 1)]
-fn dop853_rtol_1e10(bencher: Bencher) {
-    let s = scenario(2, "dop853");
+/// Dop853 at rtol 1e-10 (atol 1e-12), output interval `dt` (each interval restarts the
+/// integrator), 10 time units, whole `simulate`.
+#[divan::bench(args = [1e-4, 1e-2], sample_count = 3, sample_size = 1)]
+fn dop853_rtol_1e10(bencher: Bencher, dt: f64) {
+    let s = scenario(2, "dop853", dt);
     bencher.bench_local(|| run(black_box(&s)));
 }
 
@@ -103,7 +153,7 @@ fn state(n: usize) -> (Vec<f64>, Vec<f64>) {
 
 /// The simulator's model and torque law for Example 3 at `n` modes.
 fn model(n: usize) -> (Eom, Control) {
-    let a = ArmAnalysis::new(&scenario(n, "rk4")).expect("analysis");
+    let a = ArmAnalysis::new(&scenario(n, "rk4", 1e-4)).expect("analysis");
     let dof = a.arm.dof();
     let control = Control {
         gains: a.gains.clone(),

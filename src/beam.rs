@@ -209,26 +209,26 @@ pub fn roots_table(s: &Scenario, a: &BeamAnalysis) -> Table {
     t
 }
 
-/// The element chain: index, length, μ, EI, and the station of its base end.
+/// The element chain: index, length, μ, EI, and the station x0 of its base end.
 pub fn elements_table(a: &BeamAnalysis) -> Table {
     let mut t = Table::new(
-        format!("elements ({} )", a.beam.elements().len()),
+        format!("elements ({})", a.beam.elements().len()),
         &[
             ("element", ""),
-            ("x0", ""),
             ("length", ""),
             ("mass_per_length", ""),
             ("ei", ""),
+            ("x0", ""),
         ],
     );
     let mut x = 0.0;
     for (i, e) in a.beam.elements().iter().enumerate() {
         t.rows.push(vec![
             Cell::Int(i as i64 + 1),
-            Cell::Num(x),
             Cell::Num(e.length),
             Cell::Num(e.mass_per_length),
             Cell::Num(e.ei),
+            Cell::Num(x),
         ]);
         x += e.length;
     }

@@ -51,16 +51,32 @@ fn default_app() -> App {
     App::new(Scenario::default_scenario(), None)
 }
 
+/// Every pane at 80x24 and 120x40. The arm panes come from Fig. 5.1's scenario (Example
+/// 2, GRG) after a sweep and a simulation; the Beam pane from TAPB3.
 #[test]
-fn snapshots_of_both_panes_at_80x24_and_120x40() {
-    let mut app = default_app();
-    snap("parameters_80x24", &screen(&app, 80, 24));
-    snap("workbench_120x40", &screen(&app, 120, 40));
-    key(&mut app, KeyCode::Tab);
-    snap("poles_80x24", &screen(&app, 80, 24));
-    snap("poles_focused_120x40", &screen(&app, 120, 40));
+fn snapshots_of_every_pane_at_80x24_and_120x40() {
+    use flexarm::tui::app::Pane;
+    let arm = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/fig5_1.toml");
+    let beam = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/girvin_tapb3.toml");
+    let mut app = App::open(std::path::Path::new(arm)).unwrap();
+    let script = "sweep control.omega 200 1200 12\nsimulate\n";
+    flexarm::tui::script::run_script(&mut app, script, "ui", (80, 24), None).unwrap();
+    let mut beam_app = App::open(std::path::Path::new(beam)).unwrap();
+    for pane in Pane::ALL {
+        let a = if pane == Pane::Beam {
+            &mut beam_app
+        } else {
+            &mut app
+        };
+        let _ = update(a, flexarm::tui::action::Action::FocusPane(pane.index()));
+        let name = pane.table_name();
+        snap(&format!("pane_{name}_80x24"), &screen(a, 80, 24));
+        snap(&format!("pane_{name}_120x40"), &screen(a, 120, 40));
+    }
+    app.focus = Pane::Poles;
     key(&mut app, KeyCode::Char('?'));
     snap("help_80x24", &screen(&app, 80, 24));
+    snap("help_120x40", &screen(&app, 120, 40));
 }
 
 #[test]

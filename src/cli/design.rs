@@ -104,6 +104,7 @@ pub fn sensitivity(
             C64::new(e.pole_re, e.pole_im),
             i,
             j,
+            C64::new(e.re, e.im),
         )?;
         t.rows.push(vec![
             Cell::Int(e.pole as i64),

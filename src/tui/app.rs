@@ -303,7 +303,7 @@ impl App {
             return Err(e);
         }
         if self.scenario.arm.is_none() {
-            let msg = "this scenario describes a beam: see the Beam pane (8)".to_string();
+            let msg = "this scenario describes a beam: see the Beam pane (9)".to_string();
             self.results = Err(msg.clone());
             self.open_table = None;
             self.closed_table = None;
@@ -605,8 +605,15 @@ impl SensData {
         };
         self.gains
             .iter()
-            .map(|&(i, j)| {
-                crate::analysis::finite_difference(a, b, k, *z, i, j)
+            .enumerate()
+            .map(|(g, &(i, j))| {
+                let s = self
+                    .values
+                    .get(pole)
+                    .and_then(|r| r.get(g))
+                    .copied()
+                    .unwrap_or_default();
+                crate::analysis::finite_difference(a, b, k, *z, i, j, s)
                     .unwrap_or(C64::new(f64::NAN, f64::NAN))
             })
             .collect()
@@ -673,7 +680,7 @@ pub fn modal_table(s: &Scenario, cl: &ClosedLoop) -> Table {
     for (i, z) in cl.values().iter().enumerate() {
         t.rows.push(vec![
             Cell::Int(i as i64 + 1),
-            Cell::Text(crate::linalg::fmt_c(*z)),
+            Cell::Text(compact(*z)),
             Cell::Num(cl.controllability[(i, 0)].norm()),
             Cell::Num(cl.controllability[(i, 1)].norm()),
             Cell::Num(cl.condition[i]),
@@ -871,5 +878,17 @@ impl SimView {
                 .push(vec![Cell::Text("nonlinear share".into()), Cell::Num(s)]);
         }
         t
+    }
+}
+
+/// A complex number in the table number format: `re+imj`.
+pub fn compact(z: C64) -> String {
+    use crate::table::fmt_num;
+    if z.im == 0.0 {
+        fmt_num(z.re)
+    } else if z.im > 0.0 {
+        format!("{}+{}j", fmt_num(z.re), fmt_num(z.im))
+    } else {
+        format!("{}-{}j", fmt_num(z.re), fmt_num(-z.im))
     }
 }

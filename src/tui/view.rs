@@ -153,14 +153,19 @@ fn render_title(app: &App, f: &mut Frame, area: Rect) {
         Ok(a) => crate::analysis::formulation_label(&a.params),
         Err(_) => String::new(),
     };
+    // Wide screens name every pane; narrow ones number them and name only the focused one.
+    let wide = area.width >= 150;
     let tabs: String = Pane::ALL
         .iter()
         .enumerate()
         .map(|(i, p)| {
+            let n = (i + 1) % 10;
             if *p == app.focus {
-                format!("[{} {}]", i + 1, p.title())
+                format!("[{n} {}]", p.title())
+            } else if wide {
+                format!(" {n} {} ", p.title())
             } else {
-                format!(" {} {} ", i + 1, p.title())
+                format!(" {n}")
             }
         })
         .collect();

@@ -73,7 +73,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         &b.roots,
         View {
             title: format!("9 Beam - {}{swaps}", words.join(" ")),
-            widths: &[3, 11, 11, 9, 11],
+            widths: &[3, 8, 8, 7, 8],
             selected: Some(sel),
         },
     );
@@ -178,7 +178,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         &b.elements,
         View {
             title: format!("{} elements", b.elements.rows.len()),
-            widths: &[4, 8, 8, 9, 9],
+            widths: &[3, 6, 6, 7],
             selected: None,
         },
     );

@@ -36,7 +36,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
                 &t,
                 View {
                     title,
-                    widths: &[6, 12, 12, 12, 12],
+                    widths: &[6, 13, 13, 13, 13],
                     selected: None,
                 },
             );
