@@ -12,6 +12,17 @@ use flexarm::scenario::Scenario;
 use std::path::Path;
 
 fn main() {
+    if std::env::args().any(|a| a == "--bench") {
+        for ne in [10, 80, 100, 1000, 10000] {
+            let beam = taper(ne);
+            let p = beam.poles(1.0, 300.0).expect("poles");
+            let z = beam.zeros(1.0, 400.0).expect("zeros");
+            eprintln!(
+                "NE = {ne:>5}: {} + {} determinant evaluations for 5 poles + 5 zeros",
+                p.evaluations, z.evaluations
+            );
+        }
+    }
     divan::main()
 }
 

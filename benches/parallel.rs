@@ -12,9 +12,54 @@ use flexarm::model::twolink::{Linear, TwoLink};
 use flexarm::scenario::{AngleFeedback, Scenario};
 use rayon::prelude::*;
 use std::path::Path;
+use std::time::Instant;
 
 fn main() {
+    if std::env::args().any(|a| a == "--bench") {
+        report_utilization();
+    }
     divan::main()
+}
+
+/// This process's user + system CPU time [s] (Linux /proc/self/stat, 100 ticks per second).
+fn cpu_seconds() -> f64 {
+    let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
+    // Fields after the parenthesized command name: state is field 3, utime 14, stime 15.
+    let rest = stat.rsplit_once(')').map(|(_, r)| r).unwrap_or("");
+    let f: Vec<f64> = rest
+        .split_whitespace()
+        .map(|x| x.parse().unwrap_or(0.0))
+        .collect();
+    f.get(11)
+        .zip(f.get(12))
+        .map(|(u, s)| (u + s) / 100.0)
+        .unwrap_or(f64::NAN)
+}
+
+/// One run of each mode: wall time, CPU time and their ratio (cores actually obtained), and
+/// the load average (other processes competing for the cores).
+fn report_utilization() {
+    let (arm, lin, omegas) = setup();
+    let mut out = vec![0.0; POINTS];
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    eprintln!(
+        "rayon threads: {}; load average: {}",
+        rayon::current_num_threads(),
+        load.trim()
+    );
+    for (name, parallel) in [("one_core", false), ("all_cores", true)] {
+        let (c0, t0) = (cpu_seconds(), Instant::now());
+        if parallel {
+            par_sweep(&arm, &lin, &omegas, &mut out);
+        } else {
+            sweep(&arm, &lin, &omegas, &mut out);
+        }
+        let (wall, cpu) = (t0.elapsed().as_secs_f64(), cpu_seconds() - c0);
+        eprintln!(
+            "{name:>9}: wall {wall:.3} s, CPU {cpu:.2} s, CPU/wall {:.2}",
+            cpu / wall
+        );
+    }
 }
 
 const POINTS: usize = 100_000;
@@ -44,6 +89,16 @@ fn sweep(arm: &TwoLink, lin: &Linear, omegas: &[f64], out: &mut [f64]) {
     }
 }
 
+/// The sweep over rayon `par_chunks` of `CHUNK` ω, a model clone per chunk.
+fn par_sweep(arm: &TwoLink, lin: &Linear, omegas: &[f64], out: &mut [f64]) {
+    out.par_chunks_mut(CHUNK)
+        .zip(omegas.par_chunks(CHUNK))
+        .for_each(|(o, w)| {
+            let (arm, lin) = (arm.clone(), lin.clone());
+            sweep(&arm, &lin, w, o);
+        });
+}
+
 /// One core: the 10⁵-point direct GRG sweep in a plain loop.
 #[divan::bench(sample_count = 10, sample_size = 1)]
 fn one_core(bencher: Bencher) {
@@ -57,13 +112,5 @@ fn one_core(bencher: Bencher) {
 fn all_cores(bencher: Bencher) {
     let (arm, lin, omegas) = setup();
     let mut out = vec![0.0; POINTS];
-    eprintln!("rayon threads: {}", rayon::current_num_threads());
-    bencher.bench_local(|| {
-        out.par_chunks_mut(CHUNK)
-            .zip(omegas.par_chunks(CHUNK))
-            .for_each(|(o, w)| {
-                let (arm, lin) = (arm.clone(), lin.clone());
-                sweep(&arm, &lin, w, o);
-            });
-    });
+    bencher.bench_local(|| par_sweep(&arm, &lin, &omegas, &mut out));
 }

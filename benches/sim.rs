@@ -1,10 +1,11 @@
 //! Nonlinear simulation of Example 3 (scenarios/example3.toml, GRG ω = 4, ζ = 0.7, 2 modes per
-//! link) for 10 time units from θ1 = θ2 = 10° at rest: RK4 at dt = 1e-4 and Dopri5 / Dop853 at
-//! rtol 1e-10 (output every 1e-4 and every 1e-2), and one right-hand-side evaluation (torque law + `Eom::accelerations`) with its
-//! parts. Before the benchmarks, each simulation is run once and its right-hand-side
-//! evaluations per second are printed to stderr, with the heap allocations of one evaluation
-//! (a counting global allocator: one relaxed atomic add per allocation). Issue 7 target: ≥ 2·10⁶ evaluations/s at
-//! 2 modes; Python/numpy: Dop853 ~7 s for ~14k evaluations.
+//! link) for 10 time units from θ1 = θ2 = 10° at rest: RK4 at dt = 1e-4 and Dopri5 / Dop853
+//! at rtol 1e-10 (output every 1e-4 and every 1e-2), and one right-hand-side evaluation
+//! (torque law + `Eom::accelerations`) with its parts. Before the benchmarks, each simulation
+//! is run once and its right-hand-side evaluations per second are printed to stderr, with the
+//! heap allocations of one evaluation (a counting global allocator: one relaxed atomic add per
+//! allocation). Issue 7 target: ≥ 2·10⁶ evaluations/s at 2 modes; Python/numpy: Dop853 ~7 s
+//! for ~14k evaluations.
 //! Run: `cargo bench --bench sim`.
 
 use divan::{Bencher, black_box};

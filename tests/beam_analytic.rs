@@ -8,7 +8,7 @@
 //! - collocated zeros of base angle / base torque = the clamped-free poles.
 //!
 //! The model is exact for a uniform beam however it is cut, so the first 20 roots must
-//! match to 1e-9 relative (the requirement; we get ~1e-13) for 1, 7, 100 and 10,000
+//! match to 1e-10 relative (issue 3's test bound; we get ~1e-13) for 1, 7, 100 and 10,000
 //! elements, and the search must find exactly 20 roots below the midpoint between the
 //! 20th and the 21st.
 
@@ -82,7 +82,7 @@ fn check(beam: &Beam, kind: RootKind, want: &[f64], next: f64, label: &str) {
     assert_eq!(set.count, want.len(), "{label}: {:?}", set.roots);
     for (k, (g, w)) in set.roots.iter().zip(want).enumerate() {
         assert!(
-            (g - w).abs() < 1e-9 * w,
+            (g - w).abs() < 1e-10 * w,
             "{label} root {}: {g} vs {w}",
             k + 1
         );
@@ -133,6 +133,25 @@ fn uniform_beam_first_20_roots_any_element_count() {
                 cz[20],
                 &label("pf collocated"),
             );
+        }
+    }
+}
+
+/// NE = 1 and NE = 20: the same uniform beam cut differently gives the same roots, to
+/// round-off (1e-12 relative: both are exact, only the arithmetic differs).
+#[test]
+fn one_and_twenty_elements_identical() {
+    let a = Beam::uniform(L, MU, EI, 1, Boundary::PinnedFree).unwrap();
+    let b = Beam::uniform(L, MU, EI, 20, Boundary::PinnedFree).unwrap();
+    for kind in [RootKind::Poles, RootKind::Zeros] {
+        let (ra, rb) = (
+            a.roots(kind, 1.0, 2000.0).unwrap(),
+            b.roots(kind, 1.0, 2000.0).unwrap(),
+        );
+        assert_eq!(ra.count, rb.count);
+        assert!(ra.count >= 5);
+        for (x, y) in ra.roots.iter().zip(&rb.roots) {
+            assert!((x - y).abs() < 1e-12 * x, "{kind}: {x} vs {y}");
         }
     }
 }

@@ -104,25 +104,37 @@ pub fn execute(app: &mut App, line: &str) -> Result<Outcome, String> {
             done(format!("{} = {}", key.trim(), value.trim()))
         }
         "design" => {
-            let method = *args
-                .first()
-                .ok_or("usage: design none | grg W Z | rigid-diagonal W Z")?;
+            let usage = "usage: design none | grg W Z | rigid-diagonal W Z | lqr | robust | \
+                         simon-mitter | gains (parameters by set control.KEY VALUE)";
+            let method = *args.first().ok_or(usage)?;
             let mut sets = vec![format!("control.method=\"{method}\"")];
-            if method != "none" {
-                let (w, z) = match args.as_slice() {
-                    [_, w, z] => (*w, *z),
-                    _ => return Err(format!("usage: design {method} W Z")),
-                };
-                let w: f64 = w
-                    .parse()
-                    .map_err(|_| format!("W = '{w}' is not a number"))?;
-                let z: f64 = z
-                    .parse()
-                    .map_err(|_| format!("Z = '{z}' is not a number"))?;
-                sets.push(format!("control.omega=[{w}, {w}]"));
-                sets.push(format!("control.zeta=[{z}, {z}]"));
+            match (method, args.as_slice()) {
+                ("grg" | "rigid-diagonal", [_, w, z]) => {
+                    let w: f64 = w
+                        .parse()
+                        .map_err(|_| format!("W = '{w}' is not a number"))?;
+                    let z: f64 = z
+                        .parse()
+                        .map_err(|_| format!("Z = '{z}' is not a number"))?;
+                    sets.push(format!("control.omega=[{w}, {w}]"));
+                    sets.push(format!("control.zeta=[{z}, {z}]"));
+                }
+                ("grg" | "rigid-diagonal", [_]) => {}
+                ("grg" | "rigid-diagonal", _) => return Err(format!("usage: design {method} W Z")),
+                ("lqr", [_]) => {
+                    let c = app.scenario.control.as_ref();
+                    if c.is_none_or(|c| c.r.is_none()) {
+                        sets.push("control.r=[1.0, 1.0]".into());
+                    }
+                    if c.is_none_or(|c| c.q.is_none()) {
+                        sets.push("control.q=\"identity\"".into());
+                    }
+                }
+                ("none" | "robust" | "simon-mitter" | "gains", [_]) => {}
+                _ => return Err(usage.into()),
             }
             apply_sets(app, &sets)?;
+            app.focus = Pane::Poles;
             done(format!("designed {}", args.join(" ")))
         }
         "formulation" => {
@@ -342,7 +354,18 @@ pub fn complete(app: &App, line: &str) -> String {
                 .map(|p| p.table_name().to_string())
                 .collect(),
             "formulation" => vec!["maizza-neto-1974".into(), "consistent".into()],
-            "design" => vec!["none".into(), "grg".into(), "rigid-diagonal".into()],
+            "design" => [
+                "none",
+                "grg",
+                "rigid-diagonal",
+                "lqr",
+                "robust",
+                "simon-mitter",
+                "gains",
+            ]
+            .iter()
+            .map(|m| m.to_string())
+            .collect(),
             "loop" => vec!["open".into(), "closed".into()],
             _ => Vec::new(),
         }
