@@ -25,26 +25,45 @@ fn a_full_session_round_trips_and_matches_the_cli() {
     let csv = dir.join("poles.csv");
     let script = dir.join("session.txt");
     let snaps = dir.join("snaps");
+    // Example 3 gets a short simulation: an elbow impulse over 2 time units.
+    let scenario = dir.join("start.toml");
+    let base = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/example3.toml"),
+    )
+    .unwrap();
+    std::fs::write(
+        &scenario,
+        format!(
+            "{base}\n[simulation]\nt_end = 2.0\ndt = 0.0005\n\n[simulation.input]\n\
+             kind = \"impulse\"\njoint = \"elbow\"\nmagnitude = 0.1\n"
+        ),
+    )
+    .unwrap();
     std::fs::write(
         &script,
         format!(
-            "# edit, design, export, save\n\
+            "# edit, design, sweep, simulate, export, save\n\
              set arm.links[1].ei 0.5\n\
              key 1 Down Down\n\
              design grg 5 0.7\n\
              formulation consistent\n\
+             sweep control.omega 2 6 5\n\
+             export locus {locus}\n\
+             simulate\n\
+             snapshot plots\n\
              pane poles\n\
              snapshot poles\n\
-             export poles {}\n\
-             save {}\n",
-            csv.display(),
-            saved.display()
+             export poles {csv}\n\
+             save {saved}\n",
+            locus = dir.join("locus.csv").display(),
+            csv = csv.display(),
+            saved = saved.display()
         ),
     )
     .unwrap();
     let (code, out, err) = flexarm(&[
         "script",
-        "scenarios/example3.toml",
+        scenario.to_str().unwrap(),
         script.to_str().unwrap(),
         "--size",
         "100x30",
@@ -52,7 +71,13 @@ fn a_full_session_round_trips_and_matches_the_cli() {
         snaps.to_str().unwrap(),
     ]);
     assert_eq!(code, 0, "{err}");
-    assert!(out.contains("8 commands run"), "{out}");
+    assert!(out.contains("12 commands run"), "{out}");
+    // The root locus has the 5 sweep values; the simulation drew a chart.
+    let locus = std::fs::read_to_string(dir.join("locus.csv")).unwrap();
+    assert_eq!(locus.lines().count(), 6, "{locus}");
+    assert!(locus.starts_with("value,pole1_re"));
+    let plots = std::fs::read_to_string(snaps.join("plots.txt")).unwrap();
+    assert!(plots.contains("Time plots - theta1"), "{plots}");
     let screen = std::fs::read_to_string(snaps.join("poles.txt")).unwrap();
     assert_eq!(screen.lines().count(), 30);
     assert!(
