@@ -97,3 +97,20 @@ fn closed_eigen(bencher: Bencher, n: usize) {
     bencher
         .bench_local(|| eigenvalues(&(black_box(&lin.a) + &lin.b * black_box(&k))).expect("eigen"));
 }
+
+/// Comparison only: the same closed-loop eigenvalues with nalgebra's Schur (unsorted).
+#[divan::bench(args = [2, 8])]
+fn closed_eigen_nalgebra(bencher: Bencher, n: usize) {
+    let a = arm(n);
+    let lin = a.linearize(0.0, 0.0).expect("linearize");
+    let k = rigid_gains(
+        &a,
+        [4.0, 4.0],
+        [0.7, 0.7],
+        0.0,
+        false,
+        AngleFeedback::Flexible,
+    );
+    let acl = &lin.a + &lin.b * &k;
+    bencher.bench_local(|| black_box(&acl).complex_eigenvalues());
+}

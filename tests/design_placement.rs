@@ -102,3 +102,179 @@ fn probe() {
         },
     );
 }
+
+#[test]
+fn probe2() {
+    let (a, b, k0) = grg_loop();
+    let k1 = k0.clone()
+        + simon_mitter::shift_pair(
+            &a,
+            &b,
+            &k0,
+            &Shift {
+                from: Source::Complex(C64::new(-2.79, 2.96)),
+                to: Target::Complex(C64::new(-3.0, 3.0)),
+            },
+        )
+        .unwrap()
+        .delta;
+    let sh = Shift {
+        from: Source::Real([-6.14, -1361.5]),
+        to: Target::Real([-10.0, -1000.0]),
+    };
+    let st = simon_mitter::shift_pair(&a, &b, &k1, &sh).unwrap();
+    let k2 = &k1 + &st.delta;
+    let acl = &a + &b * &k2;
+    println!("norm A {:.3e} norm Acl {:.3e}", a.norm(), acl.norm());
+    let cl = flexarm::design::sensitivity::ClosedLoop::new(&a, &b, &k2).unwrap();
+    for (z, c) in cl.values().iter().zip(&cl.condition) {
+        println!("{z:.12} kappa {c:.3e}");
+    }
+    // eigenvalues after diagonal similarity (balancing-like)
+    let n = a.nrows();
+    for s in [1.0, 10.0, 100.0, 1000.0] {
+        let d = DMatrix::from_fn(n, n, |i, j| {
+            if i == j {
+                if i >= n / 2 { s } else { 1.0 }
+            } else {
+                0.0
+            }
+        });
+        let di = d.clone().try_inverse().unwrap();
+        let v = linalg::eigenvalues(&(&di * &acl * &d)).unwrap();
+        println!("scale {s}: {:.14} {:.14} {:.14}", v[0], v[2], v[4]);
+    }
+    // Newton: re-shift
+    let got = linalg::eigenvalues(&acl).unwrap();
+    let r1 = got
+        .iter()
+        .copied()
+        .min_by(|x, y| {
+            (x - C64::new(-10.0, 0.0))
+                .norm()
+                .total_cmp(&(y - C64::new(-10.0, 0.0)).norm())
+        })
+        .unwrap();
+    let r2 = got
+        .iter()
+        .copied()
+        .min_by(|x, y| {
+            (x - C64::new(-1000.0, 0.0))
+                .norm()
+                .total_cmp(&(y - C64::new(-1000.0, 0.0)).norm())
+        })
+        .unwrap();
+    println!("got {r1} {r2}");
+    let st2 = simon_mitter::shift_pair(
+        &a,
+        &b,
+        &k2,
+        &Shift {
+            from: Source::Real([r1.re, r2.re]),
+            to: Target::Real([-10.0, -1000.0]),
+        },
+    )
+    .unwrap();
+    let k3 = &k2 + &st2.delta;
+    println!("refine dK {:.3e}", st2.delta.norm());
+    let v = linalg::eigenvalues(&(&a + &b * &k3)).unwrap();
+    println!("{:.14} {:.14} {:.14}", v[0], v[2], v[4]);
+}
+
+fn balance(a: &DMatrix<f64>) -> Vec<f64> {
+    let n = a.nrows();
+    let mut d = vec![1.0f64; n];
+    let mut m = a.clone();
+    loop {
+        let mut done = true;
+        for i in 0..n {
+            let c: f64 = (0..n).filter(|&k| k != i).map(|k| m[(k, i)].abs()).sum();
+            let r: f64 = (0..n).filter(|&k| k != i).map(|k| m[(i, k)].abs()).sum();
+            if c == 0.0 || r == 0.0 {
+                continue;
+            }
+            let mut f = 1.0;
+            let (mut cc, mut rr) = (c, r);
+            while cc < rr / 2.0 {
+                cc *= 2.0;
+                rr /= 2.0;
+                f *= 2.0;
+            }
+            while cc >= rr * 2.0 {
+                cc /= 2.0;
+                rr *= 2.0;
+                f /= 2.0;
+            }
+            if (cc + rr) < 0.95 * (c + r) {
+                done = false;
+                d[i] *= f;
+                for k in 0..n {
+                    m[(k, i)] *= f;
+                    m[(i, k)] /= f;
+                }
+            }
+        }
+        if done {
+            break;
+        }
+    }
+    d
+}
+
+#[test]
+fn probe3() {
+    let (a, b, k0) = grg_loop();
+    let k1 = k0.clone()
+        + simon_mitter::shift_pair(
+            &a,
+            &b,
+            &k0,
+            &Shift {
+                from: Source::Complex(C64::new(-2.79, 2.96)),
+                to: Target::Complex(C64::new(-3.0, 3.0)),
+            },
+        )
+        .unwrap()
+        .delta;
+    let sh = Shift {
+        from: Source::Real([-6.14, -1361.5]),
+        to: Target::Real([-10.0, -1000.0]),
+    };
+    let n = a.nrows();
+    let acl = &a + &b * &k1;
+    let d = balance(&acl);
+    println!("d = {d:?}");
+    let dm = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(d.clone()));
+    let di = dm.clone().try_inverse().unwrap();
+    let ab = &di * &a * &dm;
+    let bb = &di * &b;
+    let kb = &k1 * &dm;
+    println!("norm balanced {:.3e}", (&ab + &bb * &kb).norm());
+    let st = simon_mitter::shift_pair(&ab, &bb, &kb, &sh).unwrap();
+    let dk = &st.delta * &di;
+    let k2 = &k1 + &dk;
+    let v = linalg::eigenvalues(&(&a + &b * &k2)).unwrap();
+    println!("unbal check {:.14} {:.14} {:.14}", v[0], v[2], v[4]);
+    let v = linalg::eigenvalues(&(&ab + &bb * (&k2 * &dm))).unwrap();
+    println!("bal check {:.14} {:.14} {:.14}", v[0], v[2], v[4]);
+    let _ = n;
+}
+
+#[test]
+fn probe4() {
+    let (a, b, k0) = grg_loop();
+    let acl = &a + &b * &k0;
+    let d = balance(&acl);
+    let s = DMatrix::from_fn(12, 12, |i, j| acl[(i, j)] * d[j] / d[i]);
+    let e = linalg::eigen_lr(&s).unwrap();
+    let ac = acl.map(|x| C64::new(x, 0.0));
+    let v = DMatrix::from_fn(12, 12, |i, j| e.right[(i, j)] * d[i]);
+    let w = DMatrix::from_fn(12, 12, |i, j| e.left[(i, j)] / d[i]);
+    let lam = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(e.values.clone()));
+    println!(
+        "{:.3e} {:.3e}",
+        (w.adjoint() * &v - DMatrix::<C64>::identity(12, 12)).norm(),
+        (w.adjoint() * &ac * &v - lam).norm()
+    );
+    println!("{:?}", e.values);
+}

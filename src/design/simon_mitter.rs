@@ -13,7 +13,7 @@
 //! Units: poles in rad/s (or w_d), gains in the model's units.
 
 use super::DesignError;
-use crate::linalg::{self, C64, LinalgError};
+use crate::linalg::{self, C64, EigenLR, LinalgError};
 use crate::model::rigid::RigidArm;
 use crate::model::twolink::TwoLink;
 use crate::scenario::ShiftSpec;
@@ -230,7 +230,103 @@ fn select(values: &[C64], from: Source) -> Result<(usize, usize), DesignError> {
     }
 }
 
+/// Diagonal scaling D (powers of 2, so D⁻¹ A D is exact in floating point) that balances
+/// the off-diagonal row and column 1-norms of `a` (Parlett-Reinsch, LAPACK's gebal without
+/// permutations). The arm's A + B K has ‖A‖ ≈ 4e5 for Example 3 (the stiffness of a badly
+/// conditioned mass matrix in unbalanced state units) against ≈ 2e3 balanced.
+fn balance(a: &DMatrix<f64>) -> Vec<f64> {
+    let n = a.nrows();
+    let mut d = vec![1.0f64; n];
+    let mut m = a.clone();
+    for _ in 0..100 {
+        let mut converged = true;
+        for i in 0..n {
+            let c: f64 = (0..n).filter(|&k| k != i).map(|k| m[(k, i)].abs()).sum();
+            let r: f64 = (0..n).filter(|&k| k != i).map(|k| m[(i, k)].abs()).sum();
+            if c == 0.0 || r == 0.0 || !c.is_finite() || !r.is_finite() {
+                continue;
+            }
+            let (mut cc, mut rr, mut f) = (c, r, 1.0);
+            while cc < rr / 2.0 && f < 1e150 {
+                cc *= 2.0;
+                rr /= 2.0;
+                f *= 2.0;
+            }
+            while cc >= rr * 2.0 && f > 1e-150 {
+                cc /= 2.0;
+                rr *= 2.0;
+                f /= 2.0;
+            }
+            if cc + rr < 0.95 * (c + r) {
+                converged = false;
+                d[i] *= f;
+                for k in 0..n {
+                    m[(k, i)] *= f;
+                    m[(i, k)] /= f;
+                }
+            }
+        }
+        if converged {
+            break;
+        }
+    }
+    d
+}
+
+fn scaled(a: &DMatrix<f64>, d: &[f64]) -> DMatrix<f64> {
+    DMatrix::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)] * d[j] / d[i])
+}
+
+/// Sorted eigenvalues of `a`, computed on its balanced form (same spectrum, less round-off).
+fn balanced_eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, DesignError> {
+    Ok(linalg::eigenvalues(&scaled(a, &balance(a)))?)
+}
+
+/// [`linalg::eigen_lr`] of `a` computed on its balanced form D⁻¹ A D and mapped back
+/// (V = D V_b, W = D⁻¹ W_b), each pair rescaled to `linalg`'s normalization (unit right
+/// vector, largest component real positive; w scaled to keep wᴴ v = 1) so that g0's sign
+/// rule sees the same vectors as without balancing. Balancing matters: on Example 3 it
+/// takes the error of a real-pair shift (−6.14, −1361.5 → −10, −1000) from 6e-10 to 1e-11.
+fn balanced_eigen_lr(a: &DMatrix<f64>) -> Result<EigenLR, DesignError> {
+    let d = balance(a);
+    let e = linalg::eigen_lr(&scaled(a, &d)).map_err(|err| match err {
+        LinalgError::Defective { near, .. } => DesignError::RepeatedPoles { poles: near },
+        other => DesignError::Linalg(other),
+    })?;
+    let n = a.nrows();
+    let mut right = e.right;
+    let mut left = e.left;
+    for j in 0..n {
+        for i in 0..n {
+            right[(i, j)] *= d[i];
+            left[(i, j)] /= d[i];
+        }
+        let norm = right.column(j).norm();
+        let mut big = C64::new(0.0, 0.0);
+        for z in right.column(j).iter() {
+            if z.norm() > big.norm() * (1.0 + 1e-9) {
+                big = *z;
+            }
+        }
+        if norm == 0.0 || big.norm() == 0.0 {
+            continue;
+        }
+        let c = big.conj() / big.norm() / norm; // v ← c v, w ← w / c̄
+        let cw = C64::new(1.0, 0.0) / c.conj();
+        for i in 0..n {
+            right[(i, j)] *= c;
+            left[(i, j)] *= cw;
+        }
+    }
+    Ok(EigenLR {
+        values: e.values,
+        right,
+        left,
+    })
+}
+
 /// One shift on the closed loop A + B K: returns the gain increment (K itself unchanged).
+/// The eigenvectors are computed on the balanced loop (see `balanced_eigen_lr`).
 pub fn shift_pair(
     a: &DMatrix<f64>,
     b: &DMatrix<f64>,
@@ -243,10 +339,7 @@ pub fn shift_pair(
     if !rep.is_empty() {
         return Err(repeated_error(&values, &rep));
     }
-    let e = linalg::eigen_lr(&acl).map_err(|err| match err {
-        LinalgError::Defective { near, .. } => DesignError::RepeatedPoles { poles: near },
-        other => DesignError::Linalg(other),
-    })?;
+    let e = balanced_eigen_lr(&acl)?;
     let (i1, i2) = select(&e.values, shift.from)?;
     let (l1, l2) = (e.values[i1], e.values[i2]);
     let (g1, g2) = match shift.to {
@@ -309,7 +402,7 @@ pub fn shift_pair(
             linalg::fmt_c(l2)
         )));
     }
-    let after = linalg::eigenvalues(&(acl + b * &delta))?;
+    let after = balanced_eigenvalues(&(acl + b * &delta))?;
     let target_error = [g1, g2]
         .iter()
         .map(|g| {

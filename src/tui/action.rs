@@ -67,8 +67,8 @@ pub const KEYS: &[(&str, &str)] = &[
     ("?", "this help"),
     ("Tab / Shift-Tab", "next / previous pane"),
     (
-        "1 .. 7",
-        "Parameters Poles Gains Sensitivity Controllab. Locus Log",
+        "1 .. 9, 0",
+        "Params Poles Gains Sensitiv. Controllab. Locus Plots Arm Beam Log",
     ),
     ("Up Down / k j", "move the selection (PgUp PgDn: by a page)"),
     (
@@ -162,7 +162,7 @@ pub fn hints(app: &App) -> String {
                 Pane::ArmView => "h/l scrub  ",
                 _ => "",
             };
-            format!("q quit  ? help  : command  Tab pane  j/k move  {pane}x export  u undo  w save")
+            format!("{pane}? help  : command  q quit  Tab pane  j/k move  x export  u undo  w save")
         }
     }
 }

@@ -11,31 +11,37 @@ use std::path::PathBuf;
 pub const COMMANDS: &[(&str, &str)] = &[
     (
         "set",
-        "KEY VALUE        change a scenario value (as --set KEY=VALUE)",
+        "KEY VALUE: change a scenario value (as --set KEY=VALUE)",
     ),
     (
         "design",
-        "METHOD [W Z]   none | grg W Z | rigid-diagonal W Z (both joints)",
+        "METHOD [W Z]: none, grg W Z, rigid-diagonal W Z, lqr, robust, simon-mitter",
     ),
-    ("formulation", "PRESET   maizza-neto-1974 | consistent"),
     (
-        "loop",
-        "open|closed         which poles the Poles pane shows",
+        "shift",
+        "RE IM RE2 IM2: Simon-Mitter, move the pair near RE+IMj to RE2+IM2j",
     ),
-    ("pane", "NAME                focus a pane"),
+    ("formulation", "PRESET: maizza-neto-1974 or consistent"),
     (
-        "export",
-        "TABLE PATH        params | poles | gains | log to .csv or .json",
+        "sweep",
+        "KEY A B N: root locus against KEY from A to B (N values)",
     ),
-    ("save", "[PATH]              save the scenario (atomic)"),
-    ("load", "PATH                open another scenario"),
-    ("undo", "                    undo the last change"),
-    ("redo", "                    redo"),
+    (
+        "simulate",
+        "[nonlinear]: run [simulation], the linear model overlaid",
+    ),
+    ("loop", "open|closed: which poles the Poles pane shows"),
+    ("pane", "NAME: focus a pane"),
+    ("export", "TABLE PATH: a pane's table to .csv or .json"),
+    ("save", "[PATH]: save the scenario (atomic)"),
+    ("load", "PATH: open another scenario"),
+    ("undo", "undo the last change"),
+    ("redo", "redo"),
     (
         "snapshot",
-        "NAME            write the screen as text (scripts: into --snapshots)",
+        "NAME: write the screen as text (scripts: into --snapshots)",
     ),
-    ("quit", "                    quit without asking"),
+    ("quit", "quit without asking"),
 ];
 
 /// What a command asks of its caller beyond the state change.

@@ -207,7 +207,7 @@ pub fn fit(text: &str, width: usize) -> String {
 }
 
 fn render_help(app: &App, f: &mut Frame, area: Rect) {
-    let w = area.width.min(70);
+    let w = area.width.min(84);
     let h = area
         .height
         .min((KEYS.len() + super::command::COMMANDS.len()) as u16 + 5);
@@ -217,21 +217,31 @@ fn render_help(app: &App, f: &mut Frame, area: Rect) {
         width: w,
         height: h,
     };
-    let lines: Vec<Line> = KEYS
+    let text_w = (w as usize).saturating_sub(20);
+    let bold = Style::new().add_modifier(Modifier::BOLD);
+    let mut lines: Vec<Line> = KEYS
         .iter()
         .map(|(k, d)| {
             Line::from(vec![
-                Span::styled(
-                    format!("{k:<18}"),
-                    Style::new().add_modifier(Modifier::BOLD),
-                ),
-                Span::raw(*d),
+                Span::styled(format!("{k:<17} "), bold),
+                Span::raw(fit(d, text_w)),
             ])
         })
         .collect();
+    lines.push(Line::from(""));
+    lines.push(Line::from(Span::styled(
+        "commands after : (Tab completes)",
+        bold,
+    )));
+    for (c, d) in super::command::COMMANDS {
+        lines.push(Line::from(vec![
+            Span::styled(format!(":{c:<16} "), bold),
+            Span::raw(fit(d, text_w)),
+        ]));
+    }
     f.render_widget(Clear, r);
     f.render_widget(
-        Paragraph::new(lines).block(block(app, "Help - keys".into(), true)),
+        Paragraph::new(lines).block(block(app, "Help (Esc closes)".into(), true)),
         r,
     );
 }
