@@ -278,3 +278,97 @@ fn probe4() {
     );
     println!("{:?}", e.values);
 }
+
+fn detx(a: &DMatrix<f64>) -> f64 {
+    let e = linalg::eigen(a).unwrap();
+    e.right.determinant().norm()
+}
+
+#[test]
+fn probe5() {
+    use flexarm::design::robust::place;
+    let a = DMatrix::from_row_slice(
+        4,
+        4,
+        &[
+            1.380, -0.2077, 6.715, -5.676, -0.5814, -4.290, 0.0, 0.6750, 1.067, 4.273, -6.654,
+            5.893, 0.0480, 4.273, 1.343, -2.104,
+        ],
+    );
+    let b = DMatrix::from_row_slice(4, 2, &[0.0, 5.679, 1.136, 1.136, 0.0, 0.0, -3.146, 0.0]);
+    let ks = DMatrix::from_row_slice(
+        2,
+        4,
+        &[
+            0.20071427,
+            -0.96665799,
+            0.24066128,
+            -0.10279785,
+            0.50587268,
+            0.57779091,
+            0.51795763,
+            -0.41991442,
+        ],
+    );
+    let acl = &a - &b * &ks;
+    println!(
+        "scipy poles {:?}, detX {:.10}",
+        linalg::eigenvalues(&acl).unwrap(),
+        detx(&acl)
+    );
+    let t: Vec<C64> = [-0.2, -0.5, -5.0566, -8.6659]
+        .iter()
+        .map(|&x| C64::new(x, 0.0))
+        .collect();
+    for sw in [1, 5, 60, 200] {
+        let r = place(&a, &b, &t, sw).unwrap();
+        println!(
+            "ours sweeps {} det {:.10} start {:.10} ach {:?} K {}",
+            r.sweeps, r.det_x, r.det_x_start, r.achieved, r.gains
+        );
+        println!("check detx {:.10}", detx(&(&a + &b * &r.gains)));
+    }
+    let t: Vec<C64> = vec![
+        C64::new(-1.0, 2.0),
+        C64::new(-1.0, -2.0),
+        C64::new(-5.0, 0.0),
+        C64::new(-8.0, 0.0),
+    ];
+    let r = place(&a, &b, &t, 60).unwrap();
+    println!(
+        "complex det {:.10} start {:.10} ach {:?} K {} cond {:?}",
+        r.det_x, r.det_x_start, r.achieved, r.gains, r.condition
+    );
+    let a2 = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 100.0, 0.0]);
+    let b2 = DMatrix::from_row_slice(2, 1, &[0.0, 1.0]);
+    let r = place(
+        &a2,
+        &b2,
+        &[C64::new(-20.0, 10.0), C64::new(-20.0, -10.0)],
+        60,
+    )
+    .unwrap();
+    println!("single {} {:?}", r.gains, r.achieved);
+}
+
+#[test]
+fn probe6() {
+    use flexarm::design::robust::place;
+    let a = DMatrix::from_row_slice(
+        4,
+        4,
+        &[
+            1.380, -0.2077, 6.715, -5.676, -0.5814, -4.290, 0.0, 0.6750, 1.067, 4.273, -6.654,
+            5.893, 0.0480, 4.273, 1.343, -2.104,
+        ],
+    );
+    let b = DMatrix::from_row_slice(4, 2, &[0.0, 5.679, 1.136, 1.136, 0.0, 0.0, -3.146, 0.0]);
+    let t: Vec<C64> = [-0.2, -0.5, -5.0566, -8.6659]
+        .iter()
+        .map(|&x| C64::new(x, 0.0))
+        .collect();
+    for sw in [60, 100, 150, 200, 300, 500, 1000, 3000, 10000] {
+        let r = place(&a, &b, &t, sw).unwrap();
+        println!("sweeps {} det {:.10}", r.sweeps, r.det_x);
+    }
+}

@@ -62,3 +62,40 @@ fn a_long_simulation_is_cancelled_from_the_workbench() {
     assert_eq!(app.closed_table, before);
     assert!(app.log.last().unwrap().result.is_err());
 }
+
+/// A beam of thousands of elements is searched on the worker; the old views stay meanwhile
+/// and the new ones replace them when the job ends.
+#[test]
+fn a_big_beam_is_searched_on_the_worker() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenarios/girvin_r3_half_end.toml"
+    );
+    let mut app = App::open(std::path::Path::new(path)).unwrap();
+    let before = app.beam.clone();
+    let Some(Ok(old)) = before.clone() else {
+        panic!("no beam views at load")
+    };
+    let effect = update(&mut app, Action::Run("set beam.taper.elements 2000".into()));
+    let Effect::Start(job) = effect else {
+        panic!("expected a beam job, got {effect:?}")
+    };
+    assert_eq!(app.beam, before, "old views stay while the worker searches");
+    let running = worker::spawn(*job);
+    let done = loop {
+        match running.rx.recv_timeout(Duration::from_secs(120)) {
+            Ok(Msg::Done(r)) => break r,
+            Ok(Msg::Progress(_)) => continue,
+            Err(e) => panic!("beam job did not finish: {e}"),
+        }
+    };
+    let _ = update(&mut app, Action::JobDone(done));
+    let Some(Ok(v)) = &app.beam else {
+        panic!("no beam views")
+    };
+    assert_eq!(v.elements.rows.len(), 2000);
+    // Method 2 converges as NE^-2 (tests/beam_analytic.rs): p1 of 20 and of 2000 elements
+    // differ by less than 0.1 %, and the count of poles in the same range is the same.
+    assert!((v.poles[0] - old.poles[0]).abs() < 1e-3 * old.poles[0]);
+    assert_eq!(v.poles.len(), old.poles.len());
+}

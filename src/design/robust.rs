@@ -227,6 +227,7 @@ pub fn place(
                 x.set_column(p, &v.map(|z| z.conj()));
             }
         }
+        pair_sweep(&mut x, &spaces, targets);
         let det = x.determinant().norm();
         if (det - det_prev).abs() <= 1e-10 * det.max(1e-300) {
             break;
@@ -269,6 +270,70 @@ pub fn place(
         det_x_start,
         sweeps: done,
     })
+}
+
+/// Real orthonormal basis (n × 2) of the orthogonal complement of the span of `others`
+/// (n × (n−2), closed under conjugation: real columns and conjugate pairs), or None when
+/// the columns are not independent.
+fn real_complement(others: &DMatrix<C64>) -> Option<DMatrix<f64>> {
+    let n = others.nrows();
+    let p = others.ncols();
+    // [Re, Im] spans the same real subspace; zero padding makes U square (n × n).
+    let mut both = DMatrix::<f64>::zeros(n, 2 * p + n);
+    for r in 0..n {
+        for c in 0..p {
+            both[(r, c)] = others[(r, c)].re;
+            both[(r, p + c)] = others[(r, c)].im;
+        }
+    }
+    let svd = both.svd(true, false);
+    let u = svd.u?;
+    let mut idx: Vec<usize> = (0..svd.singular_values.len()).collect();
+    idx.sort_by(|&i, &j| svd.singular_values[j].total_cmp(&svd.singular_values[i]));
+    let sv = &svd.singular_values;
+    if idx.len() < n || sv[idx[n - 3]] <= 1e-12 * sv[idx[0]] {
+        return None;
+    }
+    Some(DMatrix::from_fn(n, 2, |r, c| u[(r, idx[n - 2 + c])]))
+}
+
+/// The rank-2 update of Tits and Yang (1996) for every pair of real targets: with the other
+/// n − 2 columns fixed, |det X| ∝ |det(Qᵀ[x_i x_j])| (Q: a real orthonormal basis of their
+/// complement); over x_i = S_i a, x_j = S_j b (a, b real unit) this is aᵀ (M_iᵀ J M_j) b with
+/// M = Qᵀ S, J = [[0, 1], [−1, 0]], maximized exactly by the leading singular pair. It never
+/// decreases |det X| and converges far faster than the one-column updates alone (KNV
+/// example 1: method 0 needs ~600 sweeps to reach |det X| = 0.66014).
+fn pair_sweep(x: &mut DMatrix<C64>, spaces: &[DMatrix<C64>], targets: &[C64]) {
+    let n = x.nrows();
+    let real: Vec<usize> = (0..n).filter(|&j| targets[j].im == 0.0).collect();
+    let jm = nalgebra::Matrix2::new(0.0, 1.0, -1.0, 0.0);
+    for (ii, &i) in real.iter().enumerate() {
+        for &j in &real[ii + 1..] {
+            let keep: Vec<usize> = (0..n).filter(|&c| c != i && c != j).collect();
+            let others = DMatrix::from_fn(n, n - 2, |r, c| x[(r, keep[c])]);
+            let Some(q) = real_complement(&others) else {
+                continue;
+            };
+            let si = spaces[i].map(|z| z.re);
+            let sj = spaces[j].map(|z| z.re);
+            let mi = q.transpose() * &si; // 2 × m
+            let mj = q.transpose() * &sj;
+            let jd = DMatrix::from_fn(2, 2, |r, c| jm[(r, c)]);
+            let g = mi.transpose() * jd * mj; // m × m
+            let svd = g.svd(true, true);
+            let (Some(u), Some(vt)) = (svd.u, svd.v_t) else {
+                continue;
+            };
+            let k = svd.singular_values.imax();
+            if svd.singular_values[k] <= 0.0 {
+                continue;
+            }
+            let xi = &si * u.column(k);
+            let xj = &sj * vt.row(k).transpose();
+            x.set_column(i, &xi.map(|v| C64::new(v, 0.0)));
+            x.set_column(j, &xj.map(|v| C64::new(v, 0.0)));
+        }
+    }
 }
 
 fn lam_is_complex(z: C64) -> bool {

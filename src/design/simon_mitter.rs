@@ -105,7 +105,7 @@ impl Shift {
 /// What one shift did.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ShiftStep {
-    /// The two poles moved (before).
+    /// The two poles moved (before), as `linalg::eigenvalues` of A + B K gives them.
     pub moved: [C64; 2],
     /// Their targets.
     pub targets: [C64; 2],
@@ -413,8 +413,11 @@ pub fn shift_pair(
                 / g.norm().max(1.0)
         })
         .fold(0.0, f64::max);
+    // Report the moved poles as the unbalanced spectrum's values (the pole table shown).
+    let m1 = nearest(&values, l1, |_| true).unwrap_or(0);
+    let m2 = nearest(&values, l2, |j| j != m1).unwrap_or(0);
     Ok(ShiftStep {
-        moved: [l1, l2],
+        moved: [values[m1], values[m2]],
         targets: [g1, g2],
         g0,
         modal_gains: [n1, n2],

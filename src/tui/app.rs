@@ -164,6 +164,8 @@ pub struct App {
     pub locus: Option<(String, Vec<SweepPoint>)>,
     /// The beam views, for a `[beam]` scenario (or why they could not be computed).
     pub beam: Option<Result<BeamView, String>>,
+    /// Set when the beam must be searched on the worker (see [`BIG_BEAM`]).
+    pub beam_pending: bool,
     /// The last simulation and how it is viewed.
     pub sim: Option<SimView>,
     /// The job running on the worker thread: label and fraction done.
@@ -216,6 +218,7 @@ impl App {
             locus: None,
             busy: None,
             beam: None,
+            beam_pending: false,
             sim: None,
             show_loop: Loop::Closed,
             focus: Pane::Parameters,
@@ -284,11 +287,20 @@ impl App {
         self.fields = fields(&self.scenario);
         let p = Pane::Parameters.index();
         self.selection[p] = self.selection[p].min(self.fields.len().saturating_sub(1));
-        self.beam = self
-            .scenario
-            .beam
-            .as_ref()
-            .map(|_| BeamView::of(&self.scenario));
+        // Big beams (a search of thousands of elements takes a noticeable time) are searched
+        // on the worker: `beam_pending` asks the next update to start that job, and the
+        // previous beam views stay until it finishes.
+        self.beam_pending = false;
+        match &self.scenario.beam {
+            None => self.beam = None,
+            Some(b) if beam_elements(b) > BIG_BEAM => {
+                self.beam_pending = true;
+                if self.beam.is_none() {
+                    self.beam = Some(Err("searching the beam on the worker...".into()));
+                }
+            }
+            Some(_) => self.beam = Some(BeamView::of(&self.scenario)),
+        }
         if self.beam.is_some() && self.focus != Pane::Parameters && self.focus != Pane::Log {
             self.focus = Pane::Beam;
         }
@@ -309,8 +321,9 @@ impl App {
             self.closed_table = None;
             self.gains_table = None;
             self.modal_table = None;
-            self.sens = Err(msg.clone());
-            return Err(msg);
+            self.sens = Err(msg);
+            // A beam scenario whose beam could be searched (or is being searched) is fine.
+            return Ok(());
         }
         match ArmAnalysis::new(&self.scenario) {
             Ok(a) => {
@@ -722,7 +735,7 @@ pub fn locus_table(key: &str, points: &[SweepPoint]) -> Table {
 }
 
 /// Everything the Beam pane shows, computed when the scenario changes.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct BeamView {
     /// Poles, zeros, z/p1, collocated zeros.
     pub roots: Table,
@@ -891,4 +904,15 @@ pub fn compact(z: C64) -> String {
     } else {
         format!("{}-{}j", fmt_num(z.re), fmt_num(-z.im))
     }
+}
+
+/// Beams with more elements than this are searched on the worker thread.
+pub const BIG_BEAM: usize = 500;
+
+/// Number of elements a `[beam]` section makes.
+pub fn beam_elements(b: &crate::scenario::BeamSpec) -> usize {
+    b.taper
+        .as_ref()
+        .map(|t| t.elements)
+        .unwrap_or(b.elements.len())
 }

@@ -359,6 +359,7 @@ pub fn complete(app: &App, line: &str) -> String {
                 .iter()
                 .map(|p| p.table_name().to_string())
                 .collect(),
+            "sweep" => app.fields.iter().map(|f| f.key.clone()).collect(),
             "formulation" => vec!["maizza-neto-1974".into(), "consistent".into()],
             "design" => [
                 "none",

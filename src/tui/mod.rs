@@ -64,6 +64,9 @@ fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut app::App) -> Re
     use crossterm::event::{self, Event, KeyEventKind};
     use std::time::Duration;
     let mut running: Option<worker::Running> = None;
+    if let update::Effect::Start(job) = update::update(app, action::Action::JobProgress(0.0)) {
+        running = Some(worker::spawn(*job));
+    }
     terminal.draw(|f| view::render(app, f))?;
     while !app.quit {
         let mut effects = Vec::new();

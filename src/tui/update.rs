@@ -22,6 +22,19 @@ pub enum Effect {
 
 /// Apply an action.
 pub fn update(app: &mut App, action: Action) -> Effect {
+    let effect = apply(app, action);
+    if effect == Effect::None && app.beam_pending && app.busy.is_none() {
+        app.beam_pending = false;
+        let job = Job::Beam {
+            scenario: app.scenario.clone(),
+        };
+        app.busy = Some((job.label(), 0.0));
+        return Effect::Start(Box::new(job));
+    }
+    effect
+}
+
+fn apply(app: &mut App, action: Action) -> Effect {
     match action {
         Action::ForceQuit => app.quit = true,
         Action::Quit => {
@@ -180,6 +193,17 @@ pub fn update(app: &mut App, action: Action) -> Effect {
                     app.selection[sel] = app.selection[sel].min(n.saturating_sub(1));
                     app.locus = Some((key, points));
                     app.record(label, Ok(format!("root locus: {n} points")));
+                }
+                Ok(JobOutput::Beam(b)) => {
+                    let (scenario, view) = *b;
+                    if scenario == app.scenario {
+                        let n = view.poles.len();
+                        app.beam = Some(Ok(view));
+                        app.record(label, Ok(format!("beam: {n} poles")));
+                    } else {
+                        // The scenario changed meanwhile: search again.
+                        app.beam_pending = true;
+                    }
                 }
                 Ok(JobOutput::Simulate(out)) => {
                     let n = out.main.rows.len();

@@ -171,7 +171,12 @@ fn render_title(app: &App, f: &mut Frame, area: Rect) {
         .collect();
     let dirty = if app.dirty() { " *modified" } else { "" };
     let left = format!("flexarm {tabs}");
-    let right = format!("{}, {}{} | {}", s.units.name(), formulation, dirty, s.name);
+    let kind = if formulation.is_empty() {
+        String::new()
+    } else {
+        format!(", {formulation}")
+    };
+    let right = format!("{}{kind}{dirty} | {}", s.units.name(), s.name);
     let room = (area.width as usize).saturating_sub(left.chars().count() + 3);
     let text = format!("{left} | {}", fit(&right, room));
     f.render_widget(

@@ -21,6 +21,11 @@ pub enum Job {
         /// Values.
         values: Vec<f64>,
     },
+    /// Search a (big) beam and prepare its views.
+    Beam {
+        /// The beam scenario.
+        scenario: Scenario,
+    },
     /// The scenario's simulation, and the linear model's beside it when `overlay`.
     Simulate {
         /// The scenario to simulate.
@@ -35,6 +40,7 @@ impl Job {
     pub fn label(&self) -> String {
         match self {
             Job::Sweep { key, values, .. } => format!("sweep {key} ({} points)", values.len()),
+            Job::Beam { .. } => "beam search".into(),
             Job::Simulate { overlay, .. } => {
                 format!(
                     "simulate{}",
@@ -61,6 +67,8 @@ pub enum JobOutput {
     },
     /// A simulation (boxed: it is large).
     Simulate(Box<SimOutput>),
+    /// Beam views, for the scenario they were computed from.
+    Beam(Box<(Scenario, crate::tui::app::BeamView)>),
 }
 
 /// A finished simulation and its optional linear counterpart.
@@ -102,6 +110,12 @@ pub fn run_job(
                 key: key.clone(),
                 points,
             })
+        }
+        Job::Beam { scenario } => {
+            progress(0.0);
+            let v = crate::tui::app::BeamView::of(scenario)?;
+            progress(1.0);
+            Ok(JobOutput::Beam(Box::new((scenario.clone(), v))))
         }
         Job::Simulate { scenario, overlay } => {
             let opts = crate::sim::SimOptions::default();
