@@ -67,12 +67,6 @@ fn checked(beam: Beam) -> Beam {
         p.roots,
         z.roots
     );
-    eprintln!(
-        "NE = {}: {} + {} determinant evaluations for poles + zeros",
-        beam.elements().len(),
-        p.evaluations,
-        z.evaluations
-    );
     beam
 }
 

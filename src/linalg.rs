@@ -93,11 +93,28 @@ pub fn eigen_order(a: &C64, b: &C64) -> std::cmp::Ordering {
     a.re.total_cmp(&b.re)
 }
 
+/// Largest order for which eigenvalues go through nalgebra's Schur decomposition.
+const SMALL: usize = 48;
+
 /// Sorted eigenvalues of a real square matrix.
 pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, LinalgError> {
     check_square(a)?;
     if a.nrows() == 0 {
         return Ok(Vec::new());
+    }
+    // Small matrices (the arm's 12..36 states): nalgebra's real Schur form is 2-3x faster
+    // than faer's general path at these sizes (benches/model.rs); faer takes the rest, and
+    // any case where the Schur iteration does not converge.
+    if a.nrows() <= SMALL
+        && let Some(schur) = a.clone().try_schur(f64::EPSILON, 10_000)
+    {
+        let mut vals: Vec<C64> = schur
+            .complex_eigenvalues()
+            .iter()
+            .map(|z| clean(*z))
+            .collect();
+        vals.sort_by(eigen_order);
+        return Ok(vals);
     }
     let fa = to_faer(a);
     let mut vals: Vec<C64> = fa

@@ -72,7 +72,11 @@ fn workbench_in_a_pty_draws_takes_keys_and_restores_the_terminal() {
             .contains("-1362.168")
     );
     writer.write_all(b"?").unwrap();
-    assert!(wait_for(&parser, "Help - keys", Duration::from_secs(10)));
+    assert!(wait_for(
+        &parser,
+        "Help (Esc closes)",
+        Duration::from_secs(10)
+    ));
     writer.write_all(b"?q").unwrap();
     let start = Instant::now();
     let status = loop {
