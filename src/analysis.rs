@@ -48,24 +48,7 @@ pub struct Pole {
 
 /// Rows for sorted eigenvalues.
 pub fn pole_rows(values: &[C64]) -> Vec<Pole> {
-    values
-        .iter()
-        .enumerate()
-        .map(|(i, z)| {
-            let mag = z.norm();
-            Pole {
-                index: i + 1,
-                re: z.re + 0.0,
-                im: z.im + 0.0,
-                magnitude: mag,
-                damping: if mag > 0.0 {
-                    Some(-z.re / mag + 0.0)
-                } else {
-                    None
-                },
-            }
-        })
-        .collect()
+    (0..values.len()).map(|i| crate::design::pole_at(values, i)).collect()
 }
 
 /// Indices (0-based) of the dominant poles: the two lowest-magnitude poles with positive
