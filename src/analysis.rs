@@ -48,7 +48,9 @@ pub struct Pole {
 
 /// Rows for sorted eigenvalues.
 pub fn pole_rows(values: &[C64]) -> Vec<Pole> {
-    (0..values.len()).map(|i| crate::design::pole_at(values, i)).collect()
+    (0..values.len())
+        .map(|i| crate::design::pole_at(values, i))
+        .collect()
 }
 
 /// Indices (0-based) of the dominant poles: the two lowest-magnitude poles with positive

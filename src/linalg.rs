@@ -93,6 +93,54 @@ pub fn eigen_order(a: &C64, b: &C64) -> std::cmp::Ordering {
     a.re.total_cmp(&b.re)
 }
 
+/// Diagonal scaling D (powers of 2, so D⁻¹ A D is exact in floating point) that balances
+/// the off-diagonal row and column 1-norms of `a` (Parlett-Reinsch, LAPACK's gebal without
+/// permutations). The arm's A + B K has ‖A‖ ≈ 4e5 for Example 3 (the stiffness of a badly
+/// conditioned mass matrix in unbalanced state units) against ≈ 2e3 balanced.
+pub fn balance(a: &DMatrix<f64>) -> Vec<f64> {
+    let n = a.nrows();
+    let mut d = vec![1.0f64; n];
+    let mut m = a.clone();
+    for _ in 0..100 {
+        let mut converged = true;
+        for i in 0..n {
+            let c: f64 = (0..n).filter(|&k| k != i).map(|k| m[(k, i)].abs()).sum();
+            let r: f64 = (0..n).filter(|&k| k != i).map(|k| m[(i, k)].abs()).sum();
+            if c == 0.0 || r == 0.0 || !c.is_finite() || !r.is_finite() {
+                continue;
+            }
+            let (mut cc, mut rr, mut f) = (c, r, 1.0);
+            while cc < rr / 2.0 && f < 1e150 {
+                cc *= 2.0;
+                rr /= 2.0;
+                f *= 2.0;
+            }
+            while cc >= rr * 2.0 && f > 1e-150 {
+                cc /= 2.0;
+                rr *= 2.0;
+                f /= 2.0;
+            }
+            if cc + rr < 0.95 * (c + r) {
+                converged = false;
+                d[i] *= f;
+                for k in 0..n {
+                    m[(k, i)] *= f;
+                    m[(i, k)] /= f;
+                }
+            }
+        }
+        if converged {
+            break;
+        }
+    }
+    d
+}
+
+/// D⁻¹ A D for the diagonal D of [`balance`].
+pub fn scaled(a: &DMatrix<f64>, d: &[f64]) -> DMatrix<f64> {
+    DMatrix::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)] * d[j] / d[i])
+}
+
 /// Largest order for which eigenvalues go through nalgebra's Schur decomposition.
 const SMALL: usize = 48;
 
@@ -105,8 +153,9 @@ pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, LinalgError> {
     // Small matrices (the arm's 12..36 states): nalgebra's real Schur form is 2-3x faster
     // than faer's general path at these sizes (benches/model.rs); faer takes the rest, and
     // any case where the Schur iteration does not converge.
+    // Balanced first (exact in floating point): an SI arm's A has entries from 1 to 1e10.
     if a.nrows() <= SMALL
-        && let Some(schur) = a.clone().try_schur(f64::EPSILON, 10_000)
+        && let Some(schur) = scaled(a, &balance(a)).try_schur(f64::EPSILON, 10_000)
     {
         let mut vals: Vec<C64> = schur
             .complex_eigenvalues()

@@ -1,9 +1,15 @@
-//! Probe (temporary).
+//! Pole placement against the 1974 thesis (Maizza-Neto, sec. 3.3, 4.9, Table 4.7), the
+//! errata (notes/errata.md), Kautsky, Nichols & Van Dooren (1985) example 1 with scipy's
+//! KNV0 result, and closed forms. Conventions: u = K x, closed loop A + B K (scipy's gain is
+//! for A − B K). Tolerances are stated at each assertion with where they come from.
 
 use flexarm::analysis::ArmAnalysis;
+use flexarm::design::DesignError;
+use flexarm::design::gain_name;
+use flexarm::design::robust::{self, Robust, expand_targets, place};
 use flexarm::design::simon_mitter::{self, Shift, Source, Target};
 use flexarm::linalg::{self, C64};
-use flexarm::scenario::Scenario;
+use flexarm::scenario::{Base, Method, Scenario, ShiftSpec};
 use nalgebra::DMatrix;
 
 fn example3() -> Scenario {
@@ -11,6 +17,7 @@ fn example3() -> Scenario {
     Scenario::load(std::path::Path::new(&path)).unwrap()
 }
 
+/// Example 3 with GRG ω = 4, ζ = 0.7 (Table 4.6): A, B, K.
 fn grg_loop() -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
     let a = ArmAnalysis::new(&example3()).unwrap();
     (
@@ -20,52 +27,103 @@ fn grg_loop() -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
     )
 }
 
-fn errs(a: &DMatrix<f64>, b: &DMatrix<f64>, k0: &DMatrix<f64>, shift: Shift) -> DMatrix<f64> {
-    let before = linalg::eigenvalues(&(a + b * k0)).unwrap();
+fn close(z: C64, re: f64, im: f64, tol: f64) -> bool {
+    (z.re - re).abs() <= tol && (z.im - im).abs() <= tol
+}
+
+/// Remove and return the value of `pool` nearest `z`.
+fn take(pool: &mut Vec<C64>, z: C64) -> C64 {
+    let i = (0..pool.len())
+        .min_by(|&i, &j| (pool[i] - z).norm().total_cmp(&(pool[j] - z).norm()))
+        .unwrap();
+    pool.remove(i)
+}
+
+/// Eigenvalues of D⁻¹ M D, D the power-of-2 diagonal scaling that balances the row and
+/// column norms (Parlett-Reinsch): exactly the spectrum of M (the scaling is exact in
+/// floating point) with less round-off. Example 3's loops have ‖A + BK‖ ≈ 3e5 against ≈ 2e3
+/// balanced; after the open-loop shifts below (κ ≈ 250) linalg::eigenvalues of the
+/// unbalanced matrix puts −1.5 + 3.7j at −1.50000000055 + 3.69999999984j, and rescaling the
+/// rate states by 4, 16, 64 gives errors 1.4e-10, 4e-11, 2.5e-11: the check's own noise.
+fn balanced_eigenvalues(m: &DMatrix<f64>) -> Vec<C64> {
+    let n = m.nrows();
+    let mut b = m.clone();
+    for _ in 0..100 {
+        let mut done = true;
+        for i in 0..n {
+            let c: f64 = (0..n).filter(|&k| k != i).map(|k| b[(k, i)].abs()).sum();
+            let r: f64 = (0..n).filter(|&k| k != i).map(|k| b[(i, k)].abs()).sum();
+            if c == 0.0 || r == 0.0 {
+                continue;
+            }
+            let f = 2f64.powi(((r / c).log2() / 2.0).round() as i32);
+            if f != 1.0 && (c * f + r / f) < 0.95 * (c + r) {
+                done = false;
+                for k in 0..n {
+                    b[(k, i)] *= f;
+                    b[(i, k)] /= f;
+                }
+            }
+        }
+        if done {
+            break;
+        }
+    }
+    linalg::eigenvalues(&b).unwrap()
+}
+
+/// One shift: the targets to 1e-10 relative to max(|γ|, 1), every other pole unmoved to
+/// 1e-9 relative, checked with `linalg::eigenvalues` of the balanced A + B K (above).
+/// Achieved on Example 3 (GRG base and open loop): targets ≤ 7.5e-13, others ≤ 2.9e-12
+/// (the errata's 1e-12 / 1e-11); checked unbalanced, the same shifts show up to 1.4e-10.
+fn assert_shift(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    k0: &DMatrix<f64>,
+    shift: Shift,
+) -> DMatrix<f64> {
+    let before = balanced_eigenvalues(&(a + b * k0));
     let step = simon_mitter::shift_pair(a, b, k0, &shift).unwrap();
     let k = k0 + &step.delta;
-    let after = linalg::eigenvalues(&(a + b * &k)).unwrap();
-    let mut unmatched = after.clone();
-    let mut take = |z: C64| {
-        let i = (0..unmatched.len())
-            .min_by(|&i, &j| {
-                (unmatched[i] - z)
-                    .norm()
-                    .total_cmp(&(unmatched[j] - z).norm())
-            })
-            .unwrap();
-        unmatched.remove(i)
-    };
+    let mut after = balanced_eigenvalues(&(a + b * &k));
+    let (mut worst_t, mut worst_o): (f64, f64) = (0.0, 0.0);
     for g in step.targets {
-        let got = take(g);
-        println!(
-            "target {g}: rel err {:.3e}",
-            (got - g).norm() / g.norm().max(1.0)
-        );
+        let got = take(&mut after, g);
+        let e = (got - g).norm() / g.norm().max(1.0);
+        worst_t = worst_t.max(e);
+        assert!(e <= 1e-10, "target {g}: got {got} ({e:.2e})");
     }
-    for z in before
-        .iter()
-        .filter(|z| !step.moved.iter().any(|m| (*m - **z).norm() == 0.0))
-    {
-        let got = take(*z);
-        println!(
-            "other {z}: rel err {:.3e}",
-            (got - z).norm() / z.norm().max(1.0)
-        );
+    // `moved` is reported as linalg::eigenvalues gives the (unbalanced) loop: bit-identical.
+    let shown = linalg::eigenvalues(&(a + b * k0)).unwrap();
+    let mut others = before.clone();
+    for m in step.moved {
+        assert!(shown.contains(&m), "moved pole {m} not in the spectrum");
+        let z = take(&mut others, m);
+        assert!((z - m).norm() <= 1e-9 * m.norm().max(1.0));
     }
+    for z in others {
+        let got = take(&mut after, z);
+        let e = (got - z).norm() / z.norm().max(1.0);
+        worst_o = worst_o.max(e);
+        assert!(e <= 1e-9, "pole {z} moved to {got} ({e:.2e})");
+    }
+    assert!(step.target_error <= 1e-10, "{}", step.target_error);
     println!(
-        "dK norm {:.3e}, n = {:?}",
-        step.delta.norm(),
-        step.modal_gains
+        "{:?} → {:?}: targets {worst_t:.1e}, others {worst_o:.1e}, g0 {:?}",
+        shift.from, shift.to, step.g0
     );
     k
 }
 
+/// Simon-Mitter on GRG's loop (Table 4.6): complex → complex, real → real (−6.14 and the
+/// −1361.5 pole, a 44-unit gain change), real → complex and complex → real, accumulated.
+/// Before the shift was computed on the balanced loop the real → real step missed −10 by
+/// 6e-10 (6e-11 relative) and moved −3 ± 3j by 2.6e-10: the left eigenvectors of the
+/// unbalanced loop carry errors ~ε‖A‖/|λ| ≈ 3e-11 for the slow modes.
 #[test]
-fn probe() {
+fn simon_mitter_shifts_are_exact() {
     let (a, b, k0) = grg_loop();
-    println!("{:?}", linalg::eigenvalues(&(&a + &b * &k0)).unwrap());
-    let k1 = errs(
+    let k1 = assert_shift(
         &a,
         &b,
         &k0,
@@ -74,7 +132,7 @@ fn probe() {
             to: Target::Complex(C64::new(-3.0, 3.0)),
         },
     );
-    let k2 = errs(
+    let k2 = assert_shift(
         &a,
         &b,
         &k1,
@@ -83,7 +141,7 @@ fn probe() {
             to: Target::Real([-10.0, -1000.0]),
         },
     );
-    let k3 = errs(
+    let k3 = assert_shift(
         &a,
         &b,
         &k2,
@@ -92,7 +150,7 @@ fn probe() {
             to: Target::Complex(C64::new(-20.0, 15.0)),
         },
     );
-    let _ = errs(
+    let _k4 = assert_shift(
         &a,
         &b,
         &k3,
@@ -103,190 +161,160 @@ fn probe() {
     );
 }
 
+/// The open loop of Example 3 has four poles at the origin (two Jordan blocks): the shift
+/// refuses with a typed error naming them; after the documented split (rigid stiffness
+/// giving ±0.5j, ±1.0j) the two pairs go to Table 4.6's dominant poles as in sec. 4.9
+/// (targets to 1e-10 relative, the flexible poles unmoved to 1e-9 relative, as above).
+///
+/// Table 4.7's modal-control column: its magnitudes depend on the thesis's unpublished
+/// perturbation of the double poles at the origin (errata: "signs and magnitudes close, not
+/// equal"); ours come from the split above. Signs: 23 of 24 gains have Table 4.7's sign;
+/// the exception, k212 = +0.003 (thesis −0.5), is ~0 in ours (|k212| < 0.01 asserted).
+/// Magnitudes: the 12 angle and modal position gains within a factor 1.35 of Table 4.7's
+/// (ratios 0.78-1.27), the 12 rate gains 0.16-0.40 of its (printed, not asserted).
+/// g0 by (3.12) is [−1, 1] for the first shift, [1, 1] for the second (asserted: it is
+/// deterministic now that the sign rule no longer reads round-off, see simon_mitter.rs).
 #[test]
-fn probe2() {
-    let (a, b, k0) = grg_loop();
-    let k1 = k0.clone()
-        + simon_mitter::shift_pair(
-            &a,
-            &b,
-            &k0,
-            &Shift {
-                from: Source::Complex(C64::new(-2.79, 2.96)),
-                to: Target::Complex(C64::new(-3.0, 3.0)),
-            },
-        )
-        .unwrap()
-        .delta;
-    let sh = Shift {
-        from: Source::Real([-6.14, -1361.5]),
-        to: Target::Real([-10.0, -1000.0]),
+fn simon_mitter_from_open_loop() {
+    let s = example3();
+    let a = ArmAnalysis::new(&s).unwrap();
+    let (am, bm) = (&a.linear.a, &a.linear.b);
+    let zero = DMatrix::zeros(2, am.nrows());
+    let shift = Shift {
+        from: Source::Complex(C64::new(0.0, 0.5)),
+        to: Target::Complex(C64::new(-2.8, 2.9)),
     };
-    let st = simon_mitter::shift_pair(&a, &b, &k1, &sh).unwrap();
-    let k2 = &k1 + &st.delta;
-    let acl = &a + &b * &k2;
-    println!("norm A {:.3e} norm Acl {:.3e}", a.norm(), acl.norm());
-    let cl = flexarm::design::sensitivity::ClosedLoop::new(&a, &b, &k2).unwrap();
-    for (z, c) in cl.values().iter().zip(&cl.condition) {
-        println!("{z:.12} kappa {c:.3e}");
+    match simon_mitter::shift_pair(am, bm, &zero, &shift) {
+        Err(DesignError::RepeatedPoles { poles }) => assert!(poles.contains("0.000000"), "{poles}"),
+        other => panic!("expected RepeatedPoles, got {other:?}"),
     }
-    // eigenvalues after diagonal similarity (balancing-like)
-    let n = a.nrows();
-    for s in [1.0, 10.0, 100.0, 1000.0] {
-        let d = DMatrix::from_fn(n, n, |i, j| {
-            if i == j {
-                if i >= n / 2 { s } else { 1.0 }
-            } else {
-                0.0
-            }
-        });
-        let di = d.clone().try_inverse().unwrap();
-        let v = linalg::eigenvalues(&(&di * &acl * &d)).unwrap();
-        println!("scale {s}: {:.14} {:.14} {:.14}", v[0], v[2], v[4]);
-    }
-    // Newton: re-shift
-    let got = linalg::eigenvalues(&acl).unwrap();
-    let r1 = got
-        .iter()
-        .copied()
-        .min_by(|x, y| {
-            (x - C64::new(-10.0, 0.0))
-                .norm()
-                .total_cmp(&(y - C64::new(-10.0, 0.0)).norm())
-        })
-        .unwrap();
-    let r2 = got
-        .iter()
-        .copied()
-        .min_by(|x, y| {
-            (x - C64::new(-1000.0, 0.0))
-                .norm()
-                .total_cmp(&(y - C64::new(-1000.0, 0.0)).norm())
-        })
-        .unwrap();
-    println!("got {r1} {r2}");
-    let st2 = simon_mitter::shift_pair(
-        &a,
-        &b,
-        &k2,
-        &Shift {
-            from: Source::Real([r1.re, r2.re]),
-            to: Target::Real([-10.0, -1000.0]),
-        },
-    )
-    .unwrap();
-    let k3 = &k2 + &st2.delta;
-    println!("refine dK {:.3e}", st2.delta.norm());
-    let v = linalg::eigenvalues(&(&a + &b * &k3)).unwrap();
-    println!("{:.14} {:.14} {:.14}", v[0], v[2], v[4]);
-}
-
-fn balance(a: &DMatrix<f64>) -> Vec<f64> {
-    let n = a.nrows();
-    let mut d = vec![1.0f64; n];
-    let mut m = a.clone();
-    loop {
-        let mut done = true;
-        for i in 0..n {
-            let c: f64 = (0..n).filter(|&k| k != i).map(|k| m[(k, i)].abs()).sum();
-            let r: f64 = (0..n).filter(|&k| k != i).map(|k| m[(i, k)].abs()).sum();
-            if c == 0.0 || r == 0.0 {
+    let k0 =
+        simon_mitter::split_if_repeated(&a.arm, am, bm, zero, simon_mitter::DEFAULT_SPLIT).unwrap();
+    let split = linalg::eigenvalues(&(am + bm * &k0)).unwrap();
+    // The flexible model's split poles: 0.49798j and 1.00107j (rigid model: 0.5j, 1.0j).
+    assert!(
+        close(split[0], 0.0, 0.5, 5e-3) && close(split[2], 0.0, 1.0, 5e-3),
+        "{split:?}"
+    );
+    let k1 = assert_shift(am, bm, &k0, shift);
+    let second = Shift {
+        from: Source::Complex(C64::new(0.0, 1.0)),
+        to: Target::Complex(C64::new(-1.5, 3.7)),
+    };
+    let k2 = assert_shift(am, bm, &k1, second);
+    let r = simon_mitter::simon_mitter(am, bm, &k0, &[shift, second]).unwrap();
+    assert!((&r.gains - &k2).norm() <= 1e-12 * k2.norm());
+    assert_eq!(r.steps[0].g0, [-1.0, 1.0]);
+    assert_eq!(r.steps[1].g0, [1.0, 1.0]);
+    println!("SMA gains row 1: {:.3}", r.gains.row(0));
+    println!("SMA gains row 2: {:.3}", r.gains.row(1));
+    let table_4_7 = [
+        [
+            -3.9, -1.2, -10.4, 8.2, -3.5, -1.6, -1.4, -0.4, -3.7, 2.9, -1.3, -0.6,
+        ],
+        [
+            -4.2, -1.5, -10.6, 9.4, -4.8, -1.3, -1.5, -0.5, -3.7, 3.4, -1.7, -0.5,
+        ],
+    ];
+    for (i, row) in table_4_7.iter().enumerate() {
+        for (j, &t) in row.iter().enumerate() {
+            let g = r.gains[(i, j)];
+            let name = gain_name(i, j);
+            println!("{name}: {g:.3} / Table 4.7 {t} = {:.2}", g / t);
+            if name == "k212" {
+                assert!(g.abs() < 0.01, "k212 = {g}");
                 continue;
             }
-            let mut f = 1.0;
-            let (mut cc, mut rr) = (c, r);
-            while cc < rr / 2.0 {
-                cc *= 2.0;
-                rr /= 2.0;
-                f *= 2.0;
+            assert!(g * t > 0.0, "{name}: {g:.3} vs Table 4.7 {t}");
+            if j < 6 {
+                assert!(g / t > 1.0 / 1.35 && g / t < 1.35, "{name}: {g:.3} vs {t}");
             }
-            while cc >= rr * 2.0 {
-                cc /= 2.0;
-                rr *= 2.0;
-                f /= 2.0;
-            }
-            if (cc + rr) < 0.95 * (c + r) {
-                done = false;
-                d[i] *= f;
-                for k in 0..n {
-                    m[(k, i)] *= f;
-                    m[(i, k)] /= f;
+        }
+    }
+}
+
+/// The scenario wiring: method "simon-mitter" with base "grg" and one shift (1e-9: the
+/// shift's accuracy above; the other dominant pole to the errata's 4 digits).
+#[test]
+fn simon_mitter_through_scenario() {
+    let mut s = example3();
+    let c = s.control.as_mut().unwrap();
+    c.method = Method::SimonMitter;
+    c.base = Some(Base::Grg);
+    c.shift = vec![ShiftSpec {
+        from: Some(vec![-2.79, 2.96]),
+        to: Some(vec![-3.0, 3.0]),
+        from_real: None,
+        to_real: None,
+    }];
+    let a = ArmAnalysis::new(&s).unwrap();
+    let closed = a.closed.unwrap();
+    assert!(closed.iter().any(|z| close(*z, -3.0, 3.0, 1e-9)));
+    assert!(closed.iter().any(|z| close(*z, -1.5404, 3.7754, 1e-4)));
+}
+
+/// |det X| of the unit-normalized eigenvectors of `m` (computed here, not by robust.rs).
+fn det_x(m: &DMatrix<f64>) -> f64 {
+    linalg::eigen(m).unwrap().right.determinant().norm()
+}
+
+/// Orthonormal basis (n × m) of S(λ) = {x : (A − λI) x ∈ range B}, from the SVD of
+/// (I − B B⁺)(A − λI): its m smallest right singular vectors.
+fn admissible(a: &DMatrix<f64>, b: &DMatrix<f64>, lam: C64) -> DMatrix<C64> {
+    let n = a.nrows();
+    let m = b.ncols();
+    let btb = (b.transpose() * b).try_inverse().unwrap();
+    let perp = DMatrix::<f64>::identity(n, n) - b * btb * b.transpose();
+    let shifted = a.map(|x| C64::new(x, 0.0)) - DMatrix::<C64>::identity(n, n) * lam;
+    let svd = (perp.map(|x| C64::new(x, 0.0)) * shifted).svd(false, true);
+    let v = svd.v_t.unwrap().adjoint();
+    let mut idx: Vec<usize> = (0..n).collect();
+    idx.sort_by(|&i, &j| svd.singular_values[i].total_cmp(&svd.singular_values[j]));
+    DMatrix::from_fn(n, m, |r, c| v[(r, idx[c])])
+}
+
+/// First-order optimality of |det X|: moving any eigenvector x_j a step t = 1e-4 along any
+/// direction of its admissible space (x_j and i·x_j directions for complex λ, the conjugate
+/// column following) does not increase |det X| by more than 1e-9 relative (a first-order
+/// ascent direction would gain ~t·|grad| ≫ 1e-9; second order costs ~t² = 1e-8).
+fn assert_locally_optimal(a: &DMatrix<f64>, b: &DMatrix<f64>, k: &DMatrix<f64>) {
+    let e = linalg::eigen(&(a + b * k)).unwrap();
+    let x0 = e.right.clone();
+    let d0 = x0.determinant().norm();
+    let n = a.nrows();
+    let mut worst: f64 = 0.0;
+    for j in 0..n {
+        let lam = e.values[j];
+        if lam.im < 0.0 {
+            continue; // moved with its conjugate
+        }
+        let partner = (0..n).find(|&p| p != j && (e.values[p] - lam.conj()).norm() < 1e-9);
+        let s = admissible(a, b, lam);
+        let mut dirs = vec![C64::new(1.0, 0.0)];
+        if lam.im != 0.0 {
+            dirs.push(C64::new(0.0, 1.0));
+        }
+        for c in 0..s.ncols() {
+            for &ph in &dirs {
+                for t in [1e-4, -1e-4] {
+                    let mut x = x0.clone();
+                    let v = x0.column(j) + s.column(c) * ph * C64::new(t, 0.0);
+                    let v = v.unscale(v.norm());
+                    x.set_column(j, &v);
+                    if let Some(p) = partner {
+                        x.set_column(p, &v.map(|z| z.conj()));
+                    }
+                    let gain = x.determinant().norm() / d0 - 1.0;
+                    worst = worst.max(gain);
                 }
             }
         }
-        if done {
-            break;
-        }
     }
-    d
+    println!("largest relative |det X| gain under perturbation: {worst:.2e}");
+    assert!(worst <= 1e-9, "{worst:.3e}");
 }
 
-#[test]
-fn probe3() {
-    let (a, b, k0) = grg_loop();
-    let k1 = k0.clone()
-        + simon_mitter::shift_pair(
-            &a,
-            &b,
-            &k0,
-            &Shift {
-                from: Source::Complex(C64::new(-2.79, 2.96)),
-                to: Target::Complex(C64::new(-3.0, 3.0)),
-            },
-        )
-        .unwrap()
-        .delta;
-    let sh = Shift {
-        from: Source::Real([-6.14, -1361.5]),
-        to: Target::Real([-10.0, -1000.0]),
-    };
-    let n = a.nrows();
-    let acl = &a + &b * &k1;
-    let d = balance(&acl);
-    println!("d = {d:?}");
-    let dm = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(d.clone()));
-    let di = dm.clone().try_inverse().unwrap();
-    let ab = &di * &a * &dm;
-    let bb = &di * &b;
-    let kb = &k1 * &dm;
-    println!("norm balanced {:.3e}", (&ab + &bb * &kb).norm());
-    let st = simon_mitter::shift_pair(&ab, &bb, &kb, &sh).unwrap();
-    let dk = &st.delta * &di;
-    let k2 = &k1 + &dk;
-    let v = linalg::eigenvalues(&(&a + &b * &k2)).unwrap();
-    println!("unbal check {:.14} {:.14} {:.14}", v[0], v[2], v[4]);
-    let v = linalg::eigenvalues(&(&ab + &bb * (&k2 * &dm))).unwrap();
-    println!("bal check {:.14} {:.14} {:.14}", v[0], v[2], v[4]);
-    let _ = n;
-}
-
-#[test]
-fn probe4() {
-    let (a, b, k0) = grg_loop();
-    let acl = &a + &b * &k0;
-    let d = balance(&acl);
-    let s = DMatrix::from_fn(12, 12, |i, j| acl[(i, j)] * d[j] / d[i]);
-    let e = linalg::eigen_lr(&s).unwrap();
-    let ac = acl.map(|x| C64::new(x, 0.0));
-    let v = DMatrix::from_fn(12, 12, |i, j| e.right[(i, j)] * d[i]);
-    let w = DMatrix::from_fn(12, 12, |i, j| e.left[(i, j)] / d[i]);
-    let lam = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(e.values.clone()));
-    println!(
-        "{:.3e} {:.3e}",
-        (w.adjoint() * &v - DMatrix::<C64>::identity(12, 12)).norm(),
-        (w.adjoint() * &ac * &v - lam).norm()
-    );
-    println!("{:?}", e.values);
-}
-
-fn detx(a: &DMatrix<f64>) -> f64 {
-    let e = linalg::eigen(a).unwrap();
-    e.right.determinant().norm()
-}
-
-#[test]
-fn probe5() {
-    use flexarm::design::robust::place;
+fn knv_example1() -> (DMatrix<f64>, DMatrix<f64>) {
     let a = DMatrix::from_row_slice(
         4,
         4,
@@ -296,7 +324,32 @@ fn probe5() {
         ],
     );
     let b = DMatrix::from_row_slice(4, 2, &[0.0, 5.679, 1.136, 1.136, 0.0, 0.0, -3.146, 0.0]);
-    let ks = DMatrix::from_row_slice(
+    (a, b)
+}
+
+fn assert_placed(r: &Robust, a: &DMatrix<f64>, b: &DMatrix<f64>, tol: f64) {
+    let mut got = linalg::eigenvalues(&(a + b * &r.gains)).unwrap();
+    for want in &r.requested {
+        let z = take(&mut got, *want);
+        assert!((z - want).norm() <= tol * want.norm(), "{want} vs {z}");
+    }
+    // robust.rs's own |det X| and κ agree with the independent recomputation.
+    assert!((r.det_x - det_x(&(a + b * &r.gains))).abs() <= 1e-9);
+    assert!(r.det_x >= r.det_x_start && r.det_x <= 1.0 + 1e-12);
+    assert!(r.condition.iter().all(|&c| c >= 1.0 - 1e-12));
+}
+
+/// Kautsky, Nichols & Van Dooren (1985) example 1: poles −0.2, −0.5, −5.0566, −8.6659 placed
+/// to 1e-8 relative (achieved: 1e-15; round-off of a 4 × 4 with ‖A‖ ≈ 15). |det X| no worse
+/// than scipy's place_poles(method="KNV0") result, whose gain (A − BK convention, printed to
+/// 8 digits) gives |det X| = 0.655819 here; ours 0.660140 (method 0 plus the Tits-Yang
+/// pair update for real poles, 7 sweeps; method 0 alone had 0.654536 after the default 60
+/// sweeps and needed ~600 to reach 0.66014). Tolerance (1 − 1e-6): scipy's 8 printed digits
+/// move its |det X| by < 1e-7. Ours is a local maximum of |det X| (first-order check).
+#[test]
+fn robust_knv_example_1() {
+    let (a, b) = knv_example1();
+    let k_scipy = DMatrix::from_row_slice(
         2,
         4,
         &[
@@ -310,65 +363,98 @@ fn probe5() {
             -0.41991442,
         ],
     );
-    let acl = &a - &b * &ks;
-    println!(
-        "scipy poles {:?}, detX {:.10}",
-        linalg::eigenvalues(&acl).unwrap(),
-        detx(&acl)
-    );
-    let t: Vec<C64> = [-0.2, -0.5, -5.0566, -8.6659]
+    let det_scipy = det_x(&(&a - &b * &k_scipy));
+    let targets: Vec<C64> = [-0.2, -0.5, -5.0566, -8.6659]
         .iter()
         .map(|&x| C64::new(x, 0.0))
         .collect();
-    for sw in [1, 5, 60, 200] {
-        let r = place(&a, &b, &t, sw).unwrap();
-        println!(
-            "ours sweeps {} det {:.10} start {:.10} ach {:?} K {}",
-            r.sweeps, r.det_x, r.det_x_start, r.achieved, r.gains
-        );
-        println!("check detx {:.10}", detx(&(&a + &b * &r.gains)));
-    }
-    let t: Vec<C64> = vec![
-        C64::new(-1.0, 2.0),
-        C64::new(-1.0, -2.0),
-        C64::new(-5.0, 0.0),
-        C64::new(-8.0, 0.0),
-    ];
-    let r = place(&a, &b, &t, 60).unwrap();
+    let r = place(&a, &b, &targets, robust::DEFAULT_SWEEPS).unwrap();
     println!(
-        "complex det {:.10} start {:.10} ach {:?} K {} cond {:?}",
-        r.det_x, r.det_x_start, r.achieved, r.gains, r.condition
+        "KNV example 1: |det X| ours {:.6} (start {:.6}, {} sweeps), scipy KNV0 {det_scipy:.6}\nK = {:.8}",
+        r.det_x, r.det_x_start, r.sweeps, r.gains
     );
-    let a2 = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 100.0, 0.0]);
-    let b2 = DMatrix::from_row_slice(2, 1, &[0.0, 1.0]);
-    let r = place(
-        &a2,
-        &b2,
-        &[C64::new(-20.0, 10.0), C64::new(-20.0, -10.0)],
-        60,
-    )
-    .unwrap();
-    println!("single {} {:?}", r.gains, r.achieved);
+    assert!((det_scipy - 0.655819).abs() < 1e-6, "{det_scipy}");
+    assert_placed(&r, &a, &b, 1e-8);
+    assert!(
+        r.det_x >= det_scipy * (1.0 - 1e-6),
+        "{} < {det_scipy}",
+        r.det_x
+    );
+    assert_locally_optimal(&a, &b, &r.gains);
 }
 
+/// Complex targets on the same plant: −1 ± 2j, −5, −8 placed to 1e-8 relative, |det X| ≥
+/// the start and ≤ 1, and a local maximum of |det X| (first-order check above). Ours:
+/// |det X| = 0.7516, κ = 1.19, 1.19, 1.02, 1.31. Before the exact conjugate-pair update
+/// (robust.rs) method 0 stopped at 0.326 (κ ≈ 2), where a 1e-4 step still gained 1.4e-4.
 #[test]
-fn probe6() {
-    use flexarm::design::robust::place;
-    let a = DMatrix::from_row_slice(
-        4,
-        4,
-        &[
-            1.380, -0.2077, 6.715, -5.676, -0.5814, -4.290, 0.0, 0.6750, 1.067, 4.273, -6.654,
-            5.893, 0.0480, 4.273, 1.343, -2.104,
-        ],
+fn robust_complex_targets() {
+    let (a, b) = knv_example1();
+    let targets = expand_targets(&[vec![-1.0, 2.0], vec![-5.0, 0.0], vec![-8.0, 0.0]]).unwrap();
+    assert_eq!(targets.len(), 4);
+    let r = place(&a, &b, &targets, robust::DEFAULT_SWEEPS).unwrap();
+    println!(
+        "complex: |det X| {:.6} (start {:.6}), κ {:.3?}",
+        r.det_x, r.det_x_start, r.condition
     );
-    let b = DMatrix::from_row_slice(4, 2, &[0.0, 5.679, 1.136, 1.136, 0.0, 0.0, -3.146, 0.0]);
-    let t: Vec<C64> = [-0.2, -0.5, -5.0566, -8.6659]
-        .iter()
-        .map(|&x| C64::new(x, 0.0))
-        .collect();
-    for sw in [60, 100, 150, 200, 300, 500, 1000, 3000, 10000] {
-        let r = place(&a, &b, &t, sw).unwrap();
-        println!("sweeps {} det {:.10}", r.sweeps, r.det_x);
+    assert_placed(&r, &a, &b, 1e-8);
+    assert!(r.det_x > 0.75, "{}", r.det_x);
+    assert_locally_optimal(&a, &b, &r.gains);
+    // Conjugate poles have equal condition numbers (1e-9: round-off of X⁻¹).
+    assert!((r.condition[0] - r.condition[1]).abs() <= 1e-9 * r.condition[0]);
+}
+
+/// Single input: the placement is unique. A = [[0, 1], [100, 0]], B = [0, 1]ᵀ, poles
+/// −20 ± 10j: s² + 40 s + 500 = s² − k2 s − (100 + k1) gives K = [−600, −40] (u = Kx;
+/// [600, 40] in the A − BK convention). 1e-9 relative: round-off of a 2 × 2.
+#[test]
+fn robust_single_input_closed_form() {
+    let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 100.0, 0.0]);
+    let b = DMatrix::from_row_slice(2, 1, &[0.0, 1.0]);
+    let targets = expand_targets(&[vec![-20.0, 10.0]]).unwrap();
+    let r = place(&a, &b, &targets, robust::DEFAULT_SWEEPS).unwrap();
+    assert!(
+        (r.gains[(0, 0)] + 600.0).abs() <= 600.0 * 1e-9 && (r.gains[(0, 1)] + 40.0).abs() <= 40e-9,
+        "{}",
+        r.gains
+    );
+    assert_placed(&r, &a, &b, 1e-9);
+}
+
+/// Robust placement on Example 3 (12 poles: Table 4.6's with −3 ± 3j, −1.5 ± 3.7j, −6.0
+/// dominant): every target achieved to 1e-6 relative (‖A‖ = 4e5 and κ up to ~1e3 limit the
+/// check); conditioning reported; the scenario path gives the same loop.
+#[test]
+fn robust_placement_example3() {
+    let (a, b, _) = grg_loop();
+    let t: Vec<Vec<f64>> = [
+        [-3.0, 3.0],
+        [-1.5, 3.7],
+        [-6.0, 0.0],
+        [-8.4, 53.9],
+        [-16.4, 103.8],
+        [-44.9, 129.0],
+        [-1361.5, 0.0],
+    ]
+    .iter()
+    .map(|p| p.to_vec())
+    .collect();
+    let targets = expand_targets(&t).unwrap();
+    let r = place(&a, &b, &targets, robust::DEFAULT_SWEEPS).unwrap();
+    for (want, got) in r.requested.iter().zip(&r.achieved) {
+        assert!((want - got).norm() <= 1e-6 * want.norm(), "{want} vs {got}");
     }
+    println!(
+        "robust: |det X| = {:.3e} (start {:.3e}), sweeps {}, κ = {:.3?}",
+        r.det_x, r.det_x_start, r.sweeps, r.condition
+    );
+    assert!(r.det_x > 0.0 && r.det_x <= 1.0 + 1e-12);
+    assert!(r.det_x >= r.det_x_start);
+    assert!(r.condition.iter().all(|&c| c >= 1.0 - 1e-9));
+    let mut s = example3();
+    let c = s.control.as_mut().unwrap();
+    c.method = Method::Robust;
+    c.targets = Some(t);
+    let closed = ArmAnalysis::new(&s).unwrap().closed.unwrap();
+    assert!(closed.iter().any(|z| close(*z, -1.5, 3.7, 1e-6)));
 }

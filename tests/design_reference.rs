@@ -1,18 +1,19 @@
 //! The design methods and studies against the 1974 thesis (Maizza-Neto, ch. III-IV), the
-//! errata's re-derivation (notes/errata.md), analytic solutions and identities. Tolerances
-//! are stated at each assertion with where they come from.
+//! errata's re-derivation (notes/errata.md), analytic solutions and identities: GRG (Tables
+//! 4.6-4.8, 4.10b), sensitivities, LQR, bandwidth, formulations, failure analysis, sweeps.
+//! Pole placement (Simon-Mitter, robust) is in design_placement.rs. Tolerances are stated
+//! at each assertion with where they come from.
 
 use flexarm::analysis::{ArmAnalysis, dominant};
 use flexarm::design::bandwidth::{BandwidthOptions, bandwidth};
+use flexarm::design::failure::cross_gains;
 use flexarm::design::failure::failure_analysis;
 use flexarm::design::lqr::lqr;
-use flexarm::design::robust::{expand_targets, place};
 use flexarm::design::sensitivity::{ClosedLoop, default_poles, nonzero_gains, what_if};
-use flexarm::design::simon_mitter::{self, Shift, Source, Target};
 use flexarm::design::sweep::{compare_formulations, linspace, sweep_key};
 use flexarm::design::{DesignError, gain_name, parse_gain_name};
 use flexarm::linalg::{self, C64};
-use flexarm::scenario::{Base, Method, Scenario, ShiftSpec};
+use flexarm::scenario::{Method, Scenario};
 use nalgebra::DMatrix;
 use std::sync::atomic::AtomicBool;
 
@@ -33,6 +34,97 @@ fn grg_loop() -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
 
 fn close(z: C64, re: f64, im: f64, tol: f64) -> bool {
     (z.re - re).abs() <= tol && (z.im - im).abs() <= tol
+}
+
+/// Table 4.6 (GRG ω = 4, ζ = 0.7, Example 3, 1974 formulation), all 12 closed-loop poles in
+/// the sorted order. The table prints one decimal and mixes rounding and truncation
+/// (−2.7925 → −2.8 but 2.9569 → 2.9, 3.7754 → 3.7, 53.951 → 53.9), so the first ten poles
+/// are matched to one unit of the last printed digit (< 0.1; ours: at most 0.0754). The two
+/// highest modes differ by 0.1-0.24 % (errata): −45.006 ± 129.125j vs −44.9 ± 129.0j
+/// (0.236 %, 0.097 %), −1362.168 vs −1361.5 (0.049 %): within 0.3 % per component.
+/// Table 4.8's 3-decimal dominant poles and damping ratios to one unit of the last digit
+/// (1e-3: the same truncation, −2.79254 → −2.792), magnitudes to 2e-3 (below). k17 = −1.873002 (errata:
+/// exactly the text's −1.873; 1e-6), and Table 4.7's rigid column (one decimal: < 0.1;
+/// modal columns exactly zero).
+#[test]
+fn table_4_6_and_4_8_grg_closed_loop() {
+    let (a, b, k) = grg_loop();
+    let poles = linalg::eigenvalues(&(&a + &b * &k)).unwrap();
+    let table_4_6 = [
+        (-2.8, 2.9),
+        (-2.8, -2.9),
+        (-1.5, 3.7),
+        (-1.5, -3.7),
+        (-6.1, 0.0),
+        (-8.4, 53.9),
+        (-8.4, -53.9),
+        (-16.4, 103.8),
+        (-16.4, -103.8),
+        (-44.9, 129.0),
+        (-44.9, -129.0),
+        (-1361.5, 0.0),
+    ];
+    assert_eq!(poles.len(), 12);
+    for (i, (z, &(re, im))) in poles.iter().zip(&table_4_6).enumerate() {
+        println!(
+            "pole {:>2}: {:+.4} {:+.4}j   Table 4.6: {re} {im}",
+            i + 1,
+            z.re,
+            z.im
+        );
+        if i < 9 {
+            assert!(close(*z, re, im, 0.1), "pole {}: {z} vs {re} {im}", i + 1);
+        } else {
+            assert!((z.re - re).abs() <= 3e-3 * re.abs(), "pole {}: {z}", i + 1);
+            assert!(
+                (z.im - im).abs() <= 3e-3 * im.abs().max(1.0),
+                "pole {}: {z}",
+                i + 1
+            );
+        }
+        if im == 0.0 {
+            assert_eq!(z.im, 0.0, "pole {} must be real", i + 1);
+        }
+    }
+    // Table 4.8: real, imaginary, magnitude, damping.
+    let table_4_8 = [(-2.792, 2.957, 4.066, 0.686), (-1.540, 3.775, 4.077, 0.377)];
+    for (z, (re, im, mag, zeta)) in [poles[0], poles[2]].iter().zip(table_4_8) {
+        println!(
+            "Table 4.8: {z:.5} |λ| {:.5} ζ {:.5}",
+            z.norm(),
+            -z.re / z.norm()
+        );
+        assert!(close(*z, re, im, 1e-3), "{z}");
+        // |λ|: the thesis's 4.066 is |−2.792 + 2.957j| = 4.0668 of its truncated parts,
+        // 1.15e-3 below ours (4.06715): 2e-3.
+        assert!((z.norm() - mag).abs() < 2e-3, "{}", z.norm());
+        assert!((-z.re / z.norm() - zeta).abs() < 1e-3);
+    }
+    assert!((k[(0, 6)] + 1.873002).abs() < 1e-6, "k17 = {}", k[(0, 6)]);
+    // Table 4.7, rigid method: k11 k12 k17 k18 / k21 k22 k27 k28.
+    let rigid = [
+        ((0, 0), -5.3),
+        ((0, 1), -1.6),
+        ((0, 6), -1.8),
+        ((0, 7), -0.6),
+        ((1, 0), -1.6),
+        ((1, 1), -0.7),
+        ((1, 6), -0.6),
+        ((1, 7), -0.2),
+    ];
+    for ((i, j), t) in rigid {
+        assert!(
+            (k[(i, j)] - t).abs() < 0.1,
+            "{}: {}",
+            gain_name(i, j),
+            k[(i, j)]
+        );
+    }
+    for i in 0..2 {
+        for j in [2, 3, 4, 5, 8, 9, 10, 11] {
+            assert_eq!(k[(i, j)], 0.0, "{}", gain_name(i, j));
+        }
+    }
 }
 
 /// Table 4.10b: k17 from −1.873002 to −1.9, recomputed: −2.94863 ± 2.84025j and
@@ -60,6 +152,11 @@ fn table_4_10b_recomputation_and_prediction() {
         );
     }
     let want = [(-2.94863, 2.84025), (-1.57129, 3.80602)];
+    // The thesis's printed digits (−2.948 + 2.840j, −1.571 + 3.806j): one unit, 1e-3.
+    let printed = [(-2.948, 2.840), (-1.571, 3.806)];
+    for (r, w) in rows.iter().zip(printed) {
+        assert!((r.exact_re - w.0).abs() < 1e-3 && (r.exact_im - w.1).abs() < 1e-3);
+    }
     for (r, w) in rows.iter().zip(want) {
         assert!(
             (r.exact_re - w.0).abs() < 5e-6 && (r.exact_im - w.1).abs() < 5e-6,
@@ -72,11 +169,45 @@ fn table_4_10b_recomputation_and_prediction() {
     }
 }
 
-/// ∂λ/∂k against central differences (λ(k + h) − λ(k − h)) / 2h with h = 3e-5 on every
-/// nonzero GRG gain for the two dominant poles. |s| reaches 78 (k28), so the truncation
-/// error ~|s|³h²/6 dominates above h ≈ 1e-5 (1.8e-5 relative at h = 1e-4) and round-off
-/// (‖A‖ = 4e5) below it (3.8e-5 at h = 1e-6); at h = 3e-5 the worst mismatch is 2.2e-6
-/// relative. Tolerance 1e-5 |s| + 1e-9.
+/// D⁻¹ M D with D the power-of-2 diagonal that balances row and column norms
+/// (Parlett-Reinsch): exactly the same spectrum (the scaling is exact in floating point),
+/// computed with less round-off. Example 3's GRG loop: ‖A + BK‖ ≈ 3e5, balanced ≈ 2e3.
+fn balanced(m: &DMatrix<f64>) -> DMatrix<f64> {
+    let n = m.nrows();
+    let mut b = m.clone();
+    for _ in 0..100 {
+        let mut done = true;
+        for i in 0..n {
+            let c: f64 = (0..n).filter(|&k| k != i).map(|k| b[(k, i)].abs()).sum();
+            let r: f64 = (0..n).filter(|&k| k != i).map(|k| b[(i, k)].abs()).sum();
+            if c == 0.0 || r == 0.0 {
+                continue;
+            }
+            let f = 2f64.powi(((r / c).log2() / 2.0).round() as i32);
+            if f != 1.0 && (c * f + r / f) < 0.95 * (c + r) {
+                done = false;
+                for k in 0..n {
+                    b[(k, i)] *= f;
+                    b[(i, k)] /= f;
+                }
+            }
+        }
+        if done {
+            break;
+        }
+    }
+    b
+}
+
+/// ∂λ/∂k against finite differences on every nonzero GRG gain for the two dominant poles,
+/// to 1e-6 relative to |s|. A plain central difference D(h) = (λ(k+h) − λ(k−h))/2h cannot
+/// reach it: its truncation error (λ''' h²/6) is 4e-5 relative at h = 1.5e-4 (k28, pole 2),
+/// and below h ≈ 1e-5 the eigenvalue round-off ε_λ/h takes over. Richardson extrapolation
+/// R = (4 D(h/2) − D(h))/3 cancels the h² term, leaving O(h⁴): with h = 3e-4 (h/2 = 1.5e-4)
+/// the truncation is ~1e-8 (8.3e-7 at h = 1e-3, scaling as h⁴). The eigenvalues are those
+/// of the balanced loop (the same spectrum): unbalanced, their round-off (~3e-11 on the
+/// dominant poles) alone gives 6.8e-7 at this h, too close to 1e-6. Worst mismatch
+/// observed: 5.6e-8. Tolerance 1e-6 |s|.
 #[test]
 fn sensitivities_match_central_differences() {
     let (a, b, k) = grg_loop();
@@ -84,7 +215,7 @@ fn sensitivities_match_central_differences() {
     let poles = default_poles(cl.values());
     let gains = nonzero_gains(&k);
     assert_eq!(gains.len(), 8, "GRG has 8 angular gains");
-    let h = 3e-5;
+    let h = 3e-4;
     let mut worst: f64 = 0.0;
     for &p in &poles {
         let lam = cl.values()[p];
@@ -92,19 +223,21 @@ fn sensitivities_match_central_differences() {
             let eval = |d: f64| {
                 let mut kk = k.clone();
                 kk[(i, j)] += d;
-                let v = linalg::eigenvalues(&(&a + &b * &kk)).unwrap();
+                let v = linalg::eigenvalues(&balanced(&(&a + &b * &kk))).unwrap();
                 v.into_iter()
                     .min_by(|x, y| (x - lam).norm().total_cmp(&(y - lam).norm()))
                     .unwrap()
             };
-            let fd = (eval(h) - eval(-h)) / (2.0 * h);
+            let central = |h: f64| (eval(h) - eval(-h)) / (2.0 * h);
+            let fd = (central(h / 2.0) * 4.0 - central(h)) / 3.0;
             let s = cl.sensitivity(p, i, j);
             let err = (fd - s).norm();
             worst = worst.max(err / s.norm());
             assert!(
-                err <= 1e-5 * s.norm() + 1e-9,
-                "{} pole {p}: {s} vs fd {fd}",
-                gain_name(i, j)
+                err <= 1e-6 * s.norm(),
+                "{} pole {p}: {s} vs fd {fd} ({:.2e})",
+                gain_name(i, j),
+                err / s.norm()
             );
         }
     }
@@ -155,205 +288,46 @@ fn sensitivity_identities_and_table_4_9_k11_row() {
     assert!((cl.eigen.left.adjoint() * bc - &cl.controllability).norm() < 1e-14);
 }
 
-fn assert_shift(
+/// ‖AᵀP + PA − PBR⁻¹BᵀP + Q‖_F / (‖Q‖_F + 2‖AᵀP‖_F + ‖PBR⁻¹BᵀP‖_F), computed here.
+fn are_residual(
     a: &DMatrix<f64>,
     b: &DMatrix<f64>,
-    k0: &DMatrix<f64>,
-    shift: Shift,
-) -> DMatrix<f64> {
-    let before = linalg::eigenvalues(&(a + b * k0)).unwrap();
-    let step = simon_mitter::shift_pair(a, b, k0, &shift).unwrap();
-    let k = k0 + &step.delta;
-    let after = linalg::eigenvalues(&(a + b * &k)).unwrap();
-    let mut unmatched = after.clone();
-    let mut take = |z: C64| {
-        let i = (0..unmatched.len())
-            .min_by(|&i, &j| {
-                (unmatched[i] - z)
-                    .norm()
-                    .total_cmp(&(unmatched[j] - z).norm())
-            })
-            .unwrap();
-        unmatched.remove(i)
-    };
-    for g in step.targets {
-        let got = take(g);
-        assert!(
-            (got - g).norm() <= 1e-9 * g.norm().max(1.0),
-            "target {g}: got {got}"
-        );
-    }
-    for z in before
-        .iter()
-        .filter(|z| !step.moved.iter().any(|m| (*m - **z).norm() == 0.0))
-    {
-        let got = take(*z);
-        assert!(
-            (got - z).norm() <= 1e-8 * z.norm().max(1.0),
-            "pole {z} moved to {got}"
-        );
-    }
-    k
-}
-
-/// Simon-Mitter on GRG's loop (Table 4.6): complex → complex, real → real, real → complex
-/// and complex → real. Each shift puts its pair on target to 1e-9 relative and leaves every
-/// other pole where it was to 1e-8 relative (errata: 1e-12 / 1e-11 achievable).
-#[test]
-fn simon_mitter_shifts_are_exact() {
-    let (a, b, k0) = grg_loop();
-    let k1 = assert_shift(
-        &a,
-        &b,
-        &k0,
-        Shift {
-            from: Source::Complex(C64::new(-2.79, 2.96)),
-            to: Target::Complex(C64::new(-3.0, 3.0)),
-        },
-    );
-    let k2 = assert_shift(
-        &a,
-        &b,
-        &k1,
-        Shift {
-            from: Source::Real([-6.14, -1361.5]),
-            to: Target::Real([-10.0, -1000.0]),
-        },
-    );
-    let k3 = assert_shift(
-        &a,
-        &b,
-        &k2,
-        Shift {
-            from: Source::Real([-10.0, -1000.0]),
-            to: Target::Complex(C64::new(-20.0, 15.0)),
-        },
-    );
-    let _k4 = assert_shift(
-        &a,
-        &b,
-        &k3,
-        Shift {
-            from: Source::Complex(C64::new(-20.0, 15.0)),
-            to: Target::Real([-12.0, -900.0]),
-        },
-    );
-}
-
-/// The open loop of Example 3 has four poles at the origin (two Jordan blocks): the shift
-/// refuses with a typed error naming them; after the documented split (rigid stiffness
-/// giving ±0.5j, ±1.0j) the two pairs go to Table 4.6's dominant poles as in sec. 4.9, to
-/// 1e-8, the flexible poles staying where they were (1e-8 relative). Table 4.7's modal
-/// gains depend on the thesis's unpublished perturbation (errata: "signs and magnitudes
-/// close, not equal"): our 12 angle and modal position gains have Table 4.7's signs and lie
-/// within a factor 1.35 of its values (the rate gains are 0.2-0.5 of its, not asserted).
-#[test]
-fn simon_mitter_from_open_loop() {
-    let s = example3();
-    let a = ArmAnalysis::new(&s).unwrap();
-    let (am, bm) = (&a.linear.a, &a.linear.b);
-    let zero = DMatrix::zeros(2, am.nrows());
-    let shift = Shift {
-        from: Source::Complex(C64::new(0.0, 0.5)),
-        to: Target::Complex(C64::new(-2.8, 2.9)),
-    };
-    match simon_mitter::shift_pair(am, bm, &zero, &shift) {
-        Err(DesignError::RepeatedPoles { poles }) => assert!(poles.contains("0.000000"), "{poles}"),
-        other => panic!("expected RepeatedPoles, got {other:?}"),
-    }
-    let k0 =
-        simon_mitter::split_if_repeated(&a.arm, am, bm, zero, simon_mitter::DEFAULT_SPLIT).unwrap();
-    let split = linalg::eigenvalues(&(am + bm * &k0)).unwrap();
-    println!("split poles: {:?}", &split[..4]);
-    // The flexible model's split poles: 0.49798j and 1.00107j (rigid model: 0.5j, 1.0j).
-    assert!(
-        close(split[0], 0.0, 0.5, 5e-3) && close(split[2], 0.0, 1.0, 5e-3),
-        "{split:?}"
-    );
-    let shifts = [
-        Shift {
-            from: Source::Complex(C64::new(0.0, 0.5)),
-            to: Target::Complex(C64::new(-2.8, 2.9)),
-        },
-        Shift {
-            from: Source::Complex(C64::new(0.0, 1.0)),
-            to: Target::Complex(C64::new(-1.5, 3.7)),
-        },
-    ];
-    let r = simon_mitter::simon_mitter(am, bm, &k0, &shifts).unwrap();
-    let closed = linalg::eigenvalues(&(am + bm * &r.gains)).unwrap();
-    assert!(
-        closed.iter().any(|z| close(*z, -2.8, 2.9, 1e-8)),
-        "{closed:?}"
-    );
-    assert!(
-        closed.iter().any(|z| close(*z, -1.5, 3.7, 1e-8)),
-        "{closed:?}"
-    );
-    assert!(r.steps.iter().all(|st| st.target_error < 1e-9));
-    // The flexible poles stay where the split left them (≈ Table 4.5's).
-    for (z, w) in closed[4..].iter().zip(&split[4..]) {
-        assert!((z - w).norm() < 1e-8 * w.norm(), "{z} vs {w}");
-    }
-    println!("SMA gains row 1: {:.3}", r.gains.row(0));
-    println!("SMA gains row 2: {:.3}", r.gains.row(1));
-    let table_4_7 = [
-        [-3.9, -1.2, -10.4, 8.2, -3.5, -1.6],
-        [-4.2, -1.5, -10.6, 9.4, -4.8, -1.3],
-    ];
-    for (i, row) in table_4_7.iter().enumerate() {
-        for (j, &t) in row.iter().enumerate() {
-            let g = r.gains[(i, j)];
-            let q = g / t;
-            assert!(
-                q > 1.0 / 1.35 && q < 1.35,
-                "{}: {g:.3} vs Table 4.7 {t}",
-                gain_name(i, j)
-            );
-        }
-    }
-}
-
-/// The scenario wiring: method "simon-mitter" with base "grg" and one shift.
-#[test]
-fn simon_mitter_through_scenario() {
-    let mut s = example3();
-    let c = s.control.as_mut().unwrap();
-    c.method = Method::SimonMitter;
-    c.base = Some(Base::Grg);
-    c.shift = vec![ShiftSpec {
-        from: Some(vec![-2.79, 2.96]),
-        to: Some(vec![-3.0, 3.0]),
-        from_real: None,
-        to_real: None,
-    }];
-    let a = ArmAnalysis::new(&s).unwrap();
-    let closed = a.closed.unwrap();
-    assert!(closed.iter().any(|z| close(*z, -3.0, 3.0, 1e-9)));
-    assert!(closed.iter().any(|z| close(*z, -1.5404, 3.7754, 1e-4)));
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+    p: &DMatrix<f64>,
+) -> f64 {
+    let g = b * r.clone().try_inverse().unwrap() * b.transpose();
+    let atp = a.transpose() * p;
+    let pgp = p * g * p;
+    (&atp + atp.transpose() - &pgp + q).norm() / (q.norm() + 2.0 * atp.norm() + pgp.norm())
 }
 
 /// LQR on the double integrator x1' = x2, x2' = u: with Q = diag(1, 0), R = 1 the ARE gives
-/// P = [[√2, 1], [1, √2]] and K = −[1, √2]; with Q = I, P = [[√3, 1], [1, √3]] and
-/// K = −[1, √3] (the brief's "−[1, √2] for Q = I" holds for Q = diag(1, 0) only). 1e-10.
+/// P = [[√2, 1], [1, √2]] and K = −[1, √2], closed loop s² + √2 s + 1 (poles
+/// (−1 ± j)/√2); with Q = I, P = [[√3, 1], [1, √3]] and K = −[1, √3]. 1e-10: round-off of
+/// a 2 × 2 Hamiltonian eigenproblem plus Newton refinement (achieved ~1e-15). ARE residual
+/// recomputed here ≤ 1e-9 relative (achieved ~1e-16).
 #[test]
 fn lqr_double_integrator_analytic() {
     let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 0.0, 0.0]);
     let b = DMatrix::from_row_slice(2, 1, &[0.0, 1.0]);
     let r = DMatrix::from_element(1, 1, 1.0);
-    let l = lqr(
-        &a,
-        &b,
-        &DMatrix::from_diagonal(&nalgebra::dvector![1.0, 0.0]),
-        &r,
-    )
-    .unwrap();
+    let q = DMatrix::from_diagonal(&nalgebra::dvector![1.0, 0.0]);
+    let l = lqr(&a, &b, &q, &r).unwrap();
+    let s2 = 2f64.sqrt();
     assert!(
-        (l.gains[(0, 0)] + 1.0).abs() < 1e-10 && (l.gains[(0, 1)] + 2f64.sqrt()).abs() < 1e-10,
+        (l.gains[(0, 0)] + 1.0).abs() < 1e-10 && (l.gains[(0, 1)] + s2).abs() < 1e-10,
         "{}",
         l.gains
     );
-    let l = lqr(&a, &b, &DMatrix::identity(2, 2), &r).unwrap();
+    let p_exact = DMatrix::from_row_slice(2, 2, &[s2, 1.0, 1.0, s2]);
+    assert!((&l.riccati - p_exact).norm() < 1e-10, "{}", l.riccati);
+    assert!(are_residual(&a, &b, &q, &r, &l.riccati) <= 1e-9);
+    let cl = linalg::eigenvalues(&(&a + &b * &l.gains)).unwrap();
+    assert!(close(cl[0], -s2 / 2.0, s2 / 2.0, 1e-10), "{cl:?}");
+    assert!(cl.iter().all(|z| z.re < 0.0));
+    let q = DMatrix::identity(2, 2);
+    let l = lqr(&a, &b, &q, &r).unwrap();
     assert!(
         (l.gains[(0, 0)] + 1.0).abs() < 1e-10 && (l.gains[(0, 1)] + 3f64.sqrt()).abs() < 1e-10,
         "{}",
@@ -363,10 +337,12 @@ fn lqr_double_integrator_analytic() {
         (l.riccati[(0, 0)] - 3f64.sqrt()).abs() < 1e-10 && (l.riccati[(0, 1)] - 1.0).abs() < 1e-10
     );
     assert!(l.residual < 1e-14);
+    assert!(are_residual(&a, &b, &q, &r, &l.riccati) <= 1e-9);
 }
 
-/// LQR on Example 3 (Q = I, R = I) through the scenario: relative ARE residual < 1e-10 and
-/// every closed-loop pole in the open left half-plane.
+/// LQR on Example 3 (Q = I, R = I) through the scenario: relative ARE residual < 1e-10 as
+/// reported and ≤ 1e-9 recomputed here, P symmetric, every closed-loop pole in the open left
+/// half-plane (reported and recomputed).
 #[test]
 fn lqr_on_example3() {
     let (a, b, _) = grg_loop();
@@ -379,50 +355,18 @@ fn lqr_on_example3() {
         &l.closed[..4]
     );
     assert!(l.residual < 1e-10);
+    let q = DMatrix::identity(n, n);
+    let own = are_residual(&a, &b, &q, &DMatrix::identity(2, 2), &l.riccati);
+    println!("ARE residual recomputed: {own:.2e}");
+    assert!(own <= 1e-9);
+    assert!((&l.riccati - l.riccati.transpose()).norm() <= 1e-12 * l.riccati.norm());
     assert!(l.closed.iter().all(|z| z.re < 0.0));
+    let cl = linalg::eigenvalues(&(&a + &b * &l.gains)).unwrap();
+    assert!(cl.iter().all(|z| z.re < 0.0));
     let mut s = example3();
     s.control.as_mut().unwrap().method = Method::Lqr;
     let an = ArmAnalysis::new(&s).unwrap();
     assert!((an.gains.unwrap() - &l.gains).norm() < 1e-9 * l.gains.norm());
-}
-
-/// Robust placement on Example 3 (12 poles: Table 4.6's with −3 ± 3j, −1.5 ± 3.7j, −6.0
-/// dominant): every target achieved to 1e-6 relative; conditioning reported.
-#[test]
-fn robust_placement_achieves_targets() {
-    let (a, b, _) = grg_loop();
-    let t: Vec<Vec<f64>> = [
-        [-3.0, 3.0],
-        [-1.5, 3.7],
-        [-6.0, 0.0],
-        [-8.4, 53.9],
-        [-16.4, 103.8],
-        [-44.9, 129.0],
-        [-1361.5, 0.0],
-    ]
-    .iter()
-    .map(|p| p.to_vec())
-    .collect();
-    let targets = expand_targets(&t).unwrap();
-    let r = place(&a, &b, &targets, 60).unwrap();
-    for (want, got) in r.requested.iter().zip(&r.achieved) {
-        assert!((want - got).norm() <= 1e-6 * want.norm(), "{want} vs {got}");
-    }
-    println!(
-        "robust: |det X| = {:.3e} (start {:.3e}), sweeps {}, κ = {:.3?}",
-        r.det_x, r.det_x_start, r.sweeps, r.condition
-    );
-    assert!(r.det_x > 0.0 && r.det_x <= 1.0 + 1e-12);
-    // Method 0 does not decrease |det X| (KNV 1985, sec. 5).
-    assert!(r.det_x >= r.det_x_start);
-    assert!(r.condition.iter().all(|&c| c >= 1.0 - 1e-9));
-    // Through the scenario.
-    let mut s = example3();
-    let c = s.control.as_mut().unwrap();
-    c.method = Method::Robust;
-    c.targets = Some(t);
-    let closed = ArmAnalysis::new(&s).unwrap().closed.unwrap();
-    assert!(closed.iter().any(|z| close(*z, -1.5, 3.7, 1e-6)));
 }
 
 /// Arm bandwidth (sec. 4.3; dominant damping ≥ 0.5) on Example 3, ω_c = 1.8751² = 3.5160
@@ -523,6 +467,42 @@ fn failure_analysis_grg() {
         (rows[1].max_re - rows[2].max_re).abs() < 1e-9
             && (rows[3].max_re - rows[4].max_re).abs() < 1e-9
     );
+}
+
+/// Thesis 6.6 / end of 4.11 over the design range: GRG on Example 3 stays stable with each
+/// cross-joint gain (k12, k21, k18, k27) cut alone and all four cut together, for every
+/// design ω = ω_c·i/20, i = 1..20 (ζ = 0.7), ω_c = 1.8751² = 3.516 w_d (w_d = 1: EI = μ =
+/// l = 1). Stable: every pole with Re < 0 (the largest real part over all 120 loops is
+/// printed).
+#[test]
+fn failure_analysis_stable_up_to_omega_c() {
+    let omega_c = 1.875_104_068_711_961_f64.powi(2);
+    let mut slowest = f64::NEG_INFINITY;
+    for i in 1..=20 {
+        let w = omega_c * i as f64 / 20.0;
+        let mut s = example3();
+        s.control.as_mut().unwrap().omega = Some(vec![w, w]);
+        let an = ArmAnalysis::new(&s).unwrap();
+        let k = an.gains.clone().unwrap();
+        let rows = failure_analysis(&an.linear.a, &an.linear.b, &k).unwrap();
+        assert_eq!(rows.len(), 6);
+        assert_eq!(rows[5].gains.len(), cross_gains(6).len());
+        for r in &rows {
+            assert!(
+                r.stable && r.max_re < 0.0,
+                "ω = {w:.4}, cut {}: max Re {}",
+                r.cut,
+                r.max_re
+            );
+            slowest = slowest.max(r.max_re);
+        }
+        let line: Vec<String> = rows
+            .iter()
+            .map(|r| format!("{} {:.4}", r.cut, r.max_re))
+            .collect();
+        println!("ω = {w:.4}: max Re {}", line.join(", "));
+    }
+    println!("largest real part over all cases: {slowest:.3e}");
 }
 
 /// Root locus against control.omega: 4 points 1..4; the last is Table 4.8; progress counts;

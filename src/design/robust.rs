@@ -7,7 +7,10 @@
 //! eigenvector for λ_j must lie in S_j = null(U1ᵀ (A − λ_j I)) (dimension m). Method 0 sweeps
 //! the columns: x_j := the projection onto S_j of the direction orthogonal to all other
 //! columns. Complex targets come in conjugate pairs; the partner column is kept as the
-//! conjugate (x_j*), so X Λ X⁻¹ and K = Z⁻¹ U0ᵀ (X Λ X⁻¹ − A) are real.
+//! conjugate (x_j*), so X Λ X⁻¹ and K = Z⁻¹ U0ᵀ (X Λ X⁻¹ − A) are real. Each sweep then
+//! does Tits and Yang's exact two-column updates: every pair of real targets, and every
+//! conjugate pair (x, x̄) as one unit; method 0 alone converges slowly for real targets
+//! (~600 sweeps on KNV example 1) and does not reach a maximum for complex ones.
 //! Units: poles in rad/s (w_d), gains in the model's units.
 
 use super::DesignError;
@@ -278,6 +281,9 @@ pub fn place(
 fn real_complement(others: &DMatrix<C64>) -> Option<DMatrix<f64>> {
     let n = others.nrows();
     let p = others.ncols();
+    if p == 0 {
+        return Some(DMatrix::identity(n, 2));
+    }
     // [Re, Im] spans the same real subspace; zero padding makes U square (n × n).
     let mut both = DMatrix::<f64>::zeros(n, 2 * p + n);
     for r in 0..n {
@@ -333,6 +339,65 @@ fn pair_sweep(x: &mut DMatrix<C64>, spaces: &[DMatrix<C64>], targets: &[C64]) {
             x.set_column(i, &xi.map(|v| C64::new(v, 0.0)));
             x.set_column(j, &xj.map(|v| C64::new(v, 0.0)));
         }
+    }
+    complex_pair_sweep(x, spaces, targets);
+}
+
+/// The same exact two-column update for a conjugate pair (x, x̄) (Tits and Yang 1996):
+/// |det[X_o, x, x̄]| = 2 |det[X_o, u, v]| with x = u + i v = S c, c = a + i b. With Q a real
+/// orthonormal basis of the complement of X_o, |det X| ∝ |(Qᵀu)ᵀ J (Qᵀv)| = |zᵀ G z|,
+/// z = (a, b) real with ‖z‖ = ‖x‖ = 1, u = [S_r, −S_i] z, v = [S_i, S_r] z: maximized by
+/// the eigenvector of (G + Gᵀ)/2 of largest |eigenvalue|. Method 0's one-column step for a
+/// complex column (kept, x̄ following) does not maximize over the pair; without this update
+/// KNV example 1 with −1 ± 2j, −5, −8 stops at |det X| 0.326 where a 1e-4 step of x still
+/// gains 1.4e-4.
+fn complex_pair_sweep(x: &mut DMatrix<C64>, spaces: &[DMatrix<C64>], targets: &[C64]) {
+    let n = x.nrows();
+    let jm = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -1.0, 0.0]);
+    for j in 0..n {
+        if targets[j].im <= 0.0 {
+            continue;
+        }
+        let Some(p) = (0..n).find(|&p| {
+            p != j && (targets[p] - targets[j].conj()).norm() <= 1e-12 * targets[j].norm()
+        }) else {
+            continue;
+        };
+        let keep: Vec<usize> = (0..n).filter(|&c| c != j && c != p).collect();
+        let others = DMatrix::from_fn(n, n - 2, |r, c| x[(r, keep[c])]);
+        let Some(q) = real_complement(&others) else {
+            continue;
+        };
+        let s = &spaces[j];
+        let m = s.ncols();
+        let (sr, si) = (s.map(|z| z.re), s.map(|z| z.im));
+        let lu = DMatrix::from_fn(
+            n,
+            2 * m,
+            |r, c| if c < m { sr[(r, c)] } else { -si[(r, c - m)] },
+        );
+        let lv = DMatrix::from_fn(
+            n,
+            2 * m,
+            |r, c| if c < m { si[(r, c)] } else { sr[(r, c - m)] },
+        );
+        let g = (q.transpose() * lu).transpose() * &jm * (q.transpose() * lv);
+        let gs = (&g + g.transpose()) * 0.5;
+        let eig = gs.symmetric_eigen();
+        let k = eig.eigenvalues.iamax();
+        if eig.eigenvalues[k] == 0.0 {
+            continue;
+        }
+        let z = eig.eigenvectors.column(k);
+        let c = nalgebra::DVector::from_fn(m, |r, _| C64::new(z[r], z[m + r]));
+        let v = s * c;
+        let nv = v.norm();
+        if nv <= 1e-12 {
+            continue;
+        }
+        let v = v.unscale(nv);
+        x.set_column(j, &v);
+        x.set_column(p, &v.map(|z| z.conj()));
     }
 }
 

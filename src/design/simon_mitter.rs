@@ -8,8 +8,10 @@
 //!   a1 n1 + a2 n2 = ε1 = γ1 + γ2 − λ1 − λ2,   λ2 a1 n1 + λ1 a2 n2 = ε2 = γ1 γ2 − λ1 λ2.
 //! Solved in complex arithmetic this covers real → real, complex → complex (n2 = n1*, the
 //! thesis's 3.14.7/3.15 with the errata's correction) and real ↔ complex alike; the gain
-//! increment ΔK = g0 (n1 w1ᴴ + n2 w2ᴴ) is real to round-off. g0 is the sign rule (3.12) as
-//! POLE2 applies it: g0_i = sign(Re p_1i) (sign(Im p_1i) for a pair on the imaginary axis).
+//! increment ΔK = g0 (n1 w1ᴴ + n2 w2ᴴ) is real to round-off. g0 is the sign rule (3.12)
+//! g0_i = sign(p_1i), read with the eigenvector's phase removed (see `sign_rule`).
+//! The eigenvectors are computed on the balanced loop D⁻¹(A + BK)D (D powers of 2): on
+//! Example 3 that makes the shifts exact to ~1e-11 instead of ~1e-10.
 //! Units: poles in rad/s (or w_d), gains in the model's units.
 
 use super::DesignError;
@@ -230,56 +232,12 @@ fn select(values: &[C64], from: Source) -> Result<(usize, usize), DesignError> {
     }
 }
 
-/// Diagonal scaling D (powers of 2, so D⁻¹ A D is exact in floating point) that balances
-/// the off-diagonal row and column 1-norms of `a` (Parlett-Reinsch, LAPACK's gebal without
-/// permutations). The arm's A + B K has ‖A‖ ≈ 4e5 for Example 3 (the stiffness of a badly
-/// conditioned mass matrix in unbalanced state units) against ≈ 2e3 balanced.
-fn balance(a: &DMatrix<f64>) -> Vec<f64> {
-    let n = a.nrows();
-    let mut d = vec![1.0f64; n];
-    let mut m = a.clone();
-    for _ in 0..100 {
-        let mut converged = true;
-        for i in 0..n {
-            let c: f64 = (0..n).filter(|&k| k != i).map(|k| m[(k, i)].abs()).sum();
-            let r: f64 = (0..n).filter(|&k| k != i).map(|k| m[(i, k)].abs()).sum();
-            if c == 0.0 || r == 0.0 || !c.is_finite() || !r.is_finite() {
-                continue;
-            }
-            let (mut cc, mut rr, mut f) = (c, r, 1.0);
-            while cc < rr / 2.0 && f < 1e150 {
-                cc *= 2.0;
-                rr /= 2.0;
-                f *= 2.0;
-            }
-            while cc >= rr * 2.0 && f > 1e-150 {
-                cc /= 2.0;
-                rr *= 2.0;
-                f /= 2.0;
-            }
-            if cc + rr < 0.95 * (c + r) {
-                converged = false;
-                d[i] *= f;
-                for k in 0..n {
-                    m[(k, i)] *= f;
-                    m[(i, k)] /= f;
-                }
-            }
-        }
-        if converged {
-            break;
-        }
-    }
-    d
-}
-
-fn scaled(a: &DMatrix<f64>, d: &[f64]) -> DMatrix<f64> {
-    DMatrix::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)] * d[j] / d[i])
-}
-
 /// Sorted eigenvalues of `a`, computed on its balanced form (same spectrum, less round-off).
 fn balanced_eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, DesignError> {
-    Ok(linalg::eigenvalues(&scaled(a, &balance(a)))?)
+    Ok(linalg::eigenvalues(&linalg::scaled(
+        a,
+        &linalg::balance(a),
+    ))?)
 }
 
 /// [`linalg::eigen_lr`] of `a` computed on its balanced form D⁻¹ A D and mapped back
@@ -288,8 +246,8 @@ fn balanced_eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, DesignError> {
 /// rule sees the same vectors as without balancing. Balancing matters: on Example 3 it
 /// takes the error of a real-pair shift (−6.14, −1361.5 → −10, −1000) from 6e-10 to 1e-11.
 fn balanced_eigen_lr(a: &DMatrix<f64>) -> Result<EigenLR, DesignError> {
-    let d = balance(a);
-    let e = linalg::eigen_lr(&scaled(a, &d)).map_err(|err| match err {
+    let d = linalg::balance(a);
+    let e = linalg::eigen_lr(&linalg::scaled(a, &d)).map_err(|err| match err {
         LinalgError::Defective { near, .. } => DesignError::RepeatedPoles { poles: near },
         other => DesignError::Linalg(other),
     })?;
@@ -325,6 +283,34 @@ fn balanced_eigen_lr(a: &DMatrix<f64>) -> Result<EigenLR, DesignError> {
     })
 }
 
+/// The sign rule (3.12) g0_i = sign(p_1i), with the phase of the eigenvector removed:
+/// g0_i = sign Re(p_1i p̄_1k), k the largest |p_1k| (so g0_k = +1). For a real pair this is
+/// POLE2's sign(p_1i) up to a common sign, which cancels in ΔK (n ∝ 1/(pᵀ g0)). For a
+/// complex pair POLE2 takes sign(Re p_1i), or sign(Im p_1i) when the pair is on the
+/// imaginary axis; both depend on the phase its eigenvector routine happened to give, and
+/// the "on the axis" test is decided by round-off (Example 3's split poles have
+/// Re λ = 1e-12 unbalanced, −1e-15 balanced, and their Re p_1i are round-off, 1e-10 of
+/// |p_1i|), which flipped g0 and the whole design. With p_1 rotated so that its largest
+/// component is real, both of POLE2's branches become this rule whenever the components
+/// are (nearly) in phase or in anti-phase, as they are for the arm's modes.
+fn sign_rule(p1: &[C64]) -> Vec<f64> {
+    if p1.len() == 1 {
+        return vec![1.0];
+    }
+    let k = (0..p1.len())
+        .max_by(|&i, &j| p1[i].norm().total_cmp(&p1[j].norm()))
+        .unwrap_or(0);
+    p1.iter()
+        .map(|z| {
+            if (z * p1[k].conj()).re >= 0.0 {
+                1.0
+            } else {
+                -1.0
+            }
+        })
+        .collect()
+}
+
 /// One shift on the closed loop A + B K: returns the gain increment (K itself unchanged).
 /// The eigenvectors are computed on the balanced loop (see `balanced_eigen_lr`).
 pub fn shift_pair(
@@ -351,18 +337,8 @@ pub fn shift_pair(
     let pt = e.left.adjoint() * &bc; // mode controllability Pᵀ = Wᴴ B (3.4.3)
     let p1: Vec<C64> = (0..r).map(|c| pt[(i1, c)]).collect();
     let p2: Vec<C64> = (0..r).map(|c| pt[(i2, c)]).collect();
-    // Sign rule (3.12) as in POLE2.
-    let on_axis = l1.im != 0.0 && l1.re.abs() <= 1e-12 * l1.norm();
-    let g0: Vec<f64> = if r == 1 {
-        vec![1.0]
-    } else {
-        p1.iter()
-            .map(|z| {
-                let t = if on_axis { z.im } else { z.re };
-                if t >= 0.0 { 1.0 } else { -1.0 }
-            })
-            .collect()
-    };
+    // Sign rule (3.12), read independently of the eigenvector's arbitrary phase.
+    let g0 = sign_rule(&p1);
     let dot = |p: &[C64]| -> C64 { p.iter().zip(&g0).map(|(z, g)| z * *g).sum() };
     let norm = |p: &[C64]| p.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
     let (a1, a2) = (dot(&p1), dot(&p2));
