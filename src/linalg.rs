@@ -162,6 +162,7 @@ pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, LinalgError> {
             .iter()
             .map(|z| clean(*z))
             .collect();
+        snap_to_spectrum(&mut vals);
         vals.sort_by(eigen_order);
         return Ok(vals);
     }
@@ -172,8 +173,22 @@ pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, LinalgError> {
         .into_iter()
         .map(clean)
         .collect();
+    snap_to_spectrum(&mut vals);
     vals.sort_by(eigen_order);
     Ok(vals)
+}
+
+/// Parts below 1e-12 of the spectral radius are round-off (the solvers' accuracy is
+/// ε‖A‖ at best; a defective double eigenvalue at 0 splits by more): set them to 0, so an
+/// undamped mode reads Re = 0 and the rigid-body poles sit exactly at the origin.
+fn snap_to_spectrum(vals: &mut [C64]) {
+    let radius = vals.iter().fold(0.0f64, |m, z| m.max(z.norm()));
+    let tol = 1e-12 * radius;
+    for z in vals.iter_mut() {
+        let re = if z.re.abs() <= tol { 0.0 } else { z.re };
+        let im = if z.im.abs() <= tol { 0.0 } else { z.im };
+        *z = C64::new(re + 0.0, im + 0.0);
+    }
 }
 
 /// Snap round-off imaginary parts of real eigenvalues to zero and turn -0.0 into 0.0.
