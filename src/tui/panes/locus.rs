@@ -101,7 +101,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         &t,
         View {
             title: format!("{} points", points.len()),
-            widths: &[8, 10, 10, 10, 10, 9],
+            widths: &[8, 10, 10, 10, 10, 10],
             selected: Some(sel),
         },
     );
