@@ -10,6 +10,7 @@ pub mod panes;
 pub mod script;
 pub mod update;
 pub mod view;
+pub mod views;
 pub mod worker;
 
 use std::io::IsTerminal;
