@@ -56,8 +56,10 @@ fn default_app() -> App {
 #[test]
 fn snapshots_of_every_pane_at_80x24_and_120x40() {
     use flexarm::tui::app::Pane;
-    let arm = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/fig5_1.toml");
-    let beam = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/girvin_tapb3.toml");
+    let arm = "scenarios/fig5_1.toml";
+    let beam = "scenarios/girvin_tapb3.toml";
+    // Relative paths (cargo runs tests in the package root): the Parameters title shows
+    // the path as given, and a snapshot must not depend on where the clone lives.
     let mut app = App::open(std::path::Path::new(arm)).unwrap();
     let script = "sweep control.omega 200 1200 12\nsimulate\n";
     flexarm::tui::script::run_script(&mut app, script, "ui", (80, 24), None).unwrap();
