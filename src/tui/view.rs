@@ -41,6 +41,20 @@ pub fn block<'a>(app: &App, title: String, focused: bool) -> Block<'a> {
     b
 }
 
+/// A pane that has nothing to show yet: its title and a wrapped message saying why or what
+/// to do.
+pub fn notice(
+    app: &App,
+    f: &mut Frame,
+    area: Rect,
+    title: &str,
+    focused: bool,
+    msg: impl Into<String>,
+) {
+    let p = Paragraph::new(msg.into()).wrap(Wrap { trim: true });
+    f.render_widget(p.block(block(app, title.to_string(), focused)), area);
+}
+
 /// The style, or plain text when NO_COLOR is set (bold and reverse stay).
 pub fn app_style(app: &App, s: Style) -> Style {
     if app.color {

@@ -3,26 +3,18 @@
 //! are drawn to scale (a flexible arm's are small: read the tip deflection in Time plots).
 
 use crate::tui::app::App;
-use crate::tui::view::block;
+use crate::tui::view::{block, notice};
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::style::Color;
 use ratatui::symbols::Marker;
 use ratatui::widgets::canvas::{Canvas, Line as CLine, Points};
-use ratatui::widgets::{Paragraph, Wrap};
 
 /// Draw the arm at the selected sample.
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     let Some(v) = &app.sim else {
         let msg = "no simulation yet: :simulate, then h/l scrub through time here";
-        f.render_widget(
-            Paragraph::new(msg).wrap(Wrap { trim: true }).block(block(
-                app,
-                "8 Arm view".into(),
-                focused,
-            )),
-            area,
-        );
+        notice(app, f, area, "8 Arm view", focused, msg);
         return;
     };
     let reach = v.out.arm.params.links.iter().map(|l| l.length).sum::<f64>() * 1.1;

@@ -4,37 +4,24 @@
 
 use super::table_view::{View, render_table};
 use crate::tui::app::{App, Pane};
-use crate::tui::view::block;
+use crate::tui::view::{block, notice};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Color;
 use ratatui::symbols::Marker;
 use ratatui::widgets::canvas::{Canvas, Line as CLine, Points};
-use ratatui::widgets::{Paragraph, Wrap};
 
 /// Draw the beam views.
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     let b = match &app.beam {
         Some(Ok(b)) => b,
         Some(Err(e)) => {
-            f.render_widget(
-                Paragraph::new(e.clone())
-                    .wrap(Wrap { trim: true })
-                    .block(block(app, "9 Beam".into(), focused)),
-                area,
-            );
+            notice(app, f, area, "9 Beam", focused, e.clone());
             return;
         }
         None => {
             let msg = "this scenario is an arm: load a beam scenario (e.g. :load scenarios/girvin_tapb3.toml)";
-            f.render_widget(
-                Paragraph::new(msg).wrap(Wrap { trim: true }).block(block(
-                    app,
-                    "9 Beam".into(),
-                    focused,
-                )),
-                area,
-            );
+            notice(app, f, area, "9 Beam", focused, msg);
             return;
         }
     };

@@ -3,24 +3,16 @@
 
 use super::table_view::{View, render_table};
 use crate::tui::app::{App, Pane};
-use crate::tui::view::block;
+use crate::tui::view::notice;
 use ratatui::Frame;
 use ratatui::layout::Rect;
-use ratatui::widgets::{Paragraph, Wrap};
 
 /// Draw the mode-controllability table.
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     match &app.modal_table {
         None => {
             let msg = app.sens.as_ref().err().cloned().unwrap_or_default();
-            f.render_widget(
-                Paragraph::new(msg).wrap(Wrap { trim: true }).block(block(
-                    app,
-                    "5 Controllability".into(),
-                    focused,
-                )),
-                area,
-            );
+            notice(app, f, area, "5 Controllability", focused, msg);
         }
         Some(t) => render_table(
             app,

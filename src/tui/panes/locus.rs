@@ -3,26 +3,18 @@
 
 use super::table_view::{View, render_table};
 use crate::tui::app::{App, Pane, locus_table};
-use crate::tui::view::block;
+use crate::tui::view::{block, notice};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Color;
 use ratatui::symbols::Marker;
 use ratatui::widgets::canvas::{Canvas, Line as CLine, Points};
-use ratatui::widgets::{Paragraph, Wrap};
 
 /// Draw the locus plot and table.
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     let Some((key, points)) = &app.locus else {
         let msg = "no root locus yet: run e.g. :sweep control.omega 1 8 50 (any scenario key)";
-        f.render_widget(
-            Paragraph::new(msg).wrap(Wrap { trim: true }).block(block(
-                app,
-                "6 Root locus".into(),
-                focused,
-            )),
-            area,
-        );
+        notice(app, f, area, "6 Root locus", focused, msg);
         return;
     };
     let [plot, table] =

@@ -2,24 +2,17 @@
 //! poles marked with *, the formulation in the title.
 
 use crate::tui::app::App;
-use crate::tui::view::{app_style, block};
+use crate::tui::view::{app_style, block, notice};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Rect};
 use ratatui::style::{Modifier, Style};
-use ratatui::widgets::{Cell, Paragraph, Row, Table, TableState, Wrap};
+use ratatui::widgets::{Cell, Row, Table, TableState};
 
 /// Draw the pole table, or why there is none.
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     let Some(t) = app.pole_table() else {
         let msg = app.results.as_ref().err().cloned().unwrap_or_default();
-        f.render_widget(
-            Paragraph::new(msg).wrap(Wrap { trim: true }).block(block(
-                app,
-                "2 Poles".into(),
-                focused,
-            )),
-            area,
-        );
+        notice(app, f, area, "2 Poles", focused, msg);
         return;
     };
     let widths = [

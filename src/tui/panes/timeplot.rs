@@ -3,25 +3,18 @@
 //! (h/l) in time. The data are sliced to the window here; nothing else is computed.
 
 use crate::tui::app::{App, Pane};
-use crate::tui::view::block;
+use crate::tui::view::{block, notice};
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
-use ratatui::widgets::{Axis, Chart, Dataset, GraphType, Paragraph, Wrap};
+use ratatui::widgets::{Axis, Chart, Dataset, GraphType};
 
 /// Draw the chart.
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     let Some(v) = &app.sim else {
         let msg = "no simulation yet: :simulate runs the scenario's [simulation] (e.g. :load scenarios/fig5_1.toml)";
-        f.render_widget(
-            Paragraph::new(msg).wrap(Wrap { trim: true }).block(block(
-                app,
-                "7 Time plots".into(),
-                focused,
-            )),
-            area,
-        );
+        notice(app, f, area, "7 Time plots", focused, msg);
         return;
     };
     let sel = app
