@@ -1,19 +1,7 @@
 //! The binary on fixture files: exit codes, messages, formats, atomic --out, --set.
 
-use std::process::Command;
-
-fn flexarm(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_flexarm"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("run flexarm");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod common;
+use common::flexarm;
 
 /// Each bad fixture: exit 2 and one plain line `FILE:LINE:COL: KEY: reason`.
 #[test]

@@ -46,30 +46,7 @@ fn take(pool: &mut Vec<C64>, z: C64) -> C64 {
 /// unbalanced matrix puts −1.5 + 3.7j at −1.50000000055 + 3.69999999984j, and rescaling the
 /// rate states by 4, 16, 64 gives errors 1.4e-10, 4e-11, 2.5e-11: the check's own noise.
 fn balanced_eigenvalues(m: &DMatrix<f64>) -> Vec<C64> {
-    let n = m.nrows();
-    let mut b = m.clone();
-    for _ in 0..100 {
-        let mut done = true;
-        for i in 0..n {
-            let c: f64 = (0..n).filter(|&k| k != i).map(|k| b[(k, i)].abs()).sum();
-            let r: f64 = (0..n).filter(|&k| k != i).map(|k| b[(i, k)].abs()).sum();
-            if c == 0.0 || r == 0.0 {
-                continue;
-            }
-            let f = 2f64.powi(((r / c).log2() / 2.0).round() as i32);
-            if f != 1.0 && (c * f + r / f) < 0.95 * (c + r) {
-                done = false;
-                for k in 0..n {
-                    b[(k, i)] *= f;
-                    b[(i, k)] /= f;
-                }
-            }
-        }
-        if done {
-            break;
-        }
-    }
-    linalg::eigenvalues(&b).unwrap()
+    linalg::eigenvalues(&linalg::scaled(m, &linalg::balance(m))).unwrap()
 }
 
 /// One shift: the targets to 1e-10 relative to max(|γ|, 1), every other pole unmoved to

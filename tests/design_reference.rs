@@ -173,30 +173,7 @@ fn table_4_10b_recomputation_and_prediction() {
 /// (Parlett-Reinsch): exactly the same spectrum (the scaling is exact in floating point),
 /// computed with less round-off. Example 3's GRG loop: ‖A + BK‖ ≈ 3e5, balanced ≈ 2e3.
 fn balanced(m: &DMatrix<f64>) -> DMatrix<f64> {
-    let n = m.nrows();
-    let mut b = m.clone();
-    for _ in 0..100 {
-        let mut done = true;
-        for i in 0..n {
-            let c: f64 = (0..n).filter(|&k| k != i).map(|k| b[(k, i)].abs()).sum();
-            let r: f64 = (0..n).filter(|&k| k != i).map(|k| b[(i, k)].abs()).sum();
-            if c == 0.0 || r == 0.0 {
-                continue;
-            }
-            let f = 2f64.powi(((r / c).log2() / 2.0).round() as i32);
-            if f != 1.0 && (c * f + r / f) < 0.95 * (c + r) {
-                done = false;
-                for k in 0..n {
-                    b[(k, i)] *= f;
-                    b[(i, k)] /= f;
-                }
-            }
-        }
-        if done {
-            break;
-        }
-    }
-    b
+    linalg::scaled(m, &linalg::balance(m))
 }
 
 /// ∂λ/∂k against finite differences on every nonzero GRG gain for the two dominant poles,

@@ -2,20 +2,8 @@
 //! reloaded scenario equals the saved one; the exported CSV matches the CLI's numbers.
 #![cfg(feature = "tui")]
 
-use std::process::Command;
-
-fn flexarm(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_flexarm"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("run flexarm");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod common;
+use common::flexarm;
 
 #[test]
 fn a_full_session_round_trips_and_matches_the_cli() {
