@@ -79,14 +79,13 @@ fn report_rates() {
         let (eom, control) = model(n);
         let (xi, xi_dot) = state(n);
         let x: Vec<f64> = xi.iter().chain(&xi_dot).copied().collect();
+        let mut acc = vec![0.0; xi.len()];
+        let mut work = eom.work();
         let before = ALLOCATIONS.load(Ordering::Relaxed);
         let tau = control.torque(&eom.arm, 0.0, &x);
-        black_box(eom.accelerations(&xi, &xi_dot, tau));
+        black_box(eom.accelerations_into(&mut work, &xi, &xi_dot, tau, &mut acc));
         let rhs = ALLOCATIONS.load(Ordering::Relaxed) - before;
-        let before = ALLOCATIONS.load(Ordering::Relaxed);
-        black_box(eom.velocity_terms(&xi, &xi_dot));
-        let h = ALLOCATIONS.load(Ordering::Relaxed) - before;
-        eprintln!("N = {n}: {rhs} heap allocations per RHS evaluation ({h} in velocity_terms)");
+        eprintln!("N = {n}: {rhs} heap allocations per RHS evaluation");
     }
 }
 
@@ -167,7 +166,7 @@ fn model(n: usize) -> (Eom, Control) {
     (Eom::new(a.arm), control)
 }
 
-/// One RHS evaluation as `sim::run` does it: torque law, `Eom::accelerations`, copy into dx.
+/// One RHS evaluation as `sim::run` does it: torque law, `Eom::accelerations_into`, into dx.
 #[divan::bench(args = [2, 8])]
 fn rhs(bencher: Bencher, n: usize) {
     let (eom, control) = model(n);
@@ -175,22 +174,24 @@ fn rhs(bencher: Bencher, n: usize) {
     let x: Vec<f64> = xi.iter().chain(&xi_dot).copied().collect();
     let dof = xi.len();
     let mut dx = vec![0.0; x.len()];
+    let mut work = eom.work();
     bencher.bench_local(|| {
         let x = black_box(&x);
         let tau = control.torque(&eom.arm, 0.0, x);
-        let a = eom.accelerations(&x[..dof], &x[dof..], tau).expect("M > 0");
-        dx[..dof].copy_from_slice(&x[dof..]);
-        dx[dof..].copy_from_slice(a.acc.as_slice());
+        let (dpos, dvel) = dx.split_at_mut(dof);
+        dpos.copy_from_slice(&x[dof..]);
+        assert!(eom.accelerations_into(&mut work, &x[..dof], &x[dof..], tau, dvel));
         black_box(&dx);
     });
 }
 
-/// RHS part: the velocity terms h(ξ, ξ̇) (2N + 2 dual-number mass-matrix assemblies).
+/// RHS part: the velocity terms h(ξ, ξ̇) and C(z) (one dual pass over z, `velocity_terms_into`).
 #[divan::bench(args = [2, 8])]
 fn velocity_terms(bencher: Bencher, n: usize) {
     let (eom, _) = model(n);
     let (xi, xi_dot) = state(n);
-    bencher.bench_local(|| eom.velocity_terms(black_box(&xi), black_box(&xi_dot)));
+    let mut h = vec![0.0; xi.len()];
+    bencher.bench_local(|| eom.velocity_terms_into(black_box(&xi), black_box(&xi_dot), &mut h));
 }
 
 /// RHS part: one f64 mass-matrix assembly M(ξ) (`TwoLink::mass_matrix`).

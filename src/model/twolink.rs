@@ -7,7 +7,7 @@
 //!
 //! The kinetic energy is a sum of squares and products of velocity-linear forms r·ξ̇
 //! (rows `r` depending on q); M(q) is assembled as Σ c r rᵀ + c (r sᵀ + s rᵀ), which is
-//! exactly its Hessian with respect to ξ̇. The forms, in the frame of link 1 (a, b) and of
+//! exactly its Hessian with respect to ξ̇ (the assembly, in basis form, is [`crate::model::mass`]). The forms, in the frame of link 1 (a, b) and of
 //! link 2 (P, Q), are
 //!   a = −u1E θ̇1,  b = l1 θ̇1 + u̇1E              (elbow velocity),
 //!   P = a c2 + b s2 − u2E ψ̇,  Q = −a s2 + b c2 + u̇2E + l2 ψ̇   (tip of link 2), ψ = θ1 + θ2.
@@ -18,84 +18,11 @@
 //! nondimensional); angles in radians.
 
 use crate::error::ModelError;
-use crate::model::arm::{ArmParams, KineticEnergy};
+use crate::model::arm::ArmParams;
 use crate::model::modes::LinkModes;
 use nalgebra::{DMatrix, DVector};
-use std::ops::{Add, Mul, Neg, Sub};
 
-/// The arithmetic the mass-matrix assembly needs: `f64`, and the forward-mode dual numbers
-/// of the simulator (so that ∂M/∂ξ comes from the very code that builds M).
-pub trait MassScalar:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
-{
-    /// A constant (zero derivative part).
-    fn cst(x: f64) -> Self;
-    /// (sin x, cos x).
-    fn sin_cos(self) -> (Self, Self);
-    /// Exactly zero, derivative parts included (terms with a zero factor are skipped).
-    fn is_zero(self) -> bool;
-}
-
-impl MassScalar for f64 {
-    fn cst(x: f64) -> f64 {
-        x
-    }
-    fn sin_cos(self) -> (f64, f64) {
-        f64::sin_cos(self)
-    }
-    fn is_zero(self) -> bool {
-        self == 0.0
-    }
-}
-
-/// A consumer of the mass-matrix terms of [`TwoLink::assemble_mass`].
-pub trait MassSink<T> {
-    /// M += c r sᵀ (r, s of length 2N + 2).
-    fn outer(&mut self, c: T, r: &[T], s: &[T]);
-    /// M_ii += v.
-    fn diag(&mut self, i: usize, v: T);
-}
-
-/// The sink that accumulates M itself.
-struct MatrixSink(DMatrix<f64>);
-
-impl MassSink<f64> for MatrixSink {
-    fn outer(&mut self, c: f64, r: &[f64], s: &[f64]) {
-        // Same operation order as nalgebra's `ger`: m_ij += (c s_j) r_i.
-        for (j, sj) in s.iter().enumerate() {
-            let v = c * sj;
-            if v != 0.0 {
-                for (i, ri) in r.iter().enumerate() {
-                    self.0[(i, j)] += v * ri;
-                }
-            }
-        }
-    }
-    fn diag(&mut self, i: usize, v: f64) {
-        self.0[(i, i)] += v;
-    }
-}
-
-/// Σ_k c_k · ρ_k over rows, elementwise.
-fn comb<T: MassScalar>(terms: &[(&Vec<T>, T)]) -> Vec<T> {
-    let n = terms.first().map(|t| t.0.len()).unwrap_or(0);
-    (0..n)
-        .map(|i| {
-            let mut acc = terms[0].0[i] * terms[0].1;
-            for (r, c) in &terms[1..] {
-                acc = acc + r[i] * *c;
-            }
-            acc
-        })
-        .collect()
-}
-
-/// Σ a_i x_i with constant a.
-fn dot_t<T: MassScalar>(a: &[f64], x: &[T]) -> T {
-    a.iter()
-        .zip(x)
-        .fold(T::cst(0.0), |acc, (ai, xi)| acc + T::cst(*ai) * *xi)
-}
+pub use crate::model::mass::{MassScalar, MassSink};
 
 /// A two-link arm with its modal constants precomputed.
 #[derive(Debug, Clone, PartialEq)]
@@ -104,6 +31,8 @@ pub struct TwoLink {
     pub params: ArmParams,
     /// Modal constants of link 1 and link 2.
     pub links: [LinkModes; 2],
+    /// The gravity height function's terms, precomputed (no allocation per evaluation).
+    gravity: Vec<CosTerm>,
 }
 
 /// A linear time-invariant model x' = A x + B u with its operating point.
@@ -120,6 +49,7 @@ pub struct Linear {
 }
 
 /// One term A cos φ − F sin φ of the gravity height function, φ = rφ·ξ, F = r_F·ξ.
+#[derive(Debug, Clone, PartialEq)]
 struct CosTerm {
     amplitude: f64,
     angle_row: DVector<f64>,
@@ -136,7 +66,13 @@ impl TwoLink {
             LinkModes::new(l.length, l.ei, l.mass_per_length, n, roots)
         };
         let links = [mk(0), mk(1)];
-        TwoLink { params, links }
+        let mut arm = TwoLink {
+            params,
+            links,
+            gravity: Vec::new(),
+        };
+        arm.gravity = arm.gravity_terms();
+        arm
     }
 
     /// Number of generalized coordinates 2N + 2.
@@ -164,130 +100,13 @@ impl TwoLink {
         r
     }
 
-    /// Modal coordinates of link 1 and link 2 within ξ.
-    fn split<'a, T>(&self, xi: &'a [T]) -> (&'a [T], &'a [T]) {
-        let n = self.n();
-        (&xi[2..2 + n], &xi[2 + n..2 + 2 * n])
-    }
-
     /// Mass matrix M(ξ), (2N+2) square, symmetric [kg m² … kg]; depends on θ2 and the modal
     /// coordinates only. `xi` has length 2N + 2.
     pub fn mass_matrix(&self, xi: &[f64]) -> DMatrix<f64> {
         let n = self.dof();
-        let mut sink = MatrixSink(DMatrix::zeros(n, n));
-        self.assemble_mass(xi, &mut sink);
-        sink.0
-    }
-
-    /// The mass-matrix assembly over any [`MassScalar`], fed term by term to a [`MassSink`]:
-    /// the same code gives M (f64), and with forward-mode dual numbers ∂M/∂ξ, Ṁ ξ̇ or
-    /// ∂(ξ̇ᵀMξ̇)/∂ξ exactly (the simulator's Christoffel terms). Every term is
-    /// `c r sᵀ` (rows r, s over ξ) or a diagonal entry.
-    pub fn assemble_mass<T: MassScalar, S: MassSink<T>>(&self, xi: &[T], sink: &mut S) {
-        let p = &self.params;
-        let [k1, k2] = &self.links;
-        let [l1p, l2p] = p.links;
-        let (l1, l2) = (l1p.length, l2p.length);
-        let (m1, m2, mj, mp) = (l1p.mass(), l2p.mass(), p.joint_mass, p.payload.mass);
-        let full = p.formulation.kinetic_energy == KineticEnergy::Full;
-        let c = T::cst;
-        let (s2, c2) = xi[1].sin_cos();
-        let (q1, q2) = self.split(xi);
-        let w = dot_t(&k1.tip, q1);
-        let u2e = dot_t(&k2.tip, q2);
-        let beta = dot_t(&k2.slope, q2);
-        let s2int = dot_t(&k2.nq, q2);
-
-        let e1 = self.unit_t::<T>(0);
-        let psi = comb(&[(&e1, c(1.0)), (&self.unit_t(1), c(1.0))]);
-        let a = comb(&[(&e1, -w)]);
-        let b = comb(&[(&e1, c(l1)), (&self.modal_row_t(0, &k1.tip), c(1.0))]);
-        let nw1 = self.modal_row_t::<T>(0, &k1.nw);
-        let nw2 = self.modal_row_t::<T>(1, &k2.nw);
-        let u2dot = self.modal_row_t::<T>(1, &k2.tip);
-        let betar = self.modal_row_t::<T>(1, &k2.slope);
-        let s2dot = self.modal_row_t::<T>(1, &k2.nq);
-
-        let add = |m: &mut S, c: T, r: &[T]| {
-            if !c.is_zero() {
-                m.outer(c, r, r);
-            }
-        };
-        let sym = |m: &mut S, c: T, r: &[T], s: &[T]| {
-            if !c.is_zero() {
-                m.outer(c, r, s);
-                m.outer(c, s, r);
-            }
-        };
-        let sq = |q: &[T]| q.iter().fold(c(0.0), |acc, x| acc + *x * *x);
-        let (q1sq, q2sq) = (sq(q1), sq(q2));
-        let zero = c(0.0);
-
-        // Link 1 and the shoulder motor rotor.
-        let i1 = c(l1p.root_inertia() + p.motor_inertia) + if full { c(m1) * q1sq } else { zero };
-        add(sink, i1, &e1);
-        sym(sink, c(1.0), &e1, &nw1);
-        for i in 0..self.n() {
-            sink.diag(2 + i, c(k1.modal_mass));
-            sink.diag(2 + self.n() + i, c(k2.modal_mass));
-        }
-        // Elbow lumped mass.
-        add(sink, c(mj), &b);
-        if full {
-            add(sink, c(mj), &a);
-        }
-        // Link 2.
-        add(sink, c(m2), &a);
-        add(sink, c(m2), &b);
-        add(
-            sink,
-            c(l2p.root_inertia()) + if full { c(m2) * q2sq } else { zero },
-            &psi,
-        );
-        sym(sink, c(1.0), &psi, &nw2);
-        let ca = comb(&[(&a, c2), (&b, s2)]);
-        let cb = comb(&[(&a, -s2), (&b, c2)]);
-        sym(sink, -s2int, &ca, &psi);
-        sym(
-            sink,
-            c(1.0),
-            &cb,
-            &comb(&[(&s2dot, c(1.0)), (&psi, c(0.5 * m2 * l2))]),
-        );
-        // Payload: translation of the tip of link 2 ...
-        let pr = comb(&[(&ca, c(1.0)), (&psi, -u2e)]);
-        let qr = comb(&[(&cb, c(1.0)), (&u2dot, c(1.0)), (&psi, c(l2))]);
-        add(sink, c(mp), &pr);
-        add(sink, c(mp), &qr);
-        // ... and its rotation and centre-of-mass offset.
-        let pay = p.payload;
-        let d = pay.offset();
-        if full {
-            let phip = comb(&[(&psi, c(1.0)), (&betar, c(1.0))]);
-            let (sb, cbeta) = beta.sin_cos();
-            let e = comb(&[(&pr, -sb), (&qr, cbeta)]);
-            sym(sink, c(mp * d), &phip, &e);
-            add(sink, c(pay.inertia + mp * d * d), &phip);
-        } else {
-            add(sink, c(-mp) * u2e * u2e, &psi);
-            add(sink, c(mp * (2.0 * l2 * d + d * d) + pay.inertia), &psi);
-            add(sink, c(pay.tip_inertia()), &betar);
-        }
-    }
-
-    fn unit_t<T: MassScalar>(&self, i: usize) -> Vec<T> {
-        let mut r = vec![T::cst(0.0); self.dof()];
-        r[i] = T::cst(1.0);
-        r
-    }
-
-    fn modal_row_t<T: MassScalar>(&self, link: usize, values: &[f64]) -> Vec<T> {
-        let mut r = vec![T::cst(0.0); self.dof()];
-        let off = 2 + link * self.n();
-        for (i, v) in values.iter().enumerate() {
-            r[off + i] = T::cst(*v);
-        }
-        r
+        let mut m = DMatrix::zeros(n, n);
+        self.expand_mass(&self.mass_coefficients(xi), m.as_mut_slice());
+        m
     }
 
     /// Kinetic energy ½ ξ̇ᵀ M(ξ) ξ̇ [J].
@@ -361,7 +180,7 @@ impl TwoLink {
         let elastic = 0.5 * x.dot(&(self.stiffness() * &x));
         let g = self.params.gravity;
         let height: f64 = self
-            .gravity_terms()
+            .gravity
             .iter()
             .map(|t| {
                 let (s, c) = t.angle_row.dot(&x).sin_cos();
@@ -373,15 +192,26 @@ impl TwoLink {
 
     /// Gradient of the gravity potential ∂(−g G)/∂ξ [N m, N].
     pub fn gravity_gradient(&self, xi: &[f64]) -> DVector<f64> {
-        let x = DVector::from_column_slice(xi);
-        let g = self.params.gravity;
         let mut out = DVector::zeros(self.dof());
-        for t in self.gravity_terms() {
-            let (s, c) = t.angle_row.dot(&x).sin_cos();
-            let f = t.force_row.dot(&x);
-            out += &t.angle_row * (-t.amplitude * s - f * c) + &t.force_row * (-s);
+        self.gravity_gradient_add(xi, 1.0, out.as_mut_slice());
+        out
+    }
+
+    /// out += scale · ∂(−g G)/∂ξ, without allocating (`out` of length 2N + 2).
+    pub fn gravity_gradient_add(&self, xi: &[f64], scale: f64, out: &mut [f64]) {
+        let g = self.params.gravity;
+        if g == 0.0 {
+            return;
         }
-        out * (-g)
+        let dot = |r: &DVector<f64>| r.iter().zip(xi).map(|(a, b)| a * b).sum::<f64>();
+        for t in &self.gravity {
+            let (s, c) = dot(&t.angle_row).sin_cos();
+            let f = dot(&t.force_row);
+            let (ka, kf) = (-t.amplitude * s - f * c, -s);
+            for ((o, a), b) in out.iter_mut().zip(&t.angle_row).zip(&t.force_row) {
+                *o += -g * scale * (a * ka + b * kf);
+            }
+        }
     }
 
     /// Hessian of the gravity potential ∂²(−g G)/∂ξ² (the gravity stiffness).
@@ -390,7 +220,7 @@ impl TwoLink {
         let g = self.params.gravity;
         let n = self.dof();
         let mut h = DMatrix::zeros(n, n);
-        for t in self.gravity_terms() {
+        for t in &self.gravity {
             let (s, c) = t.angle_row.dot(&x).sin_cos();
             let f = t.force_row.dot(&x);
             h.ger(-t.amplitude * c + f * s, &t.angle_row, &t.angle_row, 1.0);

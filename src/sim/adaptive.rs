@@ -103,10 +103,8 @@ pub fn integrate(
         stopped_at: None,
     };
     let segments = (t_end / dt).round().max(1.0) as usize;
-    let mut times = Vec::with_capacity(segments + 1);
-    let mut states = Vec::with_capacity(segments + 1);
-    times.push(0.0);
-    states.push(x0.to_vec());
+    let mut traj = Trajectory::with_capacity(x0.len(), segments + 1);
+    traj.push(0.0, x0);
     let mut y = DVector::from_column_slice(x0);
     let mut h = 0.0;
     let mut stats = SimStats::default();
@@ -179,17 +177,13 @@ pub fn integrate(
         if n >= 2 {
             h = x_out[n - 1] - x_out[n - 2];
         }
-        times.push(t1);
-        states.push(y.as_slice().to_vec());
+        traj.push(t1, y.as_slice());
         if cancel.load(Ordering::Relaxed) {
             return Err(SimError::Cancelled { t: t1 });
         }
     }
     (sys.progress)(1.0);
     stats.rhs_evals = sys.evals.get();
-    Ok(Trajectory {
-        times,
-        states,
-        stats,
-    })
+    traj.stats = stats;
+    Ok(traj)
 }

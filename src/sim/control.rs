@@ -6,6 +6,7 @@
 //! by the motors) and sat a per-joint torque limit (thesis suggestion 6). Internal units.
 
 use super::inputs::DoubleParabola;
+use super::scratch::Scratch;
 use crate::model::twolink::TwoLink;
 use nalgebra::DMatrix;
 
@@ -53,9 +54,13 @@ impl Control {
             }
         }
         if self.gravity_feedforward && arm.params.gravity != 0.0 {
-            let mut xi = self.op.clone();
+            let mut xi = Scratch::<36>::new(dof);
+            let mut g = Scratch::<36>::new(dof);
+            let xi = xi.get();
+            xi.copy_from_slice(&self.op);
             xi[1] += self.reference_offset(t).0;
-            let g = arm.gravity_gradient(&xi);
+            let g = g.get();
+            arm.gravity_gradient_add(xi, 1.0, g);
             tau[0] += g[0];
             tau[1] += g[1];
         }
@@ -70,15 +75,8 @@ impl Control {
     /// Joint torques for the absolute state x (4N + 4 values) at time t.
     pub fn torque(&self, arm: &TwoLink, t: f64, x: &[f64]) -> [f64; 2] {
         let dof = self.op.len();
-        // 4N + 4 ≤ 36 states for the validated N ≤ 8: no allocation on the hot path.
-        let mut buf = [0.0; 36];
-        let mut heap = Vec::new();
-        let dx: &mut [f64] = if x.len() <= buf.len() {
-            &mut buf[..x.len()]
-        } else {
-            heap.resize(x.len(), 0.0);
-            &mut heap
-        };
+        let mut buf = Scratch::<36>::new(x.len());
+        let dx = buf.get();
         for (i, (d, xi)) in dx.iter_mut().zip(x).enumerate() {
             *d = if i < dof { xi - self.op[i] } else { *xi };
         }

@@ -7,7 +7,7 @@
 
 use super::SimError;
 use super::control::Control;
-use super::outputs::{SimStats, Trajectory};
+use super::outputs::Trajectory;
 use super::run::report;
 use crate::model::twolink::Linear;
 use nalgebra::{DMatrix, DVector};
@@ -70,10 +70,9 @@ pub fn simulate_exact(
     z[ns + 3] = control.step[0];
     z[ns + 4] = control.step[1];
     let steps = (t_end / dt).round().max(1.0) as usize;
-    let mut times = Vec::with_capacity(steps + 1);
-    let mut states = Vec::with_capacity(steps + 1);
-    times.push(0.0);
-    states.push(x0.to_vec());
+    let mut traj = Trajectory::with_capacity(ns, steps + 1);
+    traj.push(0.0, x0);
+    let mut z_next = z.clone();
     let mut last = 0.0;
     for k in 0..steps {
         let t0 = k as f64 * dt;
@@ -87,7 +86,8 @@ pub fn simulate_exact(
             .filter(|b| *b > t0 && *b <= t1)
             .collect();
         if inside.is_empty() {
-            z = &phi * &z;
+            phi.mul_to(&z, &mut z_next);
+            std::mem::swap(&mut z, &mut z_next);
         } else {
             let mut t = t0;
             for b in inside {
@@ -102,15 +102,10 @@ pub fn simulate_exact(
         if z.iter().any(|v| !v.is_finite()) {
             return Err(SimError::Diverged { t: t1 });
         }
-        times.push(t1);
-        states.push(z.rows(0, ns).iter().copied().collect());
+        traj.push(t1, &z.as_slice()[..ns]);
         report(progress, &mut last, (k + 1) as f64 / steps as f64);
     }
-    Ok(Trajectory {
-        times,
-        states,
-        stats: SimStats::default(),
-    })
+    Ok(traj)
 }
 
 /// Apply the parabola's switch at time b: α → −α at T/2, rest at the final angle at T.

@@ -4,6 +4,7 @@
 //!
 //! - [`eom`]: M(q) q̈ + h(q, q̇) + K q + g(q) + C q̇ = Q τ, h from forward-mode derivatives
 //!   of the mass matrix (Christoffel symbols), energy T + V.
+//! - [`dual`]: forward-mode dual numbers with several derivative parts (fixed size).
 //! - [`rk4`]: the thesis's fixed-step classic Runge-Kutta, and its stability check against
 //!   the closed-loop poles.
 //! - [`adaptive`]: Dopri5 / Dop853 (ode_solvers) with output every dt.
@@ -18,12 +19,14 @@
 
 pub mod adaptive;
 pub mod control;
+pub mod dual;
 pub mod eom;
 pub mod inputs;
 pub mod linear;
 pub mod outputs;
 pub mod rk4;
 pub mod run;
+mod scratch;
 
 pub use eom::Eom;
 pub use inputs::{DoubleParabola, Input, Joint};

@@ -47,15 +47,47 @@ pub struct SimStats {
     pub rejected: u64,
 }
 
-/// Integrated states at the output times, before the output columns are formed.
+/// Integrated states at the output times, before the output columns are formed: one flat
+/// buffer, reserved once, so that recording a step does not allocate.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Trajectory {
     /// Output times.
     pub times: Vec<f64>,
-    /// States at those times (absolute, or deviations for the linear model).
-    pub states: Vec<Vec<f64>>,
+    /// States at those times, `width` values each (absolute, or deviations for the linear
+    /// model).
+    pub states: Vec<f64>,
+    /// Number of states.
+    pub width: usize,
     /// Work counts.
     pub stats: SimStats,
+}
+
+impl Trajectory {
+    /// An empty trajectory of `width` states with room for `points` outputs.
+    pub fn with_capacity(width: usize, points: usize) -> Trajectory {
+        Trajectory {
+            times: Vec::with_capacity(points),
+            states: Vec::with_capacity(points * width),
+            width,
+            stats: SimStats::default(),
+        }
+    }
+
+    /// Record the state x at time t.
+    pub fn push(&mut self, t: f64, x: &[f64]) {
+        self.times.push(t);
+        self.states.extend_from_slice(x);
+    }
+
+    /// The states, one slice per output time.
+    pub fn rows(&self) -> impl Iterator<Item = &[f64]> {
+        self.states.chunks_exact(self.width.max(1))
+    }
+
+    /// The last recorded state.
+    pub fn last(&self) -> Option<&[f64]> {
+        self.rows().last()
+    }
 }
 
 /// The time response: named columns and one row per output time.
@@ -195,8 +227,7 @@ pub(crate) fn table(
     analysis: &ArmAnalysis,
     plan: &SimPlan,
     control: &Control,
-    times: &[f64],
-    states: &[Vec<f64>],
+    traj: &Trajectory,
 ) -> SimResult {
     let dof = eom.dof();
     let names = analysis.params.state_names();
@@ -241,12 +272,13 @@ pub(crate) fn table(
         });
     }
     let lin = &analysis.linear;
-    let rows = times
+    let rows = traj
+        .times
         .iter()
-        .zip(states)
+        .zip(traj.rows())
         .map(|(t, s)| {
             let x: Vec<f64> = match plan.model {
-                Model::Nonlinear => s.clone(),
+                Model::Nonlinear => s.to_vec(),
                 Model::Linear => s
                     .iter()
                     .enumerate()

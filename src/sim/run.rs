@@ -256,14 +256,17 @@ pub fn run(
     let lin = &analysis.linear;
     let ns = 2 * dof;
     // Right-hand sides: nonlinear on absolute states, linear on deviations.
+    let work = std::cell::RefCell::new(eom.work());
     let rhs_nl = |t: f64, x: &[f64], dx: &mut [f64]| -> Result<(), SimError> {
         let tau = control.torque(arm, t, x);
-        let a = eom
-            .accelerations(&x[..dof], &x[dof..], tau)
-            .ok_or(SimError::SingularMass { t })?;
-        dx[..dof].copy_from_slice(&x[dof..]);
-        dx[dof..].copy_from_slice(a.acc.as_slice());
-        Ok(())
+        let (pos, vel) = x.split_at(dof);
+        let (dpos, dvel) = dx.split_at_mut(dof);
+        dpos.copy_from_slice(vel);
+        if eom.accelerations_into(&mut work.borrow_mut(), pos, vel, tau, dvel) {
+            Ok(())
+        } else {
+            Err(SimError::SingularMass { t })
+        }
     };
     let rhs_lin = |t: f64, x: &[f64], dx: &mut [f64]| -> Result<(), SimError> {
         let tau = control.torque_dev(arm, t, x);
@@ -304,7 +307,7 @@ pub fn run(
             linear::simulate_exact(lin, &control, &start, plan.t_end, plan.dt, progress, cancel)?
         }
     };
-    let mut result = outputs::table(&eom, analysis, plan, &control, &traj.times, &traj.states);
+    let mut result = outputs::table(&eom, analysis, plan, &control, &traj);
     result.stats = traj.stats;
     Ok(result)
 }
@@ -321,10 +324,8 @@ fn fixed_rk4(
     let steps = (t_end / dt).round().max(1.0) as usize;
     let mut work = Rk4Work::new(x0.len());
     let mut x = x0.to_vec();
-    let mut times = Vec::with_capacity(steps + 1);
-    let mut states = Vec::with_capacity(steps + 1);
-    times.push(0.0);
-    states.push(x.clone());
+    let mut traj = Trajectory::with_capacity(x0.len(), steps + 1);
+    traj.push(0.0, &x);
     let mut last = 0.0;
     let mut g = |t: f64, x: &[f64], dx: &mut [f64]| f(t, x, dx);
     for k in 0..steps {
@@ -336,18 +337,13 @@ fn fixed_rk4(
         if x.iter().any(|v| !v.is_finite()) {
             return Err(SimError::Diverged { t: t + dt });
         }
-        times.push((k + 1) as f64 * dt);
-        states.push(x.clone());
+        traj.push((k + 1) as f64 * dt, &x);
         report(progress, &mut last, (k + 1) as f64 / steps as f64);
     }
-    let stats = SimStats {
+    traj.stats = SimStats {
         rhs_evals: 4 * steps as u64,
         steps: steps as u64,
         rejected: 0,
     };
-    Ok(Trajectory {
-        times,
-        states,
-        stats,
-    })
+    Ok(traj)
 }
