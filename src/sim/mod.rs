@@ -7,6 +7,7 @@
 //! - [`rk4`]: the thesis's fixed-step classic Runge-Kutta, and its stability check against
 //!   the closed-loop poles.
 //! - [`adaptive`]: Dopri5 / Dop853 (ode_solvers) with output every dt.
+//! - [`dopri5`]: our allocation-free Dormand-Prince 5(4) with Hairer's dense output.
 //! - [`linear`]: the linear model x' = A x + B u stepped exactly by the matrix exponential.
 //! - [`inputs`]: impulses, step torques, initial states, the double parabola.
 //! - [`outputs`]: the output columns (tip position, end-point deflection, energy, the
@@ -18,6 +19,7 @@
 
 pub mod adaptive;
 pub mod control;
+pub mod dopri5;
 pub mod eom;
 pub mod inputs;
 pub mod linear;
