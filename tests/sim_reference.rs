@@ -43,8 +43,11 @@ fn run(a: &ArmAnalysis, p: &SimPlan) -> SimResult {
 
 /// Unforced, undamped: T + V is constant. Example 3 with a payload (mass, inertia, length),
 /// a joint mass and, in one case, gravity, for 1, 2 and 3 modes per link and both
-/// formulations; the arm starts deflected and moving. Dop853 at rtol 1e-12 over 10 time
-/// units; the issue's bound is a relative drift below 1e-9.
+/// formulations; the arm starts deflected and moving. Dop853 (ode_solvers, step points) and
+/// Dopri5 (ours, dense output between steps) at rtol 1e-12 over 10 time units; the issue's
+/// bound is a relative drift below 1e-9. The two integrators are independent codes of
+/// different order: their states agree to 1e-7 deg up to t = 1 (measured 5e-10 deg at N = 2), after
+/// which the motion's sensitivity to round-off (chaos) separates them.
 #[test]
 fn energy_is_conserved() {
     let base = load("example3.toml");
@@ -79,23 +82,47 @@ fn energy_is_conserved() {
         x[dof] = 1.5;
         x[dof + 1] = -2.0;
         x[dof + 2] = 0.2;
-        let r = run(
-            &a,
-            &plan(
-                Model::Nonlinear,
-                Integrator::Dop853,
-                10.0,
-                0.01,
-                Input::Initial(x),
-            ),
-        );
-        let e = r.column("energy").unwrap();
-        let drift = e.iter().map(|v| (v - e[0]).abs()).fold(0.0, f64::max) / e[0].abs();
-        eprintln!(
-            "energy N={n} {preset} g={gravity}: E0 = {:.6}, drift = {drift:.2e}, {} evals",
-            e[0], r.stats.rhs_evals
-        );
-        assert!(drift < 1e-9, "N={n} {preset}: drift {drift:e}");
+        let runs = [Integrator::Dop853, Integrator::Dopri5].map(|integrator| {
+            run(
+                &a,
+                &plan(
+                    Model::Nonlinear,
+                    integrator,
+                    10.0,
+                    0.01,
+                    Input::Initial(x.clone()),
+                ),
+            )
+        });
+        for (r, name) in runs.iter().zip(["dop853", "dopri5"]) {
+            let e = r.column("energy").unwrap();
+            let drift = e.iter().map(|v| (v - e[0]).abs()).fold(0.0, f64::max) / e[0].abs();
+            eprintln!(
+                "energy {name} N={n} {preset} g={gravity}: E0 = {:.6}, drift = {drift:.2e}, {} \
+                 evals",
+                e[0], r.stats.rhs_evals
+            );
+            assert!(drift < 1e-9, "{name} N={n} {preset}: drift {drift:e}");
+        }
+        let (t8, t5) = (runs[0].column("t").unwrap(), runs[1].column("t").unwrap());
+        assert_eq!(t8.len(), t5.len());
+        for col in ["theta1", "theta2"] {
+            let (a8, a5) = (runs[0].column(col).unwrap(), runs[1].column(col).unwrap());
+            // Over t ≤ 1 only: with two or more modes this large motion is chaotic (the two
+            // solutions separate by a factor of ~600 per 2 time units after t = 2, measured).
+            let worst = a8
+                .iter()
+                .zip(&a5)
+                .zip(&t8)
+                .filter(|(_, t)| **t <= 1.0)
+                .map(|((p, q), _)| (p - q).abs())
+                .fold(0.0, f64::max);
+            assert!(
+                worst < 1e-7,
+                "{col}: dop853 vs dopri5 differ by {worst:e} deg"
+            );
+        }
+        let r = &runs[0];
         // The arm really moved (the test is not trivially satisfied).
         let th2 = r.column("theta2").unwrap();
         let span = th2.iter().fold(f64::NEG_INFINITY, |m, v| m.max(*v))

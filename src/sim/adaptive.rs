@@ -1,10 +1,13 @@
-//! Adaptive integration with ode_solvers 0.6 (Dormand-Prince 5(4) `Dopri5` and 8(5,3)
-//! `Dop853`, Hairer's codes), output every `dt` (each interval integrated to its end). The cancel
-//! flag and the progress callback are served at every accepted step (`solout`); a failure
-//! of the right-hand side (a mass matrix that is no longer positive definite) stops the
-//! integration and is returned as the error. Time in the scenario's time unit.
+//! Adaptive integration, output every `dt`: Dormand-Prince 5(4) by [`super::dopri5`] (our
+//! allocation-free code, one run with Hairer's dense output at the output times), and
+//! 8(5,3) `Dop853` by ode_solvers 0.6 (each output interval integrated to its end: its dense
+//! output is not used; that crate allocates per step). The cancel flag and the progress
+//! callback are served at every accepted step; a failure of the right-hand side (a mass
+//! matrix that is no longer positive definite) stops the integration and is returned as
+//! the error. Time in the scenario's time unit.
 
 use super::SimError;
+use super::dopri5::{self, Dopri5Error, Dopri5Options, Dopri5Work};
 use super::outputs::{SimStats, Trajectory};
 use ode_solvers::{DVector, Dop853, Dopri5, OutputType, System};
 use std::cell::{Cell, RefCell};
@@ -92,6 +95,9 @@ pub fn integrate(
     progress: &mut dyn FnMut(f64),
     cancel: &AtomicBool,
 ) -> Result<Trajectory, SimError> {
+    if method == Method::Dopri5 {
+        return integrate_dopri5(f, x0, t_end, dt, rtol, atol, progress, cancel);
+    }
     let mut sys = Sys {
         f,
         error: RefCell::new(None),
@@ -186,4 +192,66 @@ pub fn integrate(
     stats.rhs_evals = sys.evals.get();
     traj.stats = stats;
     Ok(traj)
+}
+
+/// Dormand-Prince 5(4) from 0 to `t_end`, one run, states interpolated at every multiple of
+/// `dt` (and at `t_end`) by the 4th-order dense output; step control as Hairer's DOPRI5
+/// (safety 0.9, PI β = 0.04, step ratio in [0.2, 10]). Allocates only the trajectory.
+#[allow(clippy::too_many_arguments)]
+fn integrate_dopri5(
+    f: &Rhs<'_>,
+    x0: &[f64],
+    t_end: f64,
+    dt: f64,
+    rtol: f64,
+    atol: f64,
+    progress: &mut dyn FnMut(f64),
+    cancel: &AtomicBool,
+) -> Result<Trajectory, SimError> {
+    let points = (t_end / dt).round().max(1.0) as usize + 2;
+    let mut traj = Trajectory::with_capacity(x0.len(), points);
+    let mut work = Dopri5Work::new(x0.len());
+    let opts = Dopri5Options {
+        rtol,
+        atol,
+        max_steps: 10_000_000,
+        ..Dopri5Options::default()
+    };
+    let mut rhs = |t: f64, x: &[f64], dx: &mut [f64]| f(t, x, dx);
+    let mut last_reported = 0.0;
+    let mut diverged = false;
+    let result = dopri5::integrate(
+        &mut rhs,
+        0.0,
+        x0,
+        t_end,
+        dt,
+        &opts,
+        &mut work,
+        &mut |t, x| traj.push(t, x),
+        &mut |t, x| {
+            let frac = (t / t_end).clamp(0.0, 1.0);
+            if frac - last_reported >= 0.01 {
+                progress(frac);
+                last_reported = frac;
+            }
+            diverged = x.iter().any(|v| !v.is_finite());
+            !diverged && !cancel.load(Ordering::Relaxed)
+        },
+    );
+    match result {
+        Ok(st) => {
+            progress(1.0);
+            traj.stats = SimStats {
+                rhs_evals: st.rhs_evals,
+                steps: st.accepted,
+                rejected: st.rejected,
+            };
+            Ok(traj)
+        }
+        Err(Dopri5Error::Rhs(e)) => Err(e),
+        Err(Dopri5Error::Stopped { t }) if diverged => Err(SimError::Diverged { t }),
+        Err(Dopri5Error::Stopped { t }) => Err(SimError::Cancelled { t }),
+        Err(e) => Err(SimError::Integration(e.to_string())),
+    }
 }

@@ -7,7 +7,7 @@
 //! - [`dual`]: forward-mode dual numbers with several derivative parts (fixed size).
 //! - [`rk4`]: the thesis's fixed-step classic Runge-Kutta, and its stability check against
 //!   the closed-loop poles.
-//! - [`adaptive`]: Dopri5 / Dop853 (ode_solvers) with output every dt.
+//! - [`adaptive`]: Dopri5 (ours, dense output) / Dop853 (ode_solvers) with output every dt.
 //! - [`dopri5`]: our allocation-free Dormand-Prince 5(4) with Hairer's dense output.
 //! - [`linear`]: the linear model x' = A x + B u stepped exactly by the matrix exponential.
 //! - [`inputs`]: impulses, step torques, initial states, the double parabola.
