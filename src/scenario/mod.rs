@@ -77,6 +77,14 @@ impl Scenario {
         Ok(s)
     }
 
+    /// Set a numeric controller setting (`control.omega`, `control.zeta`, either with `[i]`,
+    /// or `control.design_theta2`) in place and validated, with no TOML round trip: the fast
+    /// path of sweeps over the controller. Ok(false) when `key` is not one of these (use
+    /// [`Scenario::with_overrides`]); unchanged on error.
+    pub fn set_control_number(&mut self, key: &str, value: f64) -> Result<bool, ScenarioError> {
+        overrides::set_control_number(self, key, value)
+    }
+
     /// Resolved arm parameters in SI (or as given for nondimensional), angles in radians.
     pub fn arm_params(&self) -> Result<ArmParams, crate::error::ModelError> {
         let arm = self.arm.as_ref().ok_or_else(|| {

@@ -145,3 +145,57 @@ pub(super) fn apply_set_str(s: &Scenario, set: &str) -> Result<Scenario, Scenari
         e
     })
 }
+
+/// Set a numeric controller setting in place, without the TOML round trip of
+/// [`apply_set_str`] (the fast path of parameter sweeps): `control.omega` and `control.zeta`
+/// (a scalar sets both elements, `[i]` one; each must be positive) and
+/// `control.design_theta2` [deg] (finite). Ok(false) for any other key, which the caller
+/// sets through the general path; the scenario is unchanged on error.
+pub(super) fn set_control_number(s: &mut Scenario, key: &str, v: f64) -> Result<bool, ScenarioError> {
+    let Some(rest) = key.strip_prefix("control.") else {
+        return Ok(false);
+    };
+    let (name, index) = match rest.split_once('[') {
+        Some((n, i)) => match i.strip_suffix(']').and_then(|i| i.parse::<usize>().ok()) {
+            Some(i) => (n, Some(i)),
+            None => return Ok(false),
+        },
+        None => (rest, None),
+    };
+    if !matches!(name, "omega" | "zeta" | "design_theta2") {
+        return Ok(false);
+    }
+    let Some(c) = s.control.as_mut() else {
+        return Ok(false);
+    };
+    let fail = |message: String| ScenarioError {
+        origin: format!("--set {key}={v:?}"),
+        line: 0,
+        column: 0,
+        key: key.to_string(),
+        message,
+    };
+    if name == "design_theta2" {
+        if index.is_some() {
+            return Ok(false);
+        }
+        if !v.is_finite() {
+            return Err(fail(format!("must be finite (got {v})")));
+        }
+        c.design_theta2 = Some(v);
+        return Ok(true);
+    }
+    let list = if name == "omega" { &mut c.omega } else { &mut c.zeta };
+    let Some(list) = list.as_mut() else {
+        return Ok(false);
+    };
+    if !(v.is_finite() && v > 0.0) {
+        return Err(fail(format!("must be positive (got {v})")));
+    }
+    match index {
+        None => list.iter_mut().for_each(|x| *x = v),
+        Some(i) if i < list.len() => list[i] = v,
+        Some(_) => return Ok(false),
+    }
+    Ok(true)
+}
