@@ -5,9 +5,17 @@
 //! Ordering (spec/cli.md): by magnitude ascending; within a conjugate pair the eigenvalue
 //! with positive imaginary part first; ties broken by real part. Right eigenvectors have
 //! unit 2-norm and their largest-magnitude component real and positive.
+//!
+//! Eigenvalues alone of matrices up to order 48 (the arm's 12..36 states) come from the
+//! allocation-free balancing + Hessenberg + Francis QR chain of [`hqr`], with faer behind it.
+
+mod hqr;
 
 use nalgebra::{Complex, DMatrix};
+use std::cell::RefCell;
 use thiserror::Error;
+
+pub use hqr::{EigenWorkspace, eigenvalues_in};
 
 /// Complex double, the same type nalgebra and faer use.
 pub type C64 = Complex<f64>;
@@ -99,40 +107,9 @@ pub fn eigen_order(a: &C64, b: &C64) -> std::cmp::Ordering {
 /// conditioned mass matrix in unbalanced state units) against ≈ 2e3 balanced.
 pub fn balance(a: &DMatrix<f64>) -> Vec<f64> {
     let n = a.nrows();
+    let mut m = a.as_slice().to_vec();
     let mut d = vec![1.0f64; n];
-    let mut m = a.clone();
-    for _ in 0..100 {
-        let mut converged = true;
-        for i in 0..n {
-            let c: f64 = (0..n).filter(|&k| k != i).map(|k| m[(k, i)].abs()).sum();
-            let r: f64 = (0..n).filter(|&k| k != i).map(|k| m[(i, k)].abs()).sum();
-            if c == 0.0 || r == 0.0 || !c.is_finite() || !r.is_finite() {
-                continue;
-            }
-            let (mut cc, mut rr, mut f) = (c, r, 1.0);
-            while cc < rr / 2.0 && f < 1e150 {
-                cc *= 2.0;
-                rr /= 2.0;
-                f *= 2.0;
-            }
-            while cc >= rr * 2.0 && f > 1e-150 {
-                cc /= 2.0;
-                rr *= 2.0;
-                f /= 2.0;
-            }
-            if cc + rr < 0.95 * (c + r) {
-                converged = false;
-                d[i] *= f;
-                for k in 0..n {
-                    m[(k, i)] *= f;
-                    m[(i, k)] /= f;
-                }
-            }
-        }
-        if converged {
-            break;
-        }
-    }
+    hqr::balance_in_place(n, &mut m, &mut d);
     d
 }
 
@@ -141,41 +118,29 @@ pub fn scaled(a: &DMatrix<f64>, d: &[f64]) -> DMatrix<f64> {
     DMatrix::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)] * d[j] / d[i])
 }
 
-/// Largest order for which eigenvalues go through nalgebra's Schur decomposition.
+/// Largest order for which eigenvalues go through [`hqr`] (above it faer's blocked
+/// solver is the faster; the arm has 4N + 4 ≤ 36 states at N ≤ 8 modes per link).
 const SMALL: usize = 48;
 
+thread_local! {
+    /// The workspace behind [`eigenvalues`], one per thread.
+    static WORKSPACE: RefCell<EigenWorkspace> = RefCell::new(EigenWorkspace::new(0));
+}
+
 /// Sorted eigenvalues of a real square matrix.
+///
+/// Orders ≤ 48 (the arm's 12..36 states): balanced (exact in floating point: an SI arm's A
+/// has entries from 1 to 1e10), then Hessenberg + Francis QR in a per-thread workspace, see
+/// [`eigenvalues_in`] (about 2x faster than nalgebra's Schur form at 12x12,
+/// benches/model.rs); faer takes larger orders and any case where the QR iteration does not
+/// converge.
 pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, LinalgError> {
-    check_square(a)?;
-    if a.nrows() == 0 {
-        return Ok(Vec::new());
-    }
-    // Small matrices (the arm's 12..36 states): nalgebra's real Schur form is 2-3x faster
-    // than faer's general path at these sizes (benches/model.rs); faer takes the rest, and
-    // any case where the Schur iteration does not converge.
-    // Balanced first (exact in floating point): an SI arm's A has entries from 1 to 1e10.
-    if a.nrows() <= SMALL
-        && let Some(schur) = scaled(a, &balance(a)).try_schur(f64::EPSILON, 10_000)
-    {
-        let mut vals: Vec<C64> = schur
-            .complex_eigenvalues()
-            .iter()
-            .map(|z| clean(*z))
-            .collect();
-        snap_to_spectrum(&mut vals);
-        vals.sort_by(eigen_order);
-        return Ok(vals);
-    }
-    let fa = to_faer(a);
-    let mut vals: Vec<C64> = fa
-        .eigenvalues()
-        .map_err(|_| LinalgError::NoConvergence)?
-        .into_iter()
-        .map(clean)
-        .collect();
-    snap_to_spectrum(&mut vals);
-    vals.sort_by(eigen_order);
-    Ok(vals)
+    let mut out = Vec::with_capacity(a.nrows());
+    WORKSPACE.with(|ws| match ws.try_borrow_mut() {
+        Ok(mut ws) => eigenvalues_in(&mut ws, a, &mut out),
+        Err(_) => eigenvalues_in(&mut EigenWorkspace::new(a.nrows()), a, &mut out),
+    })?;
+    Ok(out)
 }
 
 /// Parts below 1e-12 of the spectral radius are round-off (the solvers' accuracy is
