@@ -118,8 +118,9 @@ pub fn scaled(a: &DMatrix<f64>, d: &[f64]) -> DMatrix<f64> {
     DMatrix::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)] * d[j] / d[i])
 }
 
-/// Largest order for which eigenvalues go through [`hqr`] (above it faer's blocked
-/// solver is the faster; the arm has 4N + 4 ≤ 36 states at N ≤ 8 modes per link).
+/// Largest order for which eigenvalues go through [`hqr`]; larger ones go to faer as
+/// before (its blocked multishift QR is made for them). The arm has 4N + 4 ≤ 36 states at
+/// N ≤ 8 modes per link.
 const SMALL: usize = 48;
 
 thread_local! {
@@ -131,9 +132,9 @@ thread_local! {
 ///
 /// Orders ≤ 48 (the arm's 12..36 states): balanced (exact in floating point: an SI arm's A
 /// has entries from 1 to 1e10), then Hessenberg + Francis QR in a per-thread workspace, see
-/// [`eigenvalues_in`] (about 2x faster than nalgebra's Schur form at 12x12,
-/// benches/model.rs); faer takes larger orders and any case where the QR iteration does not
-/// converge.
+/// [`eigenvalues_in`] (benches/model.rs `closed_eigen*`, benches/locus.rs); faer takes
+/// larger orders and any case where the QR iteration does not converge. Allocates only
+/// the returned vector.
 pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, LinalgError> {
     let mut out = Vec::with_capacity(a.nrows());
     WORKSPACE.with(|ws| match ws.try_borrow_mut() {
