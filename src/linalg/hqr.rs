@@ -322,6 +322,11 @@ fn small_subdiagonal(n: usize, h: &[f64], en: usize) -> usize {
     l
 }
 
+/// Range of p² + q² + r² in which the unscaled sum is accurate: squares below
+/// MIN_POSITIVE (lost to underflow) are then under ε of the sum, and none overflows.
+const SQUARES_LO: f64 = f64::MIN_POSITIVE / f64::EPSILON;
+const SQUARES_HI: f64 = f64::MAX * f64::EPSILON;
+
 /// One Francis double-shift QR sweep on the active block l..=en of `h`, with the shifts
 /// given by x = H(en, en), y = H(en-1, en-1), w = H(en, en-1) H(en-1, en) (or exceptional
 /// values): EISPACK `hqr` from "look for two consecutive small sub-diagonal elements".
@@ -362,11 +367,17 @@ fn double_shift_step(n: usize, h: &mut [f64], l: usize, en: usize, [x, y, w]: [f
     // to rows k.. k+2 on columns k..=en and to columns k..k+2 on rows l..=min(en, k+3).
     for k in m..=na {
         let notlas = k != na;
-        let mut scale = 0.0;
+        let mut scale = 1.0;
         if k != m {
             p = h[ix(k, k - 1)];
             q = h[ix(k + 1, k - 1)];
             r = if notlas { h[ix(k + 2, k - 1)] } else { 0.0 };
+        }
+        // EISPACK scales (p, q, r) by |p| + |q| + |r| before squaring; that division sits
+        // on the serial chain of the bulge chase, so it is done only when p² + q² + r²
+        // would leave the range where it is accurate (then also for 0 and NaN).
+        let mut norm2 = p * p + q * q + r * r;
+        if !(SQUARES_LO..=SQUARES_HI).contains(&norm2) {
             scale = p.abs() + q.abs() + r.abs();
             if scale == 0.0 {
                 continue;
@@ -374,8 +385,9 @@ fn double_shift_step(n: usize, h: &mut [f64], l: usize, en: usize, [x, y, w]: [f
             p /= scale;
             q /= scale;
             r /= scale;
+            norm2 = p * p + q * q + r * r;
         }
-        let norm = (p * p + q * q + r * r).sqrt();
+        let norm = norm2.sqrt();
         let s = if p >= 0.0 { norm } else { -norm };
         if k != m {
             h[ix(k, k - 1)] = -s * scale;
