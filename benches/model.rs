@@ -6,7 +6,7 @@
 use divan::{Bencher, black_box};
 use flexarm::analysis::ArmAnalysis;
 use flexarm::design::grg::rigid_gains;
-use flexarm::linalg::eigenvalues;
+use flexarm::linalg::{EigenWorkspace, eigenvalues, eigenvalues_in};
 use flexarm::model::twolink::TwoLink;
 use flexarm::scenario::{AngleFeedback, Scenario};
 use std::path::Path;
@@ -96,6 +96,50 @@ fn closed_eigen(bencher: Bencher, n: usize) {
     );
     bencher
         .bench_local(|| eigenvalues(&(black_box(&lin.a) + &lin.b * black_box(&k))).expect("eigen"));
+}
+
+/// Closed-loop A + B K formed in a reused matrix and its eigenvalues through the
+/// allocation-free `linalg::eigenvalues_in` (the same numbers as `closed_eigen`).
+#[divan::bench(args = [2, 8])]
+fn closed_eigen_workspace(bencher: Bencher, n: usize) {
+    let a = arm(n);
+    let lin = a.linearize(0.0, 0.0).expect("linearize");
+    let k = rigid_gains(
+        &a,
+        [4.0, 4.0],
+        [0.7, 0.7],
+        0.0,
+        false,
+        AngleFeedback::Flexible,
+    );
+    let mut acl = lin.a.clone();
+    let mut ws = EigenWorkspace::new(acl.nrows());
+    let mut out = Vec::with_capacity(acl.nrows());
+    bencher.bench_local(|| {
+        acl.copy_from(black_box(&lin.a));
+        acl.gemm(1.0, &lin.b, black_box(&k), 1.0);
+        eigenvalues_in(&mut ws, &acl, &mut out).expect("eigen");
+        out[0]
+    });
+}
+
+/// Issue 7 item (1): model build, linearization at θ = 0, GRG gains and closed-loop eigenvalues.
+#[divan::bench(args = [2, 8])]
+fn build_linearize_closed_eigen(bencher: Bencher, n: usize) {
+    let params = example3(n).arm_params().expect("params");
+    bencher.bench_local(|| {
+        let a = TwoLink::new(black_box(&params).clone());
+        let lin = a.linearize(0.0, 0.0).expect("linearize");
+        let k = rigid_gains(
+            &a,
+            [4.0, 4.0],
+            [0.7, 0.7],
+            0.0,
+            false,
+            AngleFeedback::Flexible,
+        );
+        eigenvalues(&(&lin.a + &lin.b * &k)).expect("eigen")
+    });
 }
 
 /// Comparison only: the same closed-loop eigenvalues with nalgebra's Schur (unsorted).
