@@ -7,7 +7,8 @@
 //! unit 2-norm and their largest-magnitude component real and positive.
 //!
 //! Eigenvalues alone of matrices up to order 48 (the arm's 12..36 states) come from the
-//! allocation-free balancing + Hessenberg + Francis QR chain of [`hqr`], with faer behind it.
+//! allocation-free balancing + Hessenberg + Francis QR chain behind [`eigenvalues_in`]
+//! (module `hqr`), with faer behind that.
 
 mod hqr;
 
@@ -118,7 +119,7 @@ pub fn scaled(a: &DMatrix<f64>, d: &[f64]) -> DMatrix<f64> {
     DMatrix::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)] * d[j] / d[i])
 }
 
-/// Largest order for which eigenvalues go through [`hqr`]; larger ones go to faer as
+/// Largest order for which eigenvalues go through module `hqr`; larger ones go to faer as
 /// before (its blocked multishift QR is made for them). The arm has 4N + 4 ≤ 36 states at
 /// N ≤ 8 modes per link.
 const SMALL: usize = 48;
