@@ -1,7 +1,8 @@
 //! GRG root locus of Example 3 (scenarios/example3.toml) over 1000 ω values in [1, 8], ζ = 0.7:
-//! the library's `sweep_key` (scenario override, re-validation and a full `ArmAnalysis` per
-//! point) against a direct loop (model and linearization once; gains and closed-loop
-//! eigenvalues per ω), and the two halves of the direct loop on their own.
+//! the library's `sweep_key` (for a controller key: model once, then the key set in place,
+//! GRG gains and closed-loop eigenvalues per point, with the dominant-pole rows) against a
+//! direct loop (the same work without the scenario), the two halves of the direct loop on
+//! their own, and the general path (an arm key: scenario rebuilt and re-analysed per point).
 //! Issue 7 target: ≤ 10 ms on one core; Python/numpy: 200-270 ms.
 //! Run: `cargo bench --bench locus`.
 
@@ -25,7 +26,7 @@ fn example3() -> Scenario {
     Scenario::load(&path).expect("example3.toml loads")
 }
 
-/// Library sweep: `sweep_key(control.omega)` over 1000 ω (override + validate + analysis per point).
+/// Library sweep: `sweep_key(control.omega)` over 1000 ω (the controller fast path).
 #[divan::bench(sample_count = 20)]
 fn sweep_key_1000(bencher: Bencher) {
     let s = example3();
@@ -110,4 +111,16 @@ fn override_one(bencher: Bencher) {
     let s = example3();
     let set = ["control.omega=4.5".to_string()];
     bencher.bench_local(|| black_box(&s).with_overrides(&set).expect("override"));
+}
+
+/// General path: `sweep_key(arm.links[1].ei)` over 100 values (TOML override, validation
+/// and a full `ArmAnalysis` per point), per 100 points.
+#[divan::bench(sample_count = 20)]
+fn sweep_key_arm_100(bencher: Bencher) {
+    let s = example3();
+    let values = linspace(0.5, 2.0, 100);
+    let cancel = AtomicBool::new(false);
+    bencher.bench_local(|| {
+        sweep_key(&s, "arm.links[1].ei", &values, &mut |_, _| {}, &cancel).expect("sweep")
+    });
 }

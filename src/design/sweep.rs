@@ -5,7 +5,8 @@
 
 use super::{DesignError, dominant_rows, max_re};
 use crate::analysis::{ArmAnalysis, Pole};
-use crate::linalg::C64;
+use crate::design;
+use crate::linalg::{C64, EigenWorkspace, eigenvalues_in};
 use crate::scenario::Scenario;
 use nalgebra::DMatrix;
 use serde::Serialize;
@@ -70,7 +71,10 @@ pub fn with_value(s: &Scenario, key: &str, value: f64) -> Result<Scenario, Desig
 }
 
 /// Root locus of the scenario's loop against the key path `key` (e.g. `control.omega`,
-/// `arm.links[1].ei`), applied through `Scenario::with_overrides`.
+/// `arm.links[1].ei`). Numeric controller keys ([`Scenario::set_control_number`]) take the
+/// fast path [`sweep_control`]; any other key rebuilds the scenario through
+/// `Scenario::with_overrides` and the whole analysis at each point. Both give the same
+/// numbers, bit for bit.
 pub fn sweep_key(
     s: &Scenario,
     key: &str,
@@ -78,8 +82,58 @@ pub fn sweep_key(
     progress: &mut dyn FnMut(usize, usize),
     cancel: &AtomicBool,
 ) -> Result<Vec<SweepPoint>, DesignError> {
+    if let Some(&v) = values.first()
+        && s.clone().set_control_number(key, v)?
+    {
+        return sweep_control(s, key, values, progress, cancel);
+    }
     let mut eval = |v: f64| scenario_poles(&with_value(s, key, v)?);
     sweep_with(values, &mut eval, progress, cancel)
+}
+
+/// Root locus against a numeric controller key: the model, its linearization and the open
+/// loop are built once; each point sets the key in place, designs the gains and finds the
+/// closed-loop eigenvalues with reused buffers (A + B K and the eigenvalue work space).
+/// Fails with the key's message when a value is out of range (e.g. ω ≤ 0).
+pub fn sweep_control(
+    s: &Scenario,
+    key: &str,
+    values: &[f64],
+    progress: &mut dyn FnMut(usize, usize),
+    cancel: &AtomicBool,
+) -> Result<Vec<SweepPoint>, DesignError> {
+    let base = ArmAnalysis::new(s)?;
+    let lin = &base.linear;
+    let n = lin.a.nrows();
+    let mut current = s.clone();
+    let mut ws = EigenWorkspace::new(n);
+    let mut bk = DMatrix::zeros(n, n);
+    let mut closed = lin.a.clone();
+    let mut poles = Vec::with_capacity(n);
+    let mut out = Vec::with_capacity(values.len());
+    for (i, &v) in values.iter().enumerate() {
+        if cancel.load(Ordering::Relaxed) {
+            return Err(DesignError::Cancelled);
+        }
+        current.set_control_number(key, v)?;
+        let spectrum: &[C64] = match design::controller(&current, &base.arm)? {
+            Some(k) => {
+                // A + (B K), in the order `&a + &b * k` of the general path.
+                lin.b.mul_to(&k, &mut bk);
+                closed.zip_zip_apply(&lin.a, &bk, |c, a, p| *c = a + p);
+                eigenvalues_in(&mut ws, &closed, &mut poles)?;
+                &poles
+            }
+            None => &base.open,
+        };
+        out.push(SweepPoint {
+            value: v,
+            poles: dominant_rows(spectrum),
+            max_re: max_re(spectrum),
+        });
+        progress(i + 1, values.len());
+    }
+    Ok(out)
 }
 
 /// The scenario's loop in one formulation.
@@ -140,4 +194,53 @@ pub fn compare_formulations(s: &Scenario) -> Result<[FormulationResult; 2], Desi
         })
     };
     Ok([one(false)?, one(true)?])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn example3() -> Scenario {
+        Scenario::load(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/scenarios/example3.toml"
+        )))
+        .unwrap()
+    }
+
+    /// The fast path gives exactly the numbers of a full rebuild at every point (the same
+    /// functions on the same inputs), for a list key, an indexed key and the design angle.
+    #[test]
+    fn fast_path_equals_full_rebuild() {
+        let s = example3();
+        let never = AtomicBool::new(false);
+        for (key, values) in [
+            ("control.omega", linspace(1.0, 8.0, 7)),
+            ("control.zeta[1]", linspace(0.3, 0.9, 4)),
+            ("control.design_theta2", linspace(0.0, 90.0, 3)),
+        ] {
+            let fast = sweep_control(&s, key, &values, &mut |_, _| {}, &never).unwrap();
+            let mut eval = |v: f64| scenario_poles(&with_value(&s, key, v)?);
+            let slow = sweep_with(&values, &mut eval, &mut |_, _| {}, &never).unwrap();
+            assert_eq!(fast, slow, "{key}");
+        }
+    }
+
+    /// A value out of range stops the sweep with the key's message.
+    #[test]
+    fn out_of_range_value_names_the_key() {
+        let never = AtomicBool::new(false);
+        let r = sweep_key(
+            &example3(),
+            "control.omega",
+            &[2.0, -1.0],
+            &mut |_, _| {},
+            &never,
+        );
+        let Err(DesignError::Scenario(e)) = r else {
+            panic!("expected a scenario error, got {r:?}");
+        };
+        assert_eq!(e.key, "control.omega");
+        assert!(e.message.contains("positive"), "{}", e.message);
+    }
 }

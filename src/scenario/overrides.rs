@@ -151,7 +151,11 @@ pub(super) fn apply_set_str(s: &Scenario, set: &str) -> Result<Scenario, Scenari
 /// (a scalar sets both elements, `[i]` one; each must be positive) and
 /// `control.design_theta2` [deg] (finite). Ok(false) for any other key, which the caller
 /// sets through the general path; the scenario is unchanged on error.
-pub(super) fn set_control_number(s: &mut Scenario, key: &str, v: f64) -> Result<bool, ScenarioError> {
+pub(super) fn set_control_number(
+    s: &mut Scenario,
+    key: &str,
+    v: f64,
+) -> Result<bool, ScenarioError> {
     let Some(rest) = key.strip_prefix("control.") else {
         return Ok(false);
     };
@@ -185,7 +189,11 @@ pub(super) fn set_control_number(s: &mut Scenario, key: &str, v: f64) -> Result<
         c.design_theta2 = Some(v);
         return Ok(true);
     }
-    let list = if name == "omega" { &mut c.omega } else { &mut c.zeta };
+    let list = if name == "omega" {
+        &mut c.omega
+    } else {
+        &mut c.zeta
+    };
     let Some(list) = list.as_mut() else {
         return Ok(false);
     };
