@@ -22,12 +22,14 @@
 //! (`shapes`) use orthonormalized marching, stable at any frequency.
 
 mod element;
+mod kernel;
 mod search;
 mod shapes;
 
 pub use shapes::{ModeShape, ShapePoint};
 
-use element::{Chain, Det, Scaled};
+use element::{Chain, Scaled};
+use kernel::Det;
 use nalgebra::Complex;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -261,12 +263,7 @@ impl Beam {
                 e: e.ei / ei_ref,
             })
             .collect();
-        let chain = Chain {
-            elements: scaled,
-            hub: 0.0,
-            tip_mass: 0.0,
-            tip_inertia: 0.0,
-        };
+        let chain = Chain::new(scaled);
         Ok(Beam {
             elements,
             boundary,
@@ -370,7 +367,7 @@ impl Beam {
         match self.det_for(kind) {
             Some((det, zeros_axis)) => {
                 let phi = self.phase_coefficient * value.abs().sqrt();
-                element::scaled(&self.chain, det, zeros_axis, phi)
+                kernel::scaled(&self.chain, det, zeros_axis, phi)
             }
             None => 0.0,
         }
@@ -532,9 +529,9 @@ struct Searched<'a> {
 
 impl search::PhaseFunction for Searched<'_> {
     fn real(&self, phi: f64) -> f64 {
-        element::scaled(self.chain, self.det, self.zeros_axis, phi)
+        kernel::scaled(self.chain, self.det, self.zeros_axis, phi)
     }
     fn complex(&self, phi: Complex<f64>) -> Complex<f64> {
-        element::scaled(self.chain, self.det, self.zeros_axis, phi)
+        kernel::scaled(self.chain, self.det, self.zeros_axis, phi)
     }
 }

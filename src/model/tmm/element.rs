@@ -1,5 +1,6 @@
-//! The numerical kernel of the transfer-matrix beam: Girvin (1992) eq. 3.4 in
-//! nondimensional, overflow-free form, and the two determinants the searches need.
+//! The numerical building blocks of the transfer-matrix beam: Girvin (1992) eq. 3.4 in
+//! nondimensional, overflow-free form; the two determinants the searches need are
+//! evaluated from these in [`super::kernel`].
 //!
 //! State vector (thesis eq. 3.3) u = (z, ψ, M, V) with z = −w, ψ = dz/dx, M = EI dψ/dx,
 //! V = dM/dx, dV/dx = μω²z. It is scaled by the whole beam's length L and a reference
@@ -21,6 +22,7 @@
 //! - vectors are rescaled by exact powers of two, and the result is multiplied by the
 //!   smooth factor e^(−γ(φ)) (γ = the total growth rate), so values stay O(1) and continuous.
 
+use super::kernel::Similarity;
 use nalgebra::Complex;
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -85,12 +87,29 @@ pub(crate) struct Scaled {
 pub(crate) struct Chain {
     /// Beam elements, base first.
     pub elements: Vec<Scaled>,
+    /// Their frequency-independent kernel factors, one per element (see [`Chain::new`]).
+    pub similarity: Vec<Similarity>,
     /// Hub inertia J_h·L/(EI_ref R⁴): M jumps by −ω²J_h ψ across the hub.
     pub hub: f64,
     /// Tip mass m·L³/(EI_ref R⁴): V jumps by +ω²m z.
     pub tip_mass: f64,
     /// Tip rotary inertia J_t·L/(EI_ref R⁴).
     pub tip_inertia: f64,
+}
+
+impl Chain {
+    /// A chain of scaled elements without point elements; precomputes each element's
+    /// [`Similarity`] for the determinant kernel.
+    pub(crate) fn new(elements: Vec<Scaled>) -> Chain {
+        let similarity = elements.iter().map(Similarity::new).collect();
+        Chain {
+            elements,
+            similarity,
+            hub: 0.0,
+            tip_mass: 0.0,
+            tip_inertia: 0.0,
+        }
+    }
 }
 
 /// Inverse factorials 1/n!, n = 0..=27.
@@ -180,7 +199,8 @@ pub(crate) fn pair_index(i: usize, j: usize) -> usize {
         .unwrap_or(0)
 }
 
-/// Second compound matrix: all 2×2 minors of `b`.
+/// Second compound matrix: all 2×2 minors of `b` (the kernel's reference in tests).
+#[cfg(test)]
 pub(crate) fn compound<T: Scalar>(b: &[[T; 4]; 4]) -> [[T; 6]; 6] {
     let mut c = [[T::real(0.0); 6]; 6];
     for (p, &(i, j)) in PAIRS.iter().enumerate() {
@@ -191,7 +211,7 @@ pub(crate) fn compound<T: Scalar>(b: &[[T; 4]; 4]) -> [[T; 6]; 6] {
     c
 }
 
-fn apply<T: Scalar, const N: usize>(m: &[[T; N]; N], v: &[T; N]) -> [T; N] {
+pub(crate) fn apply<T: Scalar, const N: usize>(m: &[[T; N]; N], v: &[T; N]) -> [T; N] {
     let mut out = [T::real(0.0); N];
     for (o, row) in out.iter_mut().zip(m) {
         let mut acc = T::real(0.0);
@@ -204,7 +224,7 @@ fn apply<T: Scalar, const N: usize>(m: &[[T; N]; N], v: &[T; N]) -> [T; N] {
 }
 
 /// Keeps `v` within 2^±100 by exact power-of-two scaling; `exp2` accumulates the exponent.
-fn renormalize<T: Scalar, const N: usize>(v: &mut [T; N], exp2: &mut i64) {
+pub(crate) fn renormalize<T: Scalar, const N: usize>(v: &mut [T; N], exp2: &mut i64) {
     const BIG: f64 = 1.267_650_600_228_229_4e30; // 2^100
     loop {
         let m = v.iter().fold(0.0f64, |a, x| a.max(x.mag()));
@@ -223,102 +243,6 @@ fn renormalize<T: Scalar, const N: usize>(v: &mut [T; N], exp2: &mut i64) {
         }
         *exp2 += d;
     }
-}
-
-/// Which determinant of the overall transfer matrix T is evaluated.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Det {
-    /// det T[rows, cols] (2×2): the base state has free components `cols`, the tip must
-    /// have zero components `rows`.
-    Minor2 {
-        cols: (usize, usize),
-        rows: (usize, usize),
-    },
-    /// The 3×3 minor T[{z, M, V}, {ψ, M, V}] (thesis eq. 3.16 NUM).
-    ZeroNum,
-}
-
-/// The chain's determinant at w4 = ω²R⁴ as (mantissa, base-2 exponent), unscaled by γ.
-/// `phi_mag` = |w4|^¼ fixes the piece count.
-pub(crate) fn determinant<T: Scalar>(chain: &Chain, det: Det, w4: T, phi_mag: f64) -> (T, i64) {
-    let mut exp2 = 0i64;
-    let hub = point_matrix(w4, 0.0, chain.hub);
-    let tip = point_matrix(w4, chain.tip_mass, chain.tip_inertia);
-    match det {
-        Det::ZeroNum => {
-            // NUM = e1ᵀ P_hub B_1 ⋯ B_n P_tip e2: apply from the tip backwards.
-            let mut v = [T::real(0.0); 4];
-            v[1] = T::real(1.0);
-            v = apply(&tip, &v);
-            let mut cache: Option<(Scaled, usize, [[T; 4]; 4])> = None;
-            for el in chain.elements.iter().rev() {
-                let n = pieces(el, phi_mag);
-                let m = match &cache {
-                    Some((c, cn, m)) if c == el && *cn == n => *m,
-                    _ => {
-                        let m = element_matrix(w4, el, n);
-                        cache = Some((*el, n, m));
-                        m
-                    }
-                };
-                for _ in 0..n {
-                    v = apply(&m, &v);
-                    renormalize(&mut v, &mut exp2);
-                }
-            }
-            v = apply(&hub, &v);
-            (v[0], exp2)
-        }
-        Det::Minor2 { cols, rows } => {
-            let mut w = [T::real(0.0); 6];
-            // e_a ∧ e_b with a < b has coordinate +1 at (a, b).
-            let sign = if cols.0 < cols.1 { 1.0 } else { -1.0 };
-            w[pair_index(cols.0, cols.1)] = T::real(sign);
-            w = apply(&compound(&hub), &w);
-            let mut cache: Option<(Scaled, usize, [[T; 6]; 6])> = None;
-            for el in &chain.elements {
-                let n = pieces(el, phi_mag);
-                let c = match &cache {
-                    Some((c, cn, m)) if c == el && *cn == n => *m,
-                    _ => {
-                        let m = compound(&element_matrix(w4, el, n));
-                        cache = Some((*el, n, m));
-                        m
-                    }
-                };
-                for _ in 0..n {
-                    w = apply(&c, &w);
-                    renormalize(&mut w, &mut exp2);
-                }
-            }
-            w = apply(&compound(&tip), &w);
-            let s = if rows.0 < rows.1 { 1.0 } else { -1.0 };
-            (w[pair_index(rows.0, rows.1)] * s, exp2)
-        }
-    }
-}
-
-/// The search function at phase φ: det · e^(−γ(φ)), continuous and O(1).
-/// `zeros_axis` selects ω² = −(φ/R)⁴ (real-s zeros) instead of ω² = (φ/R)⁴.
-pub(crate) fn scaled<T: Scalar>(chain: &Chain, det: Det, zeros_axis: bool, phi: T) -> T {
-    let p2 = phi * phi;
-    let p4 = p2 * p2;
-    let w4 = if zeros_axis { -p4 } else { p4 };
-    let (a, b) = (phi.re().abs(), phi.im().abs());
-    let phi_mag = a.hypot(b);
-    // Largest growth rate of the propagated object per unit phase (module doc).
-    let gamma = match det {
-        Det::ZeroNum => (a + b) * std::f64::consts::FRAC_1_SQRT_2,
-        Det::Minor2 { .. } => {
-            if zeros_axis {
-                (a + b) * std::f64::consts::SQRT_2
-            } else {
-                a + b
-            }
-        }
-    };
-    let (v, exp2) = determinant(chain, det, w4, phi_mag);
-    v * (exp2 as f64 * std::f64::consts::LN_2 - gamma).exp()
 }
 
 /// Multiplies two 4×4 matrices (a·b).
