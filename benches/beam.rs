@@ -1,7 +1,8 @@
 //! Transfer-matrix pole and zero searches of one pinned-free link: Girvin's TAPB3 (10-element
 //! Method-2 taper, scenarios/girvin_tapb3.toml), the same taper at 80 and 10,000 elements, and
 //! a scaling series NE = 10, 100, 1000, 10000 (poles in [1, 300] rad/s and zeros in [1, 400]:
-//! 5 of each). Issue 7 targets: TAPB3 ≤ 0.5 ms, NE = 80 ≤ 1 ms, cost linear in NE;
+//! 5 of each). Issue 7 targets: TAPB3 ≤ 0.5 ms, NE = 80 ≤ 1 ms, cost linear in NE, no heap
+//! allocation per determinant evaluation;
 //! Python/numpy: 170 ms for 5 poles + 5 zeros at NE = 80.
 //! Run: `cargo bench --bench beam`.
 
@@ -106,7 +107,8 @@ fn scaling(bencher: Bencher, ne: usize) {
     bencher.bench_local(|| poles_zeros(black_box(&beam)));
 }
 
-/// One evaluation of the searched pole determinant at ω = 100 rad/s (the search's unit of work).
+/// One evaluation of the searched pole determinant at ω = 100 rad/s (the search's unit of
+/// work; allocation-free, tests/alloc_tmm.rs).
 #[divan::bench(args = [10, 100, 1000, 10000])]
 fn characteristic(bencher: Bencher, ne: usize) {
     let beam = taper(ne);
