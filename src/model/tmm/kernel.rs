@@ -167,6 +167,11 @@ pub(crate) enum Det {
     ZeroNum,
 }
 
+/// Pieces between two power-of-two rescalings of the propagated vector. A piece (|β| ≤ 1)
+/// grows it by at most e^(2√2) < 2^5 (compound eigenvalues λ_i + λ_j, |λ| = |β|), so 4 pieces
+/// leave it far inside f64 range; the rescaling is exact, so the values do not depend on this.
+const RENORMALIZE_EVERY: usize = 4;
+
 /// A run of equal pieces: its element and piece count, the scaling back to the chain's
 /// coordinates, and the piece matrix in the element's own coordinates.
 struct Run<'a, T, const N: usize> {
@@ -186,6 +191,7 @@ fn propagate<'a, T: Scalar, const N: usize>(
     piece: impl Fn(&Similarity, usize) -> ([f64; N], [f64; N], [[T; N]; N]),
 ) {
     let mut run: Option<Run<'a, T, N>> = None;
+    let mut since = 0;
     for (el, sim) in elements {
         let n = pieces(el, phi_mag);
         if !matches!(&run, Some(r) if r.el == el && r.n == n) {
@@ -204,13 +210,18 @@ fn propagate<'a, T: Scalar, const N: usize>(
         if let Some(r) = &run {
             for _ in 0..n {
                 *u = apply(&r.matrix, u);
-                renormalize(u, exp2);
+                since += 1;
+                if since == RENORMALIZE_EVERY {
+                    renormalize(u, exp2);
+                    since = 0;
+                }
             }
         }
     }
     if let Some(r) = &run {
         scale(u, &r.back);
     }
+    renormalize(u, exp2);
 }
 
 /// The chain's determinant at w4 = ω²R⁴ as (mantissa, base-2 exponent), unscaled by γ.
