@@ -167,9 +167,10 @@ pub(crate) enum Det {
     ZeroNum,
 }
 
-/// Pieces between two power-of-two rescalings of the propagated vector. A piece (|β| ≤ 1)
-/// grows it by at most e^(2√2) < 2^5 (compound eigenvalues λ_i + λ_j, |λ| = |β|), so 4 pieces
-/// leave it far inside f64 range; the rescaling is exact, so the values do not depend on this.
+/// Pieces between two power-of-two rescalings of the propagated vector. For |β| ≤ 1 the rows
+/// of Ĉ (and B̂) sum to less than 6.2 in |re| + |im|, so a piece grows the vector by less than
+/// 2^3.2 and 4 pieces leave it far inside f64 range (it starts below 2^100); the rescaling is
+/// exact, so the propagated values do not depend on this choice.
 const RENORMALIZE_EVERY: usize = 4;
 
 /// A run of equal pieces: its element and piece count, the scaling back to the chain's
