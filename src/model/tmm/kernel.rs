@@ -22,28 +22,19 @@ pub(crate) struct Similarity {
     rho4: f64,
     /// Λ = diag(1, 1/ξ, e/ξ², e/ξ³) of the whole element.
     d: [f64; 4],
-    /// Λ⁻¹.
+    /// Λ⁻¹ (G = diag(Λ_i Λ_j) and G⁻¹ are formed from these when needed: 9 numbers per
+    /// element keep long chains cache-friendly).
     d_inv: [f64; 4],
-    /// G = diag(Λ_i Λ_j) over [`PAIRS`].
-    g: [f64; 6],
-    /// G⁻¹.
-    g_inv: [f64; 6],
 }
 
 impl Similarity {
     /// The factors of one scaled element.
     pub(crate) fn new(el: &Scaled) -> Similarity {
         let (xi, e) = (el.xi, el.e);
-        let d = [1.0, 1.0 / xi, e / (xi * xi), e / (xi * xi * xi)];
-        let d_inv = [1.0, xi, xi * xi / e, xi * xi * xi / e];
-        let g = PAIRS.map(|(i, j)| d[i] * d[j]);
-        let g_inv = PAIRS.map(|(i, j)| d_inv[i] * d_inv[j]);
         Similarity {
             rho4: el.rho.powi(4),
-            d,
-            d_inv,
-            g,
-            g_inv,
+            d: [1.0, 1.0 / xi, e / (xi * xi), e / (xi * xi * xi)],
+            d_inv: [1.0, xi, xi * xi / e, xi * xi * xi / e],
         }
     }
 
@@ -59,15 +50,19 @@ impl Similarity {
         )
     }
 
-    /// G and G⁻¹ of one of `n` equal pieces: G_(i,j)(n) = G_(i,j) · n^(i+j).
+    /// G = diag(Λ_i Λ_j) over [`PAIRS`] and G⁻¹ of one of `n` equal pieces:
+    /// G_(i,j)(n) = G_(i,j) · n^(i+j).
     fn g_pieces(&self, n: usize) -> ([f64; 6], [f64; 6]) {
+        let (d, d_inv) = (&self.d, &self.d_inv);
+        let g = PAIRS.map(|(i, j)| d[i] * d[j]);
+        let g_inv = PAIRS.map(|(i, j)| d_inv[i] * d_inv[j]);
         if n == 1 {
-            return (self.g, self.g_inv);
+            return (g, g_inv);
         }
         let p = powers(n);
         (
-            std::array::from_fn(|k| self.g[k] * p[PAIRS[k].0 + PAIRS[k].1]),
-            std::array::from_fn(|k| self.g_inv[k] / p[PAIRS[k].0 + PAIRS[k].1]),
+            std::array::from_fn(|k| g[k] * p[PAIRS[k].0 + PAIRS[k].1]),
+            std::array::from_fn(|k| g_inv[k] / p[PAIRS[k].0 + PAIRS[k].1]),
         )
     }
 
