@@ -18,8 +18,9 @@
 //! boundary terms), so the hub is the base torque's point of application: M(0⁺) = τ − ω²J_h ψ.
 //!
 //! The thesis's NUM/DEN formulas lose accuracy from the 5th zero (notes/errata.md); the
-//! kernel (`element`) and the certified search (`search`) avoid that. Mode shapes
-//! (`shapes`) use orthonormalized marching, stable at any frequency.
+//! building blocks (`element`), the allocation-free determinant kernel (`kernel`) and the
+//! certified search (`search`) avoid that. Mode shapes (`shapes`) use orthonormalized
+//! marching, stable at any frequency.
 
 mod element;
 mod kernel;
