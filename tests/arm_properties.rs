@@ -681,3 +681,29 @@ fn potential_gradient_and_hessian() {
         }
     }
 }
+
+/// The eigenvector path (`linalg::eigen`, used by sensitivities and controllability) and
+/// the eigenvalue path (`linalg::eigenvalues`) agree on the SI closed loop of Fig. 5.1,
+/// whose A + B K spans ten decades: both balance first, so the poles agree to 1e-10
+/// relative (unbalanced, the slowest pole was 1e-6 off), and each right eigenvector
+/// satisfies ‖A v − λ v‖ ≤ 1e-9 ‖A‖ (balanced backward error ~1e-15, times the scaling).
+#[test]
+fn eigenvectors_of_an_si_loop_match_its_eigenvalues() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/fig5_1.toml");
+    let s = flexarm::scenario::Scenario::load(std::path::Path::new(path)).unwrap();
+    let a = flexarm::analysis::ArmAnalysis::new(&s).unwrap();
+    let acl = &a.linear.a + &a.linear.b * a.gains.as_ref().unwrap();
+    let vals = flexarm::linalg::eigenvalues(&acl).unwrap();
+    let eig = flexarm::linalg::eigen(&acl).unwrap();
+    let norm = acl.norm();
+    let ac = acl.map(|x| Complex::new(x, 0.0));
+    for (j, (p, q)) in vals.iter().zip(&eig.values).enumerate() {
+        assert!((p - q).norm() <= 1e-10 * p.norm(), "pole {j}: {p} vs {q}");
+        let v = eig.right.column(j);
+        let r = (&ac * v - v * *q).norm();
+        assert!(
+            r <= 1e-9 * norm,
+            "pole {j}: residual {r:e} (‖A‖ = {norm:e})"
+        );
+    }
+}

@@ -190,7 +190,8 @@ fn normalize(v: &mut [C64]) {
     }
 }
 
-/// Sorted eigenvalues and unit right eigenvectors of a real square matrix (faer `eigen`).
+/// Sorted eigenvalues and unit right eigenvectors of a real square matrix (balanced, then
+/// faer `eigen`).
 pub fn eigen(a: &DMatrix<f64>) -> Result<Eigen, LinalgError> {
     check_square(a)?;
     let n = a.nrows();
@@ -200,7 +201,11 @@ pub fn eigen(a: &DMatrix<f64>) -> Result<Eigen, LinalgError> {
             right: DMatrix::zeros(0, 0),
         });
     }
-    let fa = to_faer(a);
+    // Balanced first, as in `eigenvalues` (D⁻¹ A D is exact): an SI arm's A + B K spans ten
+    // decades, and faer's unbalanced solve of Fig. 5.1's loop put its slowest pole 1e-6
+    // (relative) off the balanced one. Eigenvectors of A are D times those of D⁻¹ A D.
+    let d = balance(a);
+    let fa = to_faer(&scaled(a, &d));
     let evd = fa.eigen().map_err(|_| LinalgError::NoConvergence)?;
     let s = evd.S();
     let u = evd.U();
@@ -211,7 +216,7 @@ pub fn eigen(a: &DMatrix<f64>) -> Result<Eigen, LinalgError> {
     let mut values = Vec::with_capacity(n);
     for (k, &j) in order.iter().enumerate() {
         values.push(vals[j]);
-        let mut col: Vec<C64> = (0..n).map(|i| u[(i, j)]).collect();
+        let mut col: Vec<C64> = (0..n).map(|i| u[(i, j)] * d[i]).collect();
         normalize(&mut col);
         for i in 0..n {
             right[(i, k)] = col[i];
