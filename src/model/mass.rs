@@ -7,9 +7,9 @@
 //! M = R C Rᵀ + D with R the (2N+2) × 8 basis, D the constant modal-mass diagonal and C an
 //! 8 × 8 matrix of seven configuration scalars z = (θ2, u1E, u2E, u2E', S2, |q1|², |q2|²)
 //! ([`MassVars`]). The assembly is written once over any [`MassScalar`]: `f64` for M, and the
-//! simulator's forward-mode duals over z for ∂C/∂z, whatever the number of modes. Rows are
-//! sparse (at most [`ROW_CAP`] basis entries), so the work per term is that of a handful of
-//! products. Units: those of the arm's parameters (SI or nondimensional).
+//! simulator's forward-mode duals over z for ∂C/∂z, whatever the number of modes. Rows carry
+//! a bit mask of their structurally nonzero entries, so the work per term is that of a
+//! handful of products. Units: those of the arm's parameters (SI or nondimensional).
 
 use crate::model::arm::KineticEnergy;
 use crate::model::twolink::TwoLink;
@@ -62,60 +62,58 @@ impl MassScalar for f64 {
     }
 }
 
-/// Most basis rows one velocity form combines (the payload's tip velocity along the rotated
-/// link: θ̇1, θ̇2, u̇1E, u̇2E). A form with more would overflow [`Row`]: the assembly's tests
-/// exercise every form of every formulation.
-pub const ROW_CAP: usize = 4;
-
-/// A coefficient row over the basis, sparse: `c[k]` multiplies basis row `idx[k]`, k < len.
+/// A coefficient row over the basis; bit k of `nz` set when entry k may be nonzero.
 #[derive(Debug, Clone, Copy)]
 pub struct Row<T> {
-    /// Basis indices.
-    pub idx: [u8; ROW_CAP],
     /// Coefficients.
-    pub c: [T; ROW_CAP],
-    /// Number of entries.
-    pub len: u8,
+    pub c: [T; BASIS],
+    /// Structural nonzeros.
+    pub nz: u8,
 }
 
 impl<T: MassScalar> Row<T> {
     /// Basis row k.
     fn unit(k: usize) -> Row<T> {
-        let mut c = [T::cst(0.0); ROW_CAP];
-        c[0] = T::cst(1.0);
-        Row {
-            idx: [k as u8, 0, 0, 0],
-            c,
-            len: 1,
-        }
+        let mut c = [T::cst(0.0); BASIS];
+        c[k] = T::cst(1.0);
+        Row { c, nz: 1 << k }
     }
 
-    /// (basis index, coefficient) of each entry.
+    /// Indices of the structural nonzeros, ascending.
     #[inline]
-    pub fn entries(&self) -> impl Iterator<Item = (usize, T)> + '_ {
-        (0..self.len as usize).map(|k| (self.idx[k] as usize, self.c[k]))
+    pub fn indices(&self) -> Bits {
+        Bits(self.nz)
+    }
+}
+
+/// The set bits of a mask, lowest first.
+#[derive(Debug, Clone, Copy)]
+pub struct Bits(u8);
+
+impl Iterator for Bits {
+    type Item = usize;
+    #[inline]
+    fn next(&mut self) -> Option<usize> {
+        if self.0 == 0 {
+            return None;
+        }
+        let k = self.0.trailing_zeros() as usize;
+        self.0 &= self.0 - 1;
+        Some(k)
     }
 }
 
 /// Σ_k ρ_k c_k over rows.
 fn comb<T: MassScalar>(terms: &[(&Row<T>, T)]) -> Row<T> {
     let mut out = Row {
-        idx: [0; ROW_CAP],
-        c: [T::cst(0.0); ROW_CAP],
-        len: 0,
+        c: [T::cst(0.0); BASIS],
+        nz: 0,
     };
     for (r, c) in terms {
-        for (i, v) in r.entries() {
-            let len = out.len as usize;
-            match out.idx[..len].iter().position(|&j| j as usize == i) {
-                Some(p) => out.c[p] = out.c[p] + v * *c,
-                None => {
-                    out.idx[len] = i as u8;
-                    out.c[len] = v * *c;
-                    out.len += 1;
-                }
-            }
+        for i in r.indices() {
+            out.c[i] = out.c[i] + r.c[i] * *c;
         }
+        out.nz |= r.nz;
     }
     out
 }
@@ -137,10 +135,10 @@ pub struct CoeffSink(pub [[f64; BASIS]; BASIS]);
 
 impl MassSink<f64> for CoeffSink {
     fn outer(&mut self, c: f64, r: &Row<f64>, s: &Row<f64>) {
-        for (i, ri) in r.entries() {
-            let ci = c * ri;
-            for (j, sj) in s.entries() {
-                self.0[i][j] += ci * sj;
+        for i in r.indices() {
+            let ci = c * r.c[i];
+            for j in s.indices() {
+                self.0[i][j] += ci * s.c[j];
             }
         }
     }

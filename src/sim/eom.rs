@@ -33,15 +33,15 @@ impl<const K: usize> MassSink<DualV<K>> for RhsSink<K> {
     #[inline]
     fn outer(&mut self, c: DualV<K>, r: &Row<DualV<K>>, s: &Row<DualV<K>>) {
         let mut sv = DualV::<K>::cst(0.0);
-        for (j, sj) in s.entries() {
-            sv = sv + sj.scale(self.v[j]);
+        for j in s.indices() {
+            sv = sv + s.c[j].scale(self.v[j]);
         }
         let k = c * sv;
-        for (i, ri) in r.entries() {
-            self.y[i] = self.y[i] + k * ri;
-            let ci = c.v * ri.v;
-            for (j, sj) in s.entries() {
-                self.c[i][j] += ci * sj.v;
+        for i in r.indices() {
+            self.y[i] = self.y[i] + k * r.c[i];
+            let ci = c.v * r.c[i].v;
+            for j in s.indices() {
+                self.c[i][j] += ci * s.c[j].v;
             }
         }
     }
