@@ -7,15 +7,16 @@
 //! (`balance`), II/13 (`elmhes`), II/14 (`hqr`); EISPACK `rg` (the same chain); Ahues &
 //! Kressner (2004) for the small-subdiagonal criterion of LAPACK 3.1+ `dlahqr`.
 //!
-//! Why `elmhes` and not `orthes` (Householder): `elmhes` costs (5/3) n³ flops against
-//! (10/3) n³, and with row pivoting its multipliers are ≤ 1 in magnitude; element growth
-//! of the kind that would spoil it is rare in practice (Martin & Wilkinson, II/13), and
-//! EISPACK's `rg` pairs it with `hqr` for exactly this eigenvalue-only task. Measured on
-//! Example 3's 1000-point GRG locus (ω = 1..8): both need the same QR iterations on average
-//! (29.7 against 30.0 at 12 states, 58.3 against 57.5 at 36), and `elmhes` is 4 % faster in
-//! all at 12 states, 17 % at 36. The tests compare the result against faer's
-//! Householder-based solver on random and structured matrices (hqr/tests.rs): no loss of
-//! accuracy shows (relative error ≤ 3e-15 ‖A‖).
+//! Hessenberg reduction: Householder (`orthes`) up to order [`ORTHES_MAX`], stabilized
+//! elimination (`elmhes`) above. `elmhes` costs (5/3) n³ flops against (10/3) n³, with
+//! multipliers ≤ 1 by row pivoting (Martin & Wilkinson, II/13); at 36 states the
+//! reduction is a large share and `elmhes` wins (Example 3's GRG loop: 88 against 120 µs).
+//! At 12 states the QR iterations dominate, and at the GRG design point, whose rigid poles
+//! are repeated (ω1 = ω2), the elimination form converged slowly: 57 iterations against
+//! orthes' 24, 17.7 against 12.0 µs; over the 1000-point locus ω = 1..8 both need ~30
+//! iterations and `elmhes` is 7 % faster (benches/model.rs, benches/locus.rs, measured
+//! 2026-12-16). The tests compare both against faer's Householder-based solver on random and
+//! structured matrices (hqr/tests.rs): relative error ≤ 3e-15 ‖A‖.
 //!
 //! All kernels work on a column-major n×n slice: `a[i + j n]` is A(i, j).
 
@@ -68,7 +69,11 @@ impl EigenWorkspace {
         let h = &mut self.a[..n * n];
         h.copy_from_slice(&a[..n * n]);
         balance_in_place(n, h, &mut self.scale);
-        elmhes(n, h);
+        if n <= ORTHES_MAX {
+            orthes(n, h, &mut self.wr, &mut self.wi);
+        } else {
+            elmhes(n, h);
+        }
         if hqr(n, h, &mut self.wr, &mut self.wi).is_err() {
             return false;
         }
@@ -157,6 +162,54 @@ pub(super) fn balance_in_place(n: usize, a: &mut [f64], d: &mut [f64]) {
         }
         if converged {
             break;
+        }
+    }
+}
+
+/// Largest order reduced by Householder similarities (module doc).
+pub(super) const ORTHES_MAX: usize = 16;
+
+/// Reduce `a` to upper Hessenberg form by Householder similarities (EISPACK `orthes`);
+/// entries below the subdiagonal are set to 0. `ort` and `f` are scratch of length n.
+fn orthes(n: usize, a: &mut [f64], ort: &mut [f64], f: &mut [f64]) {
+    let a = &mut a[..n * n];
+    for m in 1..n.saturating_sub(1) {
+        let scale: f64 = (m..n).map(|i| a[i + (m - 1) * n].abs()).sum();
+        if scale == 0.0 {
+            continue;
+        }
+        let mut h = 0.0;
+        for i in (m..n).rev() {
+            ort[i] = a[i + (m - 1) * n] / scale;
+            h += ort[i] * ort[i];
+        }
+        let g = if ort[m] > 0.0 { -h.sqrt() } else { h.sqrt() };
+        h -= ort[m] * g;
+        ort[m] -= g;
+        // (I − u uᵀ/h) A on columns m.. (column m−1 becomes (scale g, 0, …)).
+        for c in a[m * n..].chunks_exact_mut(n) {
+            let dot: f64 = c[m..].iter().zip(&ort[m..n]).map(|(x, u)| x * u).sum();
+            let k = dot / h;
+            for (x, u) in c[m..].iter_mut().zip(&ort[m..n]) {
+                *x -= k * u;
+            }
+        }
+        // A (I − u uᵀ/h) on all rows: f = A u / h, then A −= f uᵀ.
+        let f = &mut f[..n];
+        f.fill(0.0);
+        for (c, u) in a[m * n..].chunks_exact(n).zip(&ort[m..n]) {
+            for (fi, x) in f.iter_mut().zip(c) {
+                *fi += x * u;
+            }
+        }
+        for (c, u) in a[m * n..].chunks_exact_mut(n).zip(&ort[m..n]) {
+            for (x, fi) in c.iter_mut().zip(f.iter()) {
+                *x -= fi / h * u;
+            }
+        }
+        a[m + (m - 1) * n] = scale * g;
+        for i in m + 1..n {
+            a[i + (m - 1) * n] = 0.0;
         }
     }
 }
