@@ -56,17 +56,27 @@ pub fn pole_rows(values: &[C64]) -> Vec<Pole> {
 /// Indices (0-based) of the dominant poles: the two lowest-magnitude poles with positive
 /// imaginary part, and any real pole of smaller magnitude than the second of them.
 pub fn dominant(values: &[C64]) -> Vec<usize> {
-    let complex: Vec<usize> = (0..values.len())
-        .filter(|&i| values[i].im > 0.0)
-        .take(2)
-        .collect();
-    let limit = complex
-        .last()
-        .map(|&i| values[i].norm())
-        .unwrap_or(f64::INFINITY);
-    (0..values.len())
-        .filter(|&i| complex.contains(&i) || (values[i].im == 0.0 && values[i].norm() < limit))
-        .collect()
+    dominant_indices(values).collect()
+}
+
+/// The indices of [`dominant`], ascending, without allocating.
+pub fn dominant_indices(values: &[C64]) -> impl Iterator<Item = usize> + '_ {
+    let mut complex = [usize::MAX; 2];
+    let mut found = 0;
+    for (i, z) in values.iter().enumerate() {
+        if found < 2 && z.im > 0.0 {
+            complex[found] = i;
+            found += 1;
+        }
+    }
+    let limit = if found > 0 {
+        values[complex[found - 1]].norm()
+    } else {
+        f64::INFINITY
+    };
+    (0..values.len()).filter(move |&i| {
+        complex[..found].contains(&i) || (values[i].im == 0.0 && values[i].norm() < limit)
+    })
 }
 
 /// A scenario resolved into everything the pole views need.

@@ -22,6 +22,21 @@ pub fn rigid_gains(
     diagonal: bool,
     feedback: AngleFeedback,
 ) -> DMatrix<f64> {
+    let mut k = DMatrix::zeros(2, 2 * arm.dof());
+    rigid_gains_into(arm, omega, zeta, theta2, diagonal, feedback, &mut k);
+    k
+}
+
+/// [`rigid_gains`] written into `k` (2 × (4N+4), overwritten), without allocating.
+pub fn rigid_gains_into(
+    arm: &TwoLink,
+    omega: [f64; 2],
+    zeta: [f64; 2],
+    theta2: f64,
+    diagonal: bool,
+    feedback: AngleFeedback,
+    k: &mut DMatrix<f64>,
+) {
     let rigid = RigidArm::of(arm, arm.params.theta1, theta2);
     let (mut j, mut kg) = (rigid.inertia, rigid.gravity_stiffness);
     if diagonal {
@@ -33,23 +48,24 @@ pub fn rigid_gains(
     let kt = kg - j * w2;
     let ktd = -(j * dz);
     let dof = arm.dof();
-    let mut k = DMatrix::zeros(2, 2 * dof);
-    // Row over ξ of each fed-back angle: θ1, and θ2 or θr.
-    let angle_rows = match feedback {
-        AngleFeedback::Flexible => {
-            let mut r2 = nalgebra::DVector::zeros(dof);
-            r2[1] = 1.0;
-            r2
+    k.fill(0.0);
+    // Row over ξ of the fed-back elbow angle: θ2, or θr = θ2 − Σ φ'1i(l1) q1i.
+    let elbow = |c: usize| -> f64 {
+        match (c, feedback) {
+            (1, _) => 1.0,
+            (c, AngleFeedback::Rigid) if (2..2 + arm.params.modes_per_link).contains(&c) => {
+                -arm.links[0].slope[c - 2]
+            }
+            _ => 0.0,
         }
-        AngleFeedback::Rigid => arm.encoder_row(),
     };
     for i in 0..2 {
         k[(i, 0)] += kt[(i, 0)];
         k[(i, dof)] += ktd[(i, 0)];
         for c in 0..dof {
-            k[(i, c)] += kt[(i, 1)] * angle_rows[c];
-            k[(i, dof + c)] += ktd[(i, 1)] * angle_rows[c];
+            let e = elbow(c);
+            k[(i, c)] += kt[(i, 1)] * e;
+            k[(i, dof + c)] += ktd[(i, 1)] * e;
         }
     }
-    k
 }

@@ -103,6 +103,31 @@ pub fn controller(scenario: &Scenario, arm: &TwoLink) -> Result<Option<DMatrix<f
     Ok(design(c, arm, scenario.units)?)
 }
 
+/// The scenario's controller gains written into `k` (2 × (4N+4)); false without a
+/// controller (open loop). GRG and rigid-diagonal designs allocate nothing (the locus fast
+/// path); the other methods design as [`controller`] does and copy the result.
+pub fn controller_into(
+    scenario: &Scenario,
+    arm: &TwoLink,
+    k: &mut DMatrix<f64>,
+) -> Result<bool, ModelError> {
+    let Some(c) = &scenario.control else {
+        return Ok(false);
+    };
+    if matches!(c.method, Method::Grg | Method::RigidDiagonal) {
+        let (omega, zeta, theta2, diagonal, feedback) = rigid_spec(c, arm)?;
+        grg::rigid_gains_into(arm, omega, zeta, theta2, diagonal, feedback, k);
+        return Ok(true);
+    }
+    match design(c, arm, scenario.units)? {
+        Some(g) => {
+            k.copy_from(&g);
+            Ok(true)
+        }
+        None => Ok(false),
+    }
+}
+
 fn design(
     c: &ControlSpec,
     arm: &TwoLink,
@@ -193,7 +218,10 @@ fn design(
     }
 }
 
-fn rigid_from_spec(c: &ControlSpec, arm: &TwoLink) -> Result<DMatrix<f64>, DesignError> {
+/// The rigid design's inputs: ω, ζ, design elbow angle [rad], diagonal-only, fed-back angle.
+type RigidSpec = ([f64; 2], [f64; 2], f64, bool, AngleFeedback);
+
+fn rigid_spec(c: &ControlSpec, arm: &TwoLink) -> Result<RigidSpec, DesignError> {
     let omega = pair(&c.omega, "control.omega")?;
     let zeta = pair(&c.zeta, "control.zeta")?;
     let theta2 = c
@@ -202,6 +230,11 @@ fn rigid_from_spec(c: &ControlSpec, arm: &TwoLink) -> Result<DMatrix<f64>, Desig
         .unwrap_or(arm.params.theta2);
     let diagonal = c.method == Method::RigidDiagonal;
     let feedback = c.angle_feedback.unwrap_or(AngleFeedback::Flexible);
+    Ok((omega, zeta, theta2, diagonal, feedback))
+}
+
+fn rigid_from_spec(c: &ControlSpec, arm: &TwoLink) -> Result<DMatrix<f64>, DesignError> {
+    let (omega, zeta, theta2, diagonal, feedback) = rigid_spec(c, arm)?;
     Ok(grg::rigid_gains(
         arm, omega, zeta, theta2, diagonal, feedback,
     ))
@@ -270,8 +303,7 @@ pub fn pole_at(values: &[C64], i: usize) -> Pole {
 
 /// The dominant poles (analysis::dominant) of a sorted spectrum as table rows.
 pub fn dominant_rows(values: &[C64]) -> Vec<Pole> {
-    crate::analysis::dominant(values)
-        .into_iter()
+    crate::analysis::dominant_indices(values)
         .map(|i| pole_at(values, i))
         .collect()
 }

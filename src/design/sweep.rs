@@ -93,7 +93,8 @@ pub fn sweep_key(
 
 /// Root locus against a numeric controller key: the model, its linearization and the open
 /// loop are built once; each point sets the key in place, designs the gains and finds the
-/// closed-loop eigenvalues with reused buffers (A + B K and the eigenvalue work space).
+/// closed-loop eigenvalues with reused buffers (K, A + B K and the eigenvalue work space):
+/// for GRG and rigid-diagonal designs a point allocates only its result row.
 /// Fails with the key's message when a value is out of range (e.g. ω ≤ 0).
 pub fn sweep_control(
     s: &Scenario,
@@ -108,6 +109,7 @@ pub fn sweep_control(
     let mut current = s.clone();
     let mut ws = EigenWorkspace::new(n);
     let mut bk = DMatrix::zeros(n, n);
+    let mut k = DMatrix::zeros(2, n);
     let mut closed = lin.a.clone();
     let mut poles = Vec::with_capacity(n);
     let mut out = Vec::with_capacity(values.len());
@@ -116,15 +118,14 @@ pub fn sweep_control(
             return Err(DesignError::Cancelled);
         }
         current.set_control_number(key, v)?;
-        let spectrum: &[C64] = match design::controller(&current, &base.arm)? {
-            Some(k) => {
-                // A + (B K), in the order `&a + &b * k` of the general path.
-                lin.b.mul_to(&k, &mut bk);
-                closed.zip_zip_apply(&lin.a, &bk, |c, a, p| *c = a + p);
-                eigenvalues_in(&mut ws, &closed, &mut poles)?;
-                &poles
-            }
-            None => &base.open,
+        let spectrum: &[C64] = if design::controller_into(&current, &base.arm, &mut k)? {
+            // A + (B K), in the order `&a + &b * k` of the general path.
+            lin.b.mul_to(&k, &mut bk);
+            closed.zip_zip_apply(&lin.a, &bk, |c, a, p| *c = a + p);
+            eigenvalues_in(&mut ws, &closed, &mut poles)?;
+            &poles
+        } else {
+            &base.open
         };
         out.push(SweepPoint {
             value: v,

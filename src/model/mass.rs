@@ -363,6 +363,15 @@ impl TwoLink {
         }
     }
 
+    /// The rigid-body inertia J(θ2) [kg m²]: the θ-block of M at q = 0, where the basis rows
+    /// of θ1 and θ2 are unit rows and D is zero, so J = C's E1/E2 block (no allocation).
+    pub fn joint_inertia(&self, theta2: f64) -> nalgebra::Matrix2<f64> {
+        let mut sink = CoeffSink([[0.0; BASIS]; BASIS]);
+        self.assemble_mass(&MassVars([theta2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]), &mut sink);
+        let c = sink.0;
+        nalgebra::Matrix2::new(c[E1][E1], c[E1][E2], c[E2][E1], c[E2][E2])
+    }
+
     /// The coefficient matrix C(z) at ξ.
     pub fn mass_coefficients(&self, xi: &[f64]) -> [[f64; BASIS]; BASIS] {
         let mut sink = CoeffSink([[0.0; BASIS]; BASIS]);

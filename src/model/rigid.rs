@@ -15,16 +15,11 @@ pub struct RigidArm {
 }
 
 impl RigidArm {
-    /// The rigid double pendulum of `arm` at (θ1, θ2) [rad].
+    /// The rigid double pendulum of `arm` at (θ1, θ2) [rad] (no allocation).
     pub fn of(arm: &TwoLink, theta1: f64, theta2: f64) -> RigidArm {
-        let mut xi = vec![0.0; arm.dof()];
-        xi[0] = theta1;
-        xi[1] = theta2;
-        let m = arm.mass_matrix(&xi);
-        let h = arm.gravity_hessian(&xi);
         RigidArm {
-            inertia: Matrix2::new(m[(0, 0)], m[(0, 1)], m[(1, 0)], m[(1, 1)]),
-            gravity_stiffness: Matrix2::new(h[(0, 0)], h[(0, 1)], h[(1, 0)], h[(1, 1)]),
+            inertia: arm.joint_inertia(theta2),
+            gravity_stiffness: arm.gravity_hessian_joints(theta1, theta2),
         }
     }
 

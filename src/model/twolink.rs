@@ -230,6 +230,22 @@ impl TwoLink {
         h * (-g)
     }
 
+    /// The θ-block of the gravity Hessian at (θ1, θ2) [rad] with q = 0 [N m/rad], without
+    /// allocating: the force rows of the height terms are modal, so only A cos φ r rᵀ stays.
+    pub fn gravity_hessian_joints(&self, theta1: f64, theta2: f64) -> nalgebra::Matrix2<f64> {
+        let g = self.params.gravity;
+        let mut h = nalgebra::Matrix2::zeros();
+        if g == 0.0 {
+            return h;
+        }
+        for t in &self.gravity {
+            let (r0, r1) = (t.angle_row[0], t.angle_row[1]);
+            let k = -t.amplitude * (r0 * theta1 + r1 * theta2).cos();
+            h += nalgebra::Matrix2::new(r0 * r0, r0 * r1, r1 * r0, r1 * r1) * k;
+        }
+        h * (-g)
+    }
+
     /// Generalized forces per unit joint torque, (2N+2) × 2: the shoulder torque acts on θ1;
     /// the elbow torque on θ2 and, with the elbow reaction, −φ'1i(l1) on q1i.
     pub fn input_matrix(&self) -> DMatrix<f64> {

@@ -3,55 +3,9 @@
 //! allocator wraps `std::alloc::System` and counts per thread, so other tests running in
 //! parallel do not interfere.
 
+use super::allocations;
 use flexarm::model::taper::{Discretization, LinearTaper};
 use flexarm::model::tmm::{Beam, Boundary, RootKind};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-fn bump() {
-    // `try_with`: the slot may already be gone while a thread shuts down.
-    let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-}
-
-// SAFETY: every call is forwarded unchanged to `System`; the counter is a const-initialized
-// thread-local Cell, which itself never allocates.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        bump();
-        // SAFETY: same contract as the caller's.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
-        bump();
-        // SAFETY: same contract as the caller's.
-        unsafe { System.alloc_zeroed(layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        bump();
-        // SAFETY: same contract as the caller's.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: same contract as the caller's.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
-/// Heap allocations (alloc, alloc_zeroed, realloc) made by `f` on this thread.
-fn allocations<R>(f: impl FnOnce() -> R) -> (usize, R) {
-    let before = ALLOCATIONS.with(Cell::get);
-    let r = f();
-    (ALLOCATIONS.with(Cell::get) - before, r)
-}
 
 /// Girvin's Method-2 taper (benches/beam.rs) at `ne` elements.
 fn taper(ne: usize, boundary: Boundary) -> Beam {
@@ -96,12 +50,4 @@ fn characteristic_does_not_allocate() {
             }
         }
     }
-}
-
-/// The counter sees allocations (the test above is not vacuous).
-#[test]
-fn counter_counts() {
-    let (count, v) = allocations(|| vec![1.0f64; 16]);
-    assert!(count >= 1, "{count}");
-    drop(v);
 }
