@@ -22,7 +22,7 @@
 
 use nalgebra::DMatrix;
 
-use super::{C64, LinalgError, SMALL, check_square, clean, eigen_order, snap_to_spectrum};
+use super::{C64, LinalgError, SMALL, check_square, clean, eigen_order_by, snap_to_spectrum};
 
 /// Scratch for [`eigenvalues_in`]: a copy of the matrix and the balancing factors, sized
 /// for matrices up to order `n` (it grows when given a larger matrix).
@@ -37,6 +37,8 @@ pub struct EigenWorkspace {
     /// Real and imaginary parts of the eigenvalues as the iteration finds them, n each.
     wr: Vec<f64>,
     wi: Vec<f64>,
+    /// The eigenvalues with their magnitudes, for sorting, n.
+    keyed: Vec<(C64, f64)>,
 }
 
 impl EigenWorkspace {
@@ -48,6 +50,7 @@ impl EigenWorkspace {
             scale: vec![1.0; n],
             wr: vec![0.0; n],
             wi: vec![0.0; n],
+            keyed: Vec::with_capacity(n),
         }
     }
 
@@ -115,7 +118,13 @@ pub fn eigenvalues_in(
         *z = clean(*z);
     }
     snap_to_spectrum(out);
-    out.sort_by(eigen_order);
+    // Sorted with each magnitude computed once (the order of `eigen_order` exactly).
+    ws.keyed.clear();
+    ws.keyed.extend(out.iter().map(|z| (*z, z.norm())));
+    ws.keyed
+        .sort_by(|(a, ma), (b, mb)| eigen_order_by(a, *ma, b, *mb));
+    out.clear();
+    out.extend(ws.keyed.iter().map(|(z, _)| *z));
     Ok(())
 }
 

@@ -91,7 +91,12 @@ fn to_faer(a: &DMatrix<f64>) -> faer::Mat<f64> {
 /// 1e-9, far below any physical separation and far above round-off in conjugate pairs),
 /// then imaginary part descending, then real part ascending.
 pub fn eigen_order(a: &C64, b: &C64) -> std::cmp::Ordering {
-    let (ma, mb) = (a.norm(), b.norm());
+    eigen_order_by(a, a.norm(), b, b.norm())
+}
+
+/// [`eigen_order`] with the magnitudes |a| = ma and |b| = mb given (computed once per value
+/// by the caller: the same comparisons, without a `hypot` per comparison).
+pub(crate) fn eigen_order_by(a: &C64, ma: f64, b: &C64, mb: f64) -> std::cmp::Ordering {
     let scale = ma.max(mb).max(1e-300);
     if (ma - mb).abs() > 1e-9 * scale {
         return ma.total_cmp(&mb);
