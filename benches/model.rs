@@ -28,6 +28,18 @@ fn arm(n: usize) -> TwoLink {
     TwoLink::new(example3(n).arm_params().expect("valid arm"))
 }
 
+/// Example 3's GRG gains at ω = 4, ζ = 0.7 (its `[control]`).
+fn grg(a: &TwoLink) -> nalgebra::DMatrix<f64> {
+    rigid_gains(
+        a,
+        [4.0, 4.0],
+        [0.7, 0.7],
+        0.0,
+        false,
+        AngleFeedback::Flexible,
+    )
+}
+
 /// Whole pipeline: scenario resolution, model, linearization, GRG gains, open and closed eigenvalues.
 #[divan::bench(args = [2, 8])]
 fn analysis(bencher: Bencher, n: usize) {
@@ -62,16 +74,7 @@ fn linearize(bencher: Bencher, n: usize) {
 #[divan::bench(args = [2, 8])]
 fn grg_gains(bencher: Bencher, n: usize) {
     let a = arm(n);
-    bencher.bench_local(|| {
-        rigid_gains(
-            black_box(&a),
-            [4.0, 4.0],
-            [0.7, 0.7],
-            0.0,
-            false,
-            AngleFeedback::Flexible,
-        )
-    });
+    bencher.bench_local(|| grg(black_box(&a)));
 }
 
 /// Open-loop eigenvalues of A ((4N+4) square, sorted), `linalg::eigenvalues`.
@@ -86,14 +89,7 @@ fn open_eigen(bencher: Bencher, n: usize) {
 fn closed_eigen(bencher: Bencher, n: usize) {
     let a = arm(n);
     let lin = a.linearize(0.0, 0.0).expect("linearize");
-    let k = rigid_gains(
-        &a,
-        [4.0, 4.0],
-        [0.7, 0.7],
-        0.0,
-        false,
-        AngleFeedback::Flexible,
-    );
+    let k = grg(&a);
     bencher
         .bench_local(|| eigenvalues(&(black_box(&lin.a) + &lin.b * black_box(&k))).expect("eigen"));
 }
@@ -104,14 +100,7 @@ fn closed_eigen(bencher: Bencher, n: usize) {
 fn closed_eigen_workspace(bencher: Bencher, n: usize) {
     let a = arm(n);
     let lin = a.linearize(0.0, 0.0).expect("linearize");
-    let k = rigid_gains(
-        &a,
-        [4.0, 4.0],
-        [0.7, 0.7],
-        0.0,
-        false,
-        AngleFeedback::Flexible,
-    );
+    let k = grg(&a);
     let mut acl = lin.a.clone();
     let mut ws = EigenWorkspace::new(acl.nrows());
     let mut out = Vec::with_capacity(acl.nrows());
@@ -130,14 +119,7 @@ fn build_linearize_closed_eigen(bencher: Bencher, n: usize) {
     bencher.bench_local(|| {
         let a = TwoLink::new(black_box(&params).clone());
         let lin = a.linearize(0.0, 0.0).expect("linearize");
-        let k = rigid_gains(
-            &a,
-            [4.0, 4.0],
-            [0.7, 0.7],
-            0.0,
-            false,
-            AngleFeedback::Flexible,
-        );
+        let k = grg(&a);
         eigenvalues(&(&lin.a + &lin.b * &k)).expect("eigen")
     });
 }
@@ -147,14 +129,7 @@ fn build_linearize_closed_eigen(bencher: Bencher, n: usize) {
 fn closed_eigen_nalgebra(bencher: Bencher, n: usize) {
     let a = arm(n);
     let lin = a.linearize(0.0, 0.0).expect("linearize");
-    let k = rigid_gains(
-        &a,
-        [4.0, 4.0],
-        [0.7, 0.7],
-        0.0,
-        false,
-        AngleFeedback::Flexible,
-    );
+    let k = grg(&a);
     let acl = &lin.a + &lin.b * &k;
     bencher.bench_local(|| black_box(&acl).complex_eigenvalues());
 }

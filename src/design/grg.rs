@@ -51,12 +51,15 @@ pub fn rigid_gains_into(
     k.fill(0.0);
     // Row over ξ of the fed-back elbow angle: θ2, or θr = θ2 − Σ φ'1i(l1) q1i.
     let elbow = |c: usize| -> f64 {
-        match (c, feedback) {
-            (1, _) => 1.0,
-            (c, AngleFeedback::Rigid) if (2..2 + arm.params.modes_per_link).contains(&c) => {
-                -arm.links[0].slope[c - 2]
+        match feedback {
+            AngleFeedback::Flexible => {
+                if c == 1 {
+                    1.0
+                } else {
+                    0.0
+                }
             }
-            _ => 0.0,
+            AngleFeedback::Rigid => arm.encoder_weight(c),
         }
     };
     for i in 0..2 {

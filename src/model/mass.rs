@@ -197,9 +197,8 @@ impl TwoLink {
         ])
     }
 
-    /// ż = (∂z/∂ξ) ξ̇ at (ξ, ξ̇).
-    pub fn mass_vars_rate(&self, xi: &[f64], xi_dot: &[f64]) -> [f64; NVARS] {
-        let v = self.basis_dot(xi_dot);
+    /// ż = (∂z/∂ξ) ξ̇ at (ξ, ξ̇), given v = Rᵀ ξ̇ ([`TwoLink::basis_dot`] of ξ̇).
+    pub fn mass_vars_rate(&self, xi: &[f64], xi_dot: &[f64], v: &[f64; BASIS]) -> [f64; NVARS] {
         let n = self.params.modes_per_link;
         let dsq = |a: usize| -> f64 { 2.0 * (a..a + n).map(|i| xi[i] * xi_dot[i]).sum::<f64>() };
         [

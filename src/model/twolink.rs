@@ -332,6 +332,16 @@ impl TwoLink {
 
     /// The encoder angle θr = θ2 − u1E' as a row over ξ (thesis eq. 4.26-4.29).
     pub fn encoder_row(&self) -> DVector<f64> {
-        self.unit(1) - self.modal_row(0, &self.links[0].slope)
+        DVector::from_fn(self.dof(), |c, _| self.encoder_weight(c))
+    }
+
+    /// Entry c of [`TwoLink::encoder_row`]: 1 on θ2, −φ'1i(l1) on q1i, else 0.
+    pub fn encoder_weight(&self, c: usize) -> f64 {
+        let n = self.n();
+        match c {
+            1 => 1.0,
+            c if (2..2 + n).contains(&c) => -self.links[0].slope[c - 2],
+            _ => 0.0,
+        }
     }
 }

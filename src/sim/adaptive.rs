@@ -9,7 +9,7 @@
 use super::SimError;
 use super::dopri5::{self, Dopri5Error, Dopri5Options, Dopri5Work};
 use super::outputs::{SimStats, Trajectory};
-use ode_solvers::{DVector, Dop853, Dopri5, OutputType, System};
+use ode_solvers::{DVector, Dop853, OutputType, System};
 use std::cell::{Cell, RefCell};
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -79,10 +79,11 @@ impl System<f64, DVector<f64>> for SysRef<'_, '_, '_> {
 
 /// Integrate x' = f(t, x) from 0 to `t_end`, output every `dt`; returns (times, states).
 ///
-/// Each output interval is integrated on its own (sparse output, the step size carried
-/// over), so every output is a true step point: ode_solvers 0.6.2's dense output was
-/// measured to be wrong by ~3e-7 relative whatever the tolerance (the energy of a
-/// conservative arm drifted by 3e-7 at dense points and by 1e-13 at step points).
+/// Dopri5 is one run of [`super::dopri5`] with dense output. Dop853 (ode_solvers) is run
+/// output interval by output interval (sparse output, the step size carried over), so every
+/// output is a true step point: an earlier session measured its dense output ~3e-7 off
+/// whatever the tolerance (the energy of a conservative arm drifted by 3e-7 at dense points,
+/// 1e-13 at step points); that was not re-checked for Dop853 since.
 #[allow(clippy::too_many_arguments)]
 pub fn integrate(
     f: &Rhs<'_>,
@@ -117,51 +118,27 @@ pub fn integrate(
     for k in 0..segments {
         let (t0, t1) = (k as f64 * dt, ((k + 1) as f64 * dt).min(t_end.max(dt)));
         let span = t1 - t0;
-        let (result, x_out, y_out) = match method {
-            Method::Dopri5 => {
-                let mut s = Dopri5::from_param(
-                    SysRef(&mut sys),
-                    t0,
-                    t1,
-                    span,
-                    y.clone(),
-                    rtol,
-                    atol,
-                    0.9,
-                    0.04,
-                    0.2,
-                    10.0,
-                    span,
-                    h,
-                    1_000_000,
-                    1000,
-                    OutputType::Sparse,
-                );
-                let r = s.integrate();
-                (r, s.x_out().clone(), s.y_out().clone())
-            }
-            Method::Dop853 => {
-                let mut s = Dop853::from_param(
-                    SysRef(&mut sys),
-                    t0,
-                    t1,
-                    span,
-                    y.clone(),
-                    rtol,
-                    atol,
-                    0.9,
-                    0.0,
-                    0.333,
-                    6.0,
-                    span,
-                    h,
-                    1_000_000,
-                    1000,
-                    OutputType::Sparse,
-                );
-                let r = s.integrate();
-                (r, s.x_out().clone(), s.y_out().clone())
-            }
+        let (result, x_out, y_out) = {
+            let mut s = Dop853::from_param(
+                SysRef(&mut sys),
+                t0,
+                t1,
+                span,
+                y.clone(),
+                rtol,
+                atol,
+                0.9,
+                0.0,
+                0.333,
+                6.0,
+                span,
+                h,
+                1_000_000,
+                1000,
+                OutputType::Sparse,
+            );
+            let r = s.integrate();
+            (r, s.x_out().clone(), s.y_out().clone())
         };
         if let Some(e) = sys.error.borrow_mut().take() {
             return Err(e);

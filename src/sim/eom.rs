@@ -176,7 +176,7 @@ impl Eom {
             seeded.0[j] = DualV::var(z.0[j], p);
         }
         arm.assemble_mass(&seeded, &mut sink);
-        let zdot = arm.mass_vars_rate(xi, xi_dot);
+        let zdot = arm.mass_vars_rate(xi, xi_dot, &sink.v);
         // Ṁ ξ̇ = R Σ_j (∂y/∂z_j) ż_j.
         let ydot: [f64; BASIS] =
             std::array::from_fn(|i| (0..K).map(|p| sink.y[i].d[p] * zdot[vars[p]]).sum());
