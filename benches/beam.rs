@@ -71,18 +71,23 @@ fn checked(beam: Beam) -> Beam {
     beam
 }
 
-/// TAPB3 through the scenario path `beam::analyze` (build, poles, zeros and collocated zeros).
+/// TAPB3 through the scenario path: resolve (build the chain), then `beam::analyze` (poles,
+/// zeros and collocated zeros).
 #[divan::bench]
 fn tapb3_analyze(bencher: Bencher) {
     let s = tapb3();
-    bencher.bench_local(|| flexarm::beam::analyze(black_box(&s)).expect("analyze"));
+    bencher.bench_local(|| {
+        let r = black_box(&s).resolved().expect("resolves");
+        flexarm::beam::analyze(r.beam().expect("beam")).expect("analyze")
+    });
 }
 
 /// TAPB3: 5 poles in [1, 300] + 5 zeros in [1, 400] on the prebuilt 10-element beam.
 #[divan::bench]
 fn tapb3_poles_zeros(bencher: Bencher) {
     let s = tapb3();
-    let beam = checked(flexarm::beam::build(s.beam.as_ref().expect("beam")).expect("build"));
+    let r = s.resolved().expect("resolves");
+    let beam = checked(r.beam().expect("beam").beam.clone());
     bencher.bench_local(|| poles_zeros(black_box(&beam)));
 }
 

@@ -8,10 +8,10 @@
 
 use divan::{Bencher, black_box};
 use flexarm::design::grg::rigid_gains;
-use flexarm::design::sweep::{linspace, sweep_key};
 use flexarm::linalg::eigenvalues;
 use flexarm::model::twolink::TwoLink;
 use flexarm::scenario::{AngleFeedback, Scenario};
+use flexarm::study::sweep::{linspace, sweep_key};
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 
@@ -110,7 +110,7 @@ fn eigen_only_1000(bencher: Bencher) {
 fn override_one(bencher: Bencher) {
     let s = example3();
     let set = ["control.omega=4.5".to_string()];
-    bencher.bench_local(|| black_box(&s).with_overrides(&set).expect("override"));
+    bencher.bench_local(|| black_box(&s).with_sets(&set).expect("override"));
 }
 
 /// General path: `sweep_key(arm.links[1].ei)` over 100 values (TOML override, validation

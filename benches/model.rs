@@ -4,7 +4,6 @@
 //! Run: `cargo bench --bench model`.
 
 use divan::{Bencher, black_box};
-use flexarm::analysis::ArmAnalysis;
 use flexarm::design::grg::rigid_gains;
 use flexarm::linalg::{EigenWorkspace, eigenvalues, eigenvalues_in};
 use flexarm::model::twolink::TwoLink;
@@ -19,7 +18,7 @@ fn main() {
 fn example3(n: usize) -> Scenario {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/example3.toml");
     let s = Scenario::load(&path).expect("example3.toml loads");
-    s.with_overrides(&[format!("arm.modes_per_link={n}")])
+    s.with_sets(&[format!("arm.modes_per_link={n}")])
         .expect("modes override is valid")
 }
 
@@ -44,7 +43,7 @@ fn grg(a: &TwoLink) -> nalgebra::DMatrix<f64> {
 #[divan::bench(args = [2, 8])]
 fn analysis(bencher: Bencher, n: usize) {
     let s = example3(n);
-    bencher.bench_local(|| ArmAnalysis::new(black_box(&s)).expect("analysis"));
+    bencher.bench_local(|| flexarm::study::analyse(black_box(&s)).expect("analysis"));
 }
 
 /// Scenario resolution alone: `Scenario::arm_params` (units, formulation, validation).

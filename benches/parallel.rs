@@ -6,10 +6,10 @@
 
 use divan::Bencher;
 use flexarm::design::grg::rigid_gains;
-use flexarm::design::sweep::linspace;
 use flexarm::linalg::eigenvalues;
 use flexarm::model::twolink::{Linear, TwoLink};
 use flexarm::scenario::{AngleFeedback, Scenario};
+use flexarm::study::sweep::linspace;
 use rayon::prelude::*;
 use std::path::Path;
 use std::time::Instant;

@@ -9,10 +9,10 @@
 //! Run: `cargo bench --bench sim`.
 
 use divan::{Bencher, black_box};
-use flexarm::analysis::ArmAnalysis;
 use flexarm::scenario::Scenario;
 use flexarm::sim::control::Control;
-use flexarm::sim::{Eom, SimOptions, simulate};
+use flexarm::sim::{Eom, SimOptions};
+use flexarm::study::simulate;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -39,7 +39,7 @@ fn scenario(n: usize, integrator: &str, dt: f64) -> Scenario {
         state.join(", ")
     );
     let s = Scenario::from_toml_str(&text, "example3 + [simulation]").expect("scenario parses");
-    s.with_overrides(&[format!("arm.modes_per_link={n}")])
+    s.with_sets(&[format!("arm.modes_per_link={n}")])
         .expect("modes override is valid")
 }
 
@@ -153,7 +153,7 @@ fn state(n: usize) -> (Vec<f64>, Vec<f64>) {
 
 /// The simulator's model and torque law for Example 3 at `n` modes.
 fn model(n: usize) -> (Eom, Control) {
-    let a = ArmAnalysis::new(&scenario(n, "rk4", 1e-4)).expect("analysis");
+    let a = flexarm::study::analyse(&scenario(n, "rk4", 1e-4)).expect("analysis");
     let dof = a.arm.dof();
     let control = Control {
         gains: a.gains.clone(),

@@ -1,13 +1,11 @@
-//! A scenario's `[beam]` resolved into a transfer-matrix chain (Girvin 1992), its poles and
-//! zeros found, and the tables that show them: roots with z/p1 and the interleaving
+//! A resolved beam chain (Girvin 1992) searched for its poles and zeros, and the tables that show them: roots with z/p1 and the interleaving
 //! pattern, the element chain, mode shapes. Frequencies in rad/s (in the units of the file:
 //! "consistent" reproduces the thesis's numbers, whose mass density is a weight density).
 
-use crate::error::ModelError;
-use crate::model::taper::{Discretization, LinearTaper};
-use crate::model::tmm::{Beam, Boundary, Element, RootKind, RootSet};
-use crate::scenario::{BeamSpec, Scenario};
+use crate::model::beam_chain::{BeamChain, SearchRange};
+use crate::model::tmm::{Beam, BeamError, Boundary, RootKind, RootSet};
 use crate::table::{Cell, Table};
+use crate::units::UnitSystem;
 
 /// Everything the beam views show.
 #[derive(Debug, Clone)]
@@ -23,59 +21,6 @@ pub struct BeamAnalysis {
     pub collocated: Option<RootSet>,
 }
 
-fn boundary(name: &str) -> Result<Boundary, ModelError> {
-    Ok(match name {
-        "pinned-free" => Boundary::PinnedFree,
-        "clamped-free" => Boundary::ClampedFree,
-        "pinned-pinned" => Boundary::PinnedPinned,
-        "free-free" => Boundary::FreeFree,
-        other => {
-            return Err(ModelError::Unsupported(format!(
-                "unknown boundary '{other}'"
-            )));
-        }
-    })
-}
-
-/// The chain of a `[beam]` section (validated by the scenario loader).
-pub fn build(spec: &BeamSpec) -> Result<Beam, ModelError> {
-    let b = boundary(&spec.boundary)?;
-    let elements: Vec<Element> = match &spec.taper {
-        Some(t) => {
-            let taper = LinearTaper {
-                length: t.length,
-                base_width: t.base_width,
-                tip_width: t.tip_width,
-                height: t.height,
-                youngs_modulus: t.youngs_modulus,
-                density: t.density,
-            };
-            let method = if t.discretization == "equal" {
-                Discretization::Equal
-            } else {
-                Discretization::HalfEnd
-            };
-            taper.elements(t.elements, method)?
-        }
-        None => spec
-            .elements
-            .iter()
-            .map(|e| Element {
-                length: e.length,
-                mass_per_length: e.mass_per_length,
-                ei: e.ei.unwrap_or_else(|| {
-                    e.area_moment.unwrap_or(0.0) * e.youngs_modulus.unwrap_or(0.0)
-                }),
-            })
-            .collect(),
-    };
-    Ok(Beam::new(elements, b)?.with_point_elements(
-        spec.hub_inertia,
-        spec.tip_mass,
-        spec.tip_inertia,
-    )?)
-}
-
 /// The default search range: from 0 to the frequency where the total wave phase R√ω
 /// reaches 10.5π, i.e. about the first ten poles and zeros.
 pub fn default_range(beam: &Beam) -> (f64, f64) {
@@ -83,24 +28,14 @@ pub fn default_range(beam: &Beam) -> (f64, f64) {
     (0.0, (10.5 * std::f64::consts::PI / r).powi(2))
 }
 
-/// Resolve and search a beam scenario.
-pub fn analyze(s: &Scenario) -> Result<BeamAnalysis, ModelError> {
-    let spec = s.beam.as_ref().ok_or_else(|| {
-        ModelError::Missing(format!(
-            "scenario '{}' has no [beam] section (it describes an arm?)",
-            s.name
-        ))
-    })?;
-    let beam = build(spec)?;
+/// Search a resolved beam for its poles, zeros and collocated zeros (each in the chain's
+/// search range, or the default range of about ten roots).
+pub fn analyze(chain: &BeamChain) -> Result<BeamAnalysis, BeamError> {
+    let beam = chain.beam.clone();
     let (lo, hi) = default_range(&beam);
-    let range =
-        |r: Option<crate::scenario::RangeSpec>| r.map(|r| (r.from, r.to)).unwrap_or((lo, hi));
-    let search = spec.search.unwrap_or(crate::scenario::SearchSpec {
-        poles: None,
-        zeros: None,
-    });
-    let (pf, pt) = range(search.poles);
-    let (zf, zt) = range(search.zeros);
+    let range = |r: Option<SearchRange>| r.map(|r| (r.from, r.to)).unwrap_or((lo, hi));
+    let (pf, pt) = range(chain.poles);
+    let (zf, zt) = range(chain.zeros);
     let poles = beam.roots(RootKind::Poles, pf, pt)?;
     let has_zeros = matches!(
         beam.boundary(),
@@ -161,12 +96,12 @@ pub fn pattern(a: &BeamAnalysis) -> (String, Vec<usize>) {
 }
 
 /// Poles, zeros (with z/p1) and collocated zeros side by side, n-th of each per row.
-pub fn roots_table(s: &Scenario, a: &BeamAnalysis) -> Table {
+pub fn roots_table(name: &str, units: UnitSystem, a: &BeamAnalysis) -> Table {
     let mut t = Table::new(
         format!(
             "beam poles and zeros: {} ({}, {}, {} elements, poles {} found in [{}, {}] rad/s)",
-            s.name,
-            s.units.name(),
+            name,
+            units.name(),
             a.beam.boundary().name(),
             a.beam.elements().len(),
             a.poles.count,

@@ -3,7 +3,6 @@
 
 use clap::Parser;
 use flexarm::cli::{self, Cli, Command};
-use std::io::Write;
 
 fn main() {
     let cli = Cli::parse();
@@ -29,18 +28,17 @@ fn run(cli: Cli) -> i32 {
     {
         return script(scenario, file, size, snapshots.as_deref());
     }
-    match cli::execute(cmd) {
-        Ok((text, None)) => {
-            let mut out = std::io::stdout().lock();
-            // A closed pipe (`| head`) is not an error worth reporting.
-            let _ = out.write_all(text.as_bytes());
-            0
-        }
-        Ok((text, Some(path))) => match cli::write_atomic(&path, &text) {
-            Ok(()) => 0,
-            Err(e) => report(&e.to_string(), e.exit_code()),
-        },
-        Err(e) => report(&e.to_string(), e.exit_code()),
+    let (text, out) = match cli::execute(cmd) {
+        Ok(r) => r,
+        Err(e) => return report(&e.to_string(), e.exit_code()),
+    };
+    let written = match out {
+        Some(path) => flexarm::io::write_atomic(&path, &text),
+        None => flexarm::io::write_stdout(&text),
+    };
+    match written {
+        Ok(()) => 0,
+        Err(e) => report(&e.to_string(), 1),
     }
 }
 

@@ -33,6 +33,16 @@ impl UnitSystem {
             UnitSystem::Consistent => "consistent",
         }
     }
+
+    /// Factor from this system's unit of `dim` to the internal one (SI for English input,
+    /// 1 otherwise: SI, nondimensional and consistent numbers are used as given).
+    pub fn to_internal(&self, dim: Dim) -> f64 {
+        if *self == UnitSystem::English {
+            dim.english_to_si()
+        } else {
+            1.0
+        }
+    }
 }
 
 /// Metres per foot (exact).
@@ -65,6 +75,61 @@ pub enum Dim {
     Acceleration,
     /// Time.
     Time,
+    /// Torque (force × length): joint torques, torque limits, impulse magnitudes per time.
+    Torque,
+    /// Angle, in degrees in files.
+    Angle,
+    /// Angular frequency (rad/s, or units of w_d for nondimensional scenarios).
+    Frequency,
+}
+
+/// The dimension of every numeric scenario key, by its last name (indices dropped):
+/// the one table from key to unit that the checks, the workbench and the docs use.
+pub const KEY_DIMENSIONS: &[(&str, Dim)] = &[
+    ("theta1", Dim::Angle),
+    ("theta2", Dim::Angle),
+    ("design_theta2", Dim::Angle),
+    ("start", Dim::Angle),
+    ("length", Dim::Length),
+    ("outer_diameter", Dim::Length),
+    ("inner_diameter", Dim::Length),
+    ("base_width", Dim::Length),
+    ("tip_width", Dim::Length),
+    ("height", Dim::Length),
+    ("ei", Dim::Stiffness),
+    ("mass_per_length", Dim::MassPerLength),
+    ("youngs_modulus", Dim::Stress),
+    ("density", Dim::Density),
+    ("joint_mass", Dim::Mass),
+    ("mass", Dim::Mass),
+    ("tip_mass", Dim::Mass),
+    ("motor_inertia", Dim::Inertia),
+    ("inertia", Dim::Inertia),
+    ("hub_inertia", Dim::Inertia),
+    ("tip_inertia", Dim::Inertia),
+    ("gravity", Dim::Acceleration),
+    ("omega", Dim::Frequency),
+    ("t_end", Dim::Time),
+    ("dt", Dim::Time),
+    ("duration", Dim::Time),
+    ("torque_limit", Dim::Torque),
+];
+
+/// The dimension of a scenario key such as `arm.links[1].ei` (Dim::None when unlisted).
+/// `simulation.input.magnitude` depends on the input kind and is listed as None.
+pub fn dimension_of(key: &str) -> Dim {
+    let last = key.rsplit('.').next().unwrap_or(key);
+    let last = last.split('[').next().unwrap_or(last);
+    KEY_DIMENSIONS
+        .iter()
+        .find(|(k, _)| *k == last)
+        .map(|(_, d)| *d)
+        .unwrap_or(Dim::None)
+}
+
+/// The unit symbol of a scenario key in a unit system (empty when dimensionless).
+pub fn unit_of(key: &str, units: UnitSystem) -> &'static str {
+    dimension_of(key).symbol(units)
 }
 
 impl Dim {
@@ -80,6 +145,8 @@ impl Dim {
             Dim::Stress => LBF / (FT * FT),
             Dim::Inertia => SLUG * FT * FT,
             Dim::Acceleration => FT,
+            Dim::Torque => LBF * FT,
+            Dim::Angle | Dim::Frequency => 1.0,
         }
     }
 
@@ -98,6 +165,9 @@ impl Dim {
                 Inertia => "kg m^2",
                 Acceleration => "m/s^2",
                 Time => "s",
+                Torque => "N m",
+                Angle => "deg",
+                Frequency => "rad/s",
             },
             UnitSystem::English => match self {
                 None => "",
@@ -110,8 +180,21 @@ impl Dim {
                 Inertia => "slug ft^2",
                 Acceleration => "ft/s^2",
                 Time => "s",
+                Torque => "lbf ft",
+                Angle => "deg",
+                Frequency => "rad/s",
             },
-            UnitSystem::Nondimensional | UnitSystem::Consistent => "",
+            UnitSystem::Nondimensional => match self {
+                Angle => "deg",
+                Frequency => "w_d",
+                Time => "1/w_d",
+                _ => "",
+            },
+            UnitSystem::Consistent => match self {
+                Angle => "deg",
+                Frequency => "rad/s",
+                _ => "",
+            },
         }
     }
 }

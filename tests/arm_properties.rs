@@ -691,7 +691,7 @@ fn potential_gradient_and_hessian() {
 fn eigenvectors_of_an_si_loop_match_its_eigenvalues() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/fig5_1.toml");
     let s = flexarm::scenario::Scenario::load(std::path::Path::new(path)).unwrap();
-    let a = flexarm::analysis::ArmAnalysis::new(&s).unwrap();
+    let a = flexarm::study::analyse(&s).unwrap();
     let acl = &a.linear.a + &a.linear.b * a.gains.as_ref().unwrap();
     let vals = flexarm::linalg::eigenvalues(&acl).unwrap();
     let eig = flexarm::linalg::eigen(&acl).unwrap();

@@ -1,11 +1,11 @@
 //! The two-link arm against the 1974 thesis's tables (Maizza-Neto, ch. IV) and against
 //! analytic limits. Tolerances are stated at each assertion with where they come from.
 
-use flexarm::analysis::{ArmAnalysis, dominant};
 use flexarm::model::arm::Formulation;
 use flexarm::model::rigid::RigidArm;
 use flexarm::model::twolink::TwoLink;
 use flexarm::scenario::Scenario;
+use flexarm::spectrum::dominant;
 use flexarm::units;
 
 fn load(name: &str) -> Scenario {
@@ -50,7 +50,7 @@ fn table_4_5_open_loop_example3() {
 #[test]
 fn table_4_8_grg_dominant_poles() {
     let s = load("example3.toml");
-    let a = ArmAnalysis::new(&s).unwrap();
+    let a = flexarm::study::analyse(&s).unwrap();
     let k = a.gains.as_ref().unwrap();
     assert!((k[(0, 6)] - (-1.873002)).abs() < 1e-6);
     let closed = a.closed.as_ref().unwrap();
@@ -71,9 +71,9 @@ fn table_4_8_grg_dominant_poles() {
 #[test]
 fn elbow_reaction_moves_grg_pole() {
     let s = load("example3.toml")
-        .with_overrides(&["arm.formulation.elbow_reaction=true".into()])
+        .with_sets(&["arm.formulation.elbow_reaction=true"])
         .unwrap();
-    let a = ArmAnalysis::new(&s).unwrap();
+    let a = flexarm::study::analyse(&s).unwrap();
     let closed = a.closed.unwrap();
     let hit = closed
         .iter()
@@ -151,7 +151,7 @@ fn stiff_links_hang_like_a_double_pendulum() {
 #[test]
 fn rayleigh_ritz_monotone_convergence() {
     let s = load("example3.toml")
-        .with_overrides(&["arm.formulation.preset=\"consistent\"".into()])
+        .with_sets(&["arm.formulation.preset=\"consistent\""])
         .unwrap();
     let mut prev: Option<Vec<f64>> = None;
     let mut diffs = Vec::new();

@@ -3,13 +3,12 @@
 //! KNV0 result, and closed forms. Conventions: u = K x, closed loop A + B K (scipy's gain is
 //! for A − B K). Tolerances are stated at each assertion with where they come from.
 
-use flexarm::analysis::ArmAnalysis;
 use flexarm::design::DesignError;
 use flexarm::design::gain_name;
 use flexarm::design::robust::{self, Robust, expand_targets, place};
 use flexarm::design::simon_mitter::{self, Shift, Source, Target};
 use flexarm::linalg::{self, C64};
-use flexarm::scenario::{Base, Method, Scenario, ShiftSpec};
+use flexarm::scenario::{BaseKind as Base, Method, Scenario, ShiftSpec};
 use nalgebra::DMatrix;
 
 fn example3() -> Scenario {
@@ -19,7 +18,7 @@ fn example3() -> Scenario {
 
 /// Example 3 with GRG ω = 4, ζ = 0.7 (Table 4.6): A, B, K.
 fn grg_loop() -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
-    let a = ArmAnalysis::new(&example3()).unwrap();
+    let a = flexarm::study::analyse(&example3()).unwrap();
     (
         a.linear.a.clone(),
         a.linear.b.clone(),
@@ -154,7 +153,7 @@ fn simon_mitter_shifts_are_exact() {
 #[test]
 fn simon_mitter_from_open_loop() {
     let s = example3();
-    let a = ArmAnalysis::new(&s).unwrap();
+    let a = flexarm::study::analyse(&s).unwrap();
     let (am, bm) = (&a.linear.a, &a.linear.b);
     let zero = DMatrix::zeros(2, am.nrows());
     let shift = Shift {
@@ -224,7 +223,7 @@ fn simon_mitter_through_scenario() {
         from_real: None,
         to_real: None,
     }];
-    let a = ArmAnalysis::new(&s).unwrap();
+    let a = flexarm::study::analyse(&s).unwrap();
     let closed = a.closed.unwrap();
     assert!(closed.iter().any(|z| close(*z, -3.0, 3.0, 1e-9)));
     assert!(closed.iter().any(|z| close(*z, -1.5404, 3.7754, 1e-4)));
@@ -432,6 +431,6 @@ fn robust_placement_example3() {
     let c = s.control.as_mut().unwrap();
     c.method = Method::Robust;
     c.targets = Some(t);
-    let closed = ArmAnalysis::new(&s).unwrap().closed.unwrap();
+    let closed = flexarm::study::analyse(&s).unwrap().closed.unwrap();
     assert!(closed.iter().any(|z| close(*z, -1.5, 3.7, 1e-6)));
 }

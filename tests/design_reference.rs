@@ -4,16 +4,17 @@
 //! Pole placement (Simon-Mitter, robust) is in design_placement.rs. Tolerances are stated
 //! at each assertion with where they come from.
 
-use flexarm::analysis::{ArmAnalysis, dominant};
-use flexarm::design::bandwidth::{BandwidthOptions, bandwidth};
+use flexarm::design::bandwidth::BandwidthOptions;
 use flexarm::design::failure::cross_gains;
 use flexarm::design::failure::failure_analysis;
 use flexarm::design::lqr::lqr;
 use flexarm::design::sensitivity::{ClosedLoop, default_poles, nonzero_gains, what_if};
-use flexarm::design::sweep::{compare_formulations, linspace, sweep_key};
 use flexarm::design::{DesignError, gain_name, parse_gain_name};
 use flexarm::linalg::{self, C64};
 use flexarm::scenario::{Method, Scenario};
+use flexarm::spectrum::dominant;
+use flexarm::study::bandwidth;
+use flexarm::study::sweep::{compare_formulations, linspace, sweep_key};
 use nalgebra::DMatrix;
 use std::sync::atomic::AtomicBool;
 
@@ -24,7 +25,7 @@ fn example3() -> Scenario {
 
 /// Example 3 with GRG ω = 4, ζ = 0.7 (Table 4.6/4.8): A, B, K.
 fn grg_loop() -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
-    let a = ArmAnalysis::new(&example3()).unwrap();
+    let a = flexarm::study::analyse(&example3()).unwrap();
     (
         a.linear.a.clone(),
         a.linear.b.clone(),
@@ -342,7 +343,7 @@ fn lqr_on_example3() {
     assert!(cl.iter().all(|z| z.re < 0.0));
     let mut s = example3();
     s.control.as_mut().unwrap().method = Method::Lqr;
-    let an = ArmAnalysis::new(&s).unwrap();
+    let an = flexarm::study::analyse(&s).unwrap();
     assert!((an.gains.unwrap() - &l.gains).norm() < 1e-9 * l.gains.norm());
 }
 
@@ -388,7 +389,7 @@ fn bandwidth_grg_example3() {
     l.control.as_mut().unwrap().method = Method::Lqr;
     assert!(matches!(
         bandwidth(&l, BandwidthOptions::default(), &mut |_, _| {}, &never),
-        Err(DesignError::BadInput(_))
+        Err(flexarm::study::StudyError::Design(DesignError::BadInput(_)))
     ));
 }
 
@@ -459,7 +460,7 @@ fn failure_analysis_stable_up_to_omega_c() {
         let w = omega_c * i as f64 / 20.0;
         let mut s = example3();
         s.control.as_mut().unwrap().omega = Some(vec![w, w]);
-        let an = ArmAnalysis::new(&s).unwrap();
+        let an = flexarm::study::analyse(&s).unwrap();
         let k = an.gains.clone().unwrap();
         let rows = failure_analysis(&an.linear.a, &an.linear.b, &k).unwrap();
         assert_eq!(rows.len(), 6);
@@ -503,7 +504,7 @@ fn sweep_omega_and_cancel() {
     assert!(last.max_re < 0.0);
     let stop = AtomicBool::new(true);
     let r = sweep_key(&s, "control.omega", &[1.0], &mut |_, _| {}, &stop);
-    assert_eq!(r, Err(DesignError::Cancelled));
+    assert_eq!(r, Err(flexarm::study::StudyError::Cancelled));
     assert_eq!(parse_gain_name("k110"), Some((0, 9)));
     assert_eq!(gain_name(1, 6), "k27");
     let _ = dominant(&[]);

@@ -18,7 +18,7 @@ fn load(name: &str) -> Scenario {
 
 fn with(s: &Scenario, sets: &[&str]) -> Scenario {
     let sets: Vec<String> = sets.iter().map(|x| x.to_string()).collect();
-    s.with_overrides(&sets).unwrap()
+    s.with_sets(&sets).unwrap()
 }
 
 fn plan(model: Model, integrator: Integrator, t_end: f64, dt: f64, input: Input) -> SimPlan {
@@ -71,7 +71,7 @@ fn energy_is_conserved() {
                 "control.method=\"none\"",
             ],
         );
-        let a = ArmAnalysis::new(&s).unwrap();
+        let a = flexarm::study::analyse(&s).unwrap();
         let dof = 2 * n + 2;
         let mut x = vec![0.0; 2 * dof];
         x[0] = 0.3;
@@ -154,7 +154,7 @@ fn nonlinearity_is_quadratic_in_amplitude() {
             "arm.formulation.preset=\"consistent\"",
         ],
     );
-    let a = ArmAnalysis::new(&s).unwrap();
+    let a = flexarm::study::analyse(&s).unwrap();
     let amps = [1e-3, 2e-3, 4e-3];
     let mut diffs = Vec::new();
     for m in amps {
@@ -196,7 +196,7 @@ fn nonlinearity_is_quadratic_in_amplitude() {
 /// pole needs dt < 2.0e-3).
 #[test]
 fn rk4_is_fourth_order_against_the_exponential() {
-    let a = ArmAnalysis::new(&load("example3.toml")).unwrap();
+    let a = flexarm::study::analyse(&load("example3.toml")).unwrap();
     let input = Input::Impulse {
         joint: Joint::Elbow,
         magnitude: 0.01,
@@ -237,7 +237,7 @@ fn rk4_is_fourth_order_against_the_exponential() {
 /// largest stable step it proposes is indeed stable (h|λ| just below 2.785).
 #[test]
 fn rk4_refuses_an_unstable_step() {
-    let a = ArmAnalysis::new(&load("example3.toml")).unwrap();
+    let a = flexarm::study::analyse(&load("example3.toml")).unwrap();
     let stop = AtomicBool::new(false);
     let p = plan(Model::Nonlinear, Integrator::Rk4, 1.0, 0.01, Input::None);
     match sim::run(&a, &p, &mut |_| {}, &stop) {
@@ -275,7 +275,7 @@ fn fig5_1_settling_time() {
     let s = load("fig5_1.toml");
     let stop = AtomicBool::new(false);
     let mut last = 0.0;
-    let r = sim::simulate(&s, &SimOptions::default(), &mut |f| last = f, &stop).unwrap();
+    let r = flexarm::study::simulate(&s, &SimOptions::default(), &mut |f| last = f, &stop).unwrap();
     assert_eq!(last, 1.0);
     let t: Vec<f64> = r.column("t").unwrap().iter().map(|v| v * w_d(&s)).collect();
     let th2 = r.column("theta2").unwrap();
@@ -296,7 +296,7 @@ fn fig5_1_settling_time() {
 fn fig5_6_double_parabola_reaches_final_angle() {
     let s = load("fig5_6.toml");
     let stop = AtomicBool::new(false);
-    let r = sim::simulate(&s, &SimOptions::default(), &mut |_| {}, &stop).unwrap();
+    let r = flexarm::study::simulate(&s, &SimOptions::default(), &mut |_| {}, &stop).unwrap();
     let th2 = r.column("theta2").unwrap();
     let t = r.column("t").unwrap();
     let end = *th2.last().unwrap();
@@ -320,8 +320,14 @@ fn fig5_6_double_parabola_reaches_final_angle() {
 fn cancel_flag_stops_the_run() {
     let s = load("fig5_1.toml");
     let stop = AtomicBool::new(true);
-    let r = sim::simulate(&s, &SimOptions::default(), &mut |_| {}, &stop);
-    assert!(matches!(r, Err(SimError::Cancelled { .. })), "{r:?}");
+    let r = flexarm::study::simulate(&s, &SimOptions::default(), &mut |_| {}, &stop);
+    assert!(
+        matches!(
+            r,
+            Err(flexarm::study::StudyError::Sim(SimError::Cancelled { .. }))
+        ),
+        "{r:?}"
+    );
 }
 
 /// Every shipped Chapter V scenario runs with its own settings, the arm comes back to rest
@@ -339,7 +345,7 @@ fn shipped_chapter5_scenarios_run() {
         ("fig5_9.toml", "theta2", 0.0),
     ] {
         let s = load(file);
-        let r = sim::simulate(&s, &SimOptions::default(), &mut |_| {}, &stop).unwrap();
+        let r = flexarm::study::simulate(&s, &SimOptions::default(), &mut |_| {}, &stop).unwrap();
         let y = r.column(signal).unwrap();
         let t: Vec<f64> = r.column("t").unwrap().iter().map(|v| v * w_d(&s)).collect();
         let peak = y.iter().map(|v| (v - target).abs()).fold(0.0, f64::max);
@@ -372,7 +378,7 @@ fn shipped_chapter5_scenarios_run() {
             "simulation.dt=1.0e-5",
         ],
     );
-    let r = sim::simulate(&s, &SimOptions::default(), &mut |_| {}, &stop).unwrap();
+    let r = flexarm::study::simulate(&s, &SimOptions::default(), &mut |_| {}, &stop).unwrap();
     let share = r.nonlinear_share_peak().unwrap();
     eprintln!(
         "Fig 5.8 (T = {ts_54a:.3}/w_d): nonlinear share {:.2} % (thesis ~10 %)",
@@ -388,7 +394,7 @@ fn rhs_throughput_report() {
     let s = load("fig5_1.toml");
     let stop = AtomicBool::new(false);
     let t0 = std::time::Instant::now();
-    let r = sim::simulate(&s, &SimOptions::default(), &mut |_| {}, &stop).unwrap();
+    let r = flexarm::study::simulate(&s, &SimOptions::default(), &mut |_| {}, &stop).unwrap();
     let secs = t0.elapsed().as_secs_f64();
     eprintln!(
         "{} RHS evaluations in {secs:.3} s (outputs included): {:.0} per second",

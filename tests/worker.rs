@@ -15,7 +15,7 @@ fn a_long_simulation_is_cancelled_from_the_workbench() {
     // 2000x longer than Fig. 5.1: minutes of RK4 at dt = 2e-5 s.
     let s = Scenario::load(std::path::Path::new(path))
         .unwrap()
-        .with_overrides(&["simulation.t_end=100.0".into()])
+        .with_sets(&["simulation.t_end=100.0"])
         .unwrap();
     let mut app = App::new(s, None);
     let before = app.closed_table.clone();

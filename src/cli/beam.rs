@@ -1,19 +1,18 @@
 //! CLI commands over the transfer-matrix beam: `beam` (poles, zeros, mode shapes) and
 //! `taper` (the constant-I_y family and the normalized-zero design of Girvin 4.4).
 
-use super::{CliError, Format, render};
+use super::{CliError, FlagProblem, Format, Input, render};
 use crate::beam;
-use crate::error::ModelError;
 use crate::model::taper::{self, DesignSpec, Discretization};
-use crate::scenario::Scenario;
 use crate::table::{Cell, Table};
 use clap::Args;
 use serde_json::json;
 
 /// `flexarm beam`.
-pub fn beam_command(s: &Scenario, mode_shapes: bool, format: Format) -> Result<String, CliError> {
-    let a = beam::analyze(s)?;
-    let t = beam::roots_table(s, &a);
+pub fn beam_command(input: &Input, mode_shapes: bool, format: Format) -> Result<String, CliError> {
+    let s = &input.resolved;
+    let a = beam::analyze(input.beam()?)?;
+    let t = beam::roots_table(&s.name, s.units, &a);
     let zeros = a
         .zeros
         .as_ref()
@@ -21,7 +20,7 @@ pub fn beam_command(s: &Scenario, mode_shapes: bool, format: Format) -> Result<S
         .unwrap_or_default();
     let (pattern, swaps) = beam::pattern(&a);
     let shapes = if mode_shapes {
-        a.beam.mode_shapes(&a.poles, 4).map_err(ModelError::from)?
+        a.beam.mode_shapes(&a.poles, 4)?
     } else {
         Vec::new()
     };
@@ -120,8 +119,7 @@ pub fn taper_command(a: &TaperArgs) -> Result<String, CliError> {
         |t: &mut Table, q: &str, v: f64| t.rows.push(vec![Cell::Text(q.into()), Cell::Num(v)]);
     let value = match (a.base_width, a.zero_pole_ratio, a.first_pole) {
         (Some(base), None, None) => {
-            let b = taper::tip_width_for_inertia(a.iy, a.length, base, a.height, a.density)
-                .map_err(ModelError::from)?;
+            let b = taper::tip_width_for_inertia(a.iy, a.length, base, a.height, a.density)?;
             let link = taper::LinearTaper {
                 length: a.length,
                 base_width: base,
@@ -130,8 +128,7 @@ pub fn taper_command(a: &TaperArgs) -> Result<String, CliError> {
                 youngs_modulus: a.youngs_modulus,
                 density: a.density,
             };
-            let (z1, p1, q) = taper::first_zero_pole(&link, a.elements, Discretization::HalfEnd)
-                .map_err(ModelError::from)?;
+            let (z1, p1, q) = taper::first_zero_pole(&link, a.elements, Discretization::HalfEnd)?;
             for (k, v) in [
                 ("base width A", base),
                 ("tip width B", b),
@@ -157,8 +154,7 @@ pub fn taper_command(a: &TaperArgs) -> Result<String, CliError> {
                 discretization: Discretization::HalfEnd,
                 r_min: a.r_min,
                 r_max: a.r_max,
-            })
-            .map_err(ModelError::from)?;
+            })?;
             for (k, v) in [
                 ("ratio R = A/B", d.ratio),
                 ("base width A", d.taper.base_width),
@@ -180,9 +176,13 @@ pub fn taper_command(a: &TaperArgs) -> Result<String, CliError> {
             serde_json::to_value(d).unwrap_or_default()
         }
         _ => {
-            return Err(CliError::Model(ModelError::Missing(
-                "give --base-width (constant-I_y family) or --zero-pole-ratio and --first-pole (normalized-zero design), with --iy".into(),
-            )));
+            return Err(CliError::Flag {
+                flag: "--base-width",
+                problem: FlagProblem::Combination {
+                    advice: "give --base-width (constant-I_y family) or --zero-pole-ratio and \
+                             --first-pole (normalized-zero design), with --iy",
+                },
+            });
         }
     };
     Ok(render(&t, a.format, value))

@@ -1,80 +1,101 @@
 //! CLI commands over the design layer: `sensitivity`, `sweep`, `bandwidth`, `failures`,
 //! `compare` (formulation comparison). Each returns its whole output as a String.
 
-use super::{CliError, Format, render};
+use super::{CliError, FlagProblem, Format, Input, render};
 use crate::analysis::ArmAnalysis;
-use crate::design::{self, DesignError, bandwidth, failure, sensitivity, sweep};
+use crate::design::{self, bandwidth, failure, sensitivity};
 use crate::linalg::C64;
-use crate::scenario::Scenario;
+use crate::study::sweep;
 use crate::table::{Cell, Table};
+use nalgebra::DMatrix;
 use serde_json::json;
 use std::sync::atomic::AtomicBool;
-
-impl From<DesignError> for CliError {
-    fn from(e: DesignError) -> CliError {
-        match e {
-            DesignError::Scenario(s) => CliError::Scenario(s),
-            other => CliError::Model(other.into()),
-        }
-    }
-}
 
 fn parse_list<T>(
     s: &Option<String>,
     f: impl Fn(&str) -> Option<T>,
-    what: &str,
+    flag: &'static str,
+    expected: &'static str,
 ) -> Result<Option<Vec<T>>, CliError> {
     let Some(s) = s else { return Ok(None) };
     s.split(',')
         .map(|w| {
-            f(w.trim()).ok_or_else(|| {
-                CliError::Scenario(crate::error::ScenarioError {
-                    origin: "command line".into(),
-                    line: 0,
-                    column: 0,
-                    key: what.into(),
-                    message: format!("cannot read '{w}'"),
-                })
+            f(w.trim()).ok_or_else(|| CliError::Flag {
+                flag,
+                problem: FlagProblem::Unreadable {
+                    word: w.trim().to_string(),
+                    expected,
+                },
             })
         })
         .collect::<Result<Vec<T>, CliError>>()
         .map(Some)
 }
 
+/// The controller's gains, or exit 2: the command needs a `[control]` section.
+fn controller_gains(input: &Input, a: &ArmAnalysis) -> Result<DMatrix<f64>, CliError> {
+    a.gains.clone().ok_or_else(|| CliError::NoSection {
+        origin: input.origin.clone(),
+        section: "control",
+        why: "this command studies the closed loop: give a [control] section (or --set \
+              control.method=...)",
+    })
+}
+
 /// `flexarm sensitivity`: ∂λ/∂k for chosen closed-loop poles (1-based) and gains (k17…).
 pub fn sensitivity(
-    s: &Scenario,
+    input: &Input,
     poles: &Option<String>,
     gains: &Option<String>,
     format: Format,
 ) -> Result<String, CliError> {
-    let a = ArmAnalysis::new(s)?;
-    let k = a.gains.clone().ok_or_else(|| {
-        CliError::Model(crate::error::ModelError::Missing(
-            "the scenario has no controller: sensitivities to gains need [control]".into(),
-        ))
-    })?;
+    let s = &input.resolved;
+    let a = input.arm()?;
+    let k = controller_gains(input, &a)?;
     let cl = sensitivity::ClosedLoop::new(&a.linear.a, &a.linear.b, &k)?;
     let n = cl.values().len();
     let poles = match parse_list(
         poles,
-        |w| w.parse::<usize>().ok().filter(|&i| i >= 1 && i <= n),
+        |w| w.parse::<usize>().ok(),
         "--poles",
+        "a 1-based pole index",
     )? {
-        Some(p) => p.into_iter().map(|i| i - 1).collect(),
+        Some(p) => {
+            for &i in &p {
+                if i < 1 || i > n {
+                    return Err(CliError::Flag {
+                        flag: "--poles",
+                        problem: FlagProblem::NoSuchRow {
+                            what: "pole",
+                            index: i,
+                            len: n,
+                        },
+                    });
+                }
+            }
+            p.into_iter().map(|i| i - 1).collect()
+        }
         None => sensitivity::default_poles(cl.values()),
     };
-    let gains = match parse_list(gains, design::parse_gain_name, "--gains")? {
+    let gains = match parse_list(
+        gains,
+        design::parse_gain_name,
+        "--gains",
+        "a gain name k{input}{state}, e.g. k17",
+    )? {
         Some(g) => g,
         None => sensitivity::nonzero_gains(&k),
     };
     for &(i, j) in &gains {
         if i >= k.nrows() || j >= k.ncols() {
-            return Err(CliError::Model(crate::error::ModelError::Missing(format!(
-                "gain {} does not exist for a {}-state model",
-                design::gain_name(i, j),
-                k.ncols()
-            ))));
+            return Err(CliError::Flag {
+                flag: "--gains",
+                problem: FlagProblem::NoSuchRow {
+                    what: "gain state",
+                    index: j + 1,
+                    len: k.ncols(),
+                },
+            });
         }
     }
     let entries = cl.table(&poles, &gains);
@@ -120,23 +141,38 @@ pub fn sensitivity(
     Ok(render(&t, format, json!({ "entries": entries })))
 }
 
+/// The most points a sweep computes (each one eigen-decomposition; 10⁶ take ~20 s).
+pub const MAX_SWEEP_STEPS: usize = 1_000_000;
+
 /// `flexarm sweep`: root locus of the dominant poles against a scenario key.
 pub fn sweep(
-    s: &Scenario,
+    input: &Input,
     param: &str,
     from: f64,
     to: f64,
     steps: usize,
     format: Format,
 ) -> Result<String, CliError> {
-    if steps < 1 || !from.is_finite() || !to.is_finite() {
-        return Err(CliError::Model(crate::error::ModelError::Missing(
-            "sweep needs finite --from, --to and --steps >= 1".into(),
-        )));
+    if steps < 1 {
+        return Err(CliError::Flag {
+            flag: "--steps",
+            problem: FlagProblem::TooSmall { min: 1, got: steps },
+        });
     }
+    if steps > MAX_SWEEP_STEPS {
+        return Err(CliError::Flag {
+            flag: "--steps",
+            problem: FlagProblem::TooLarge {
+                max: MAX_SWEEP_STEPS,
+                got: steps,
+            },
+        });
+    }
+    input.arm()?;
+    let s = &input.resolved;
     let values = sweep::linspace(from, to, steps);
     let cancel = AtomicBool::new(false);
-    let points = sweep::sweep_key(s, param, &values, &mut |_, _| {}, &cancel)?;
+    let points = sweep::sweep_key(&input.scenario, param, &values, &mut |_, _| {}, &cancel)?;
     let mut t = Table::new(
         format!(
             "root locus against {param}: {} ({})",
@@ -174,13 +210,15 @@ pub fn sweep(
 }
 
 /// `flexarm bandwidth`: the thesis's arm bandwidth (sec. 4.3) for grg / rigid-diagonal.
-pub fn bandwidth(s: &Scenario, threshold: f64, format: Format) -> Result<String, CliError> {
+pub fn bandwidth(input: &Input, threshold: f64, format: Format) -> Result<String, CliError> {
+    let s = &input.resolved;
+    let a = input.arm()?;
     let opts = bandwidth::BandwidthOptions {
         threshold,
         ..Default::default()
     };
     let cancel = AtomicBool::new(false);
-    let b = bandwidth::bandwidth(s, opts, &mut |_, _| {}, &cancel)?;
+    let b = bandwidth::bandwidth(&a.arm, &a.linear, &s.control, opts, &mut |_, _| {}, &cancel)?;
     let mut t = Table::new(
         format!(
             "arm bandwidth (damping >= {threshold}): {} ({})",
@@ -219,13 +257,10 @@ pub fn bandwidth(s: &Scenario, threshold: f64, format: Format) -> Result<String,
 }
 
 /// `flexarm failures`: each cross-joint gain cut alone and all together (thesis 6.6).
-pub fn failures(s: &Scenario, format: Format) -> Result<String, CliError> {
-    let a = ArmAnalysis::new(s)?;
-    let k = a.gains.clone().ok_or_else(|| {
-        CliError::Model(crate::error::ModelError::Missing(
-            "the scenario has no controller".into(),
-        ))
-    })?;
+pub fn failures(input: &Input, format: Format) -> Result<String, CliError> {
+    let s = &input.resolved;
+    let a = input.arm()?;
+    let k = controller_gains(input, &a)?;
     let cases = failure::failure_analysis(&a.linear.a, &a.linear.b, &k)?;
     let mut t = Table::new(
         format!("cross-joint gain failures: {} ({})", s.name, s.units.name()),
@@ -237,7 +272,7 @@ pub fn failures(s: &Scenario, format: Format) -> Result<String, CliError> {
             ("dominant 2", ""),
         ],
     );
-    let fmt = |p: Option<&crate::analysis::Pole>| {
+    let fmt = |p: Option<&crate::spectrum::Pole>| {
         p.map(|p| Cell::Text(crate::linalg::fmt_c(C64::new(p.re, p.im))))
             .unwrap_or(Cell::Empty)
     };
@@ -258,8 +293,10 @@ pub fn failures(s: &Scenario, format: Format) -> Result<String, CliError> {
 }
 
 /// `flexarm compare`: the same controller in the 1974 and the consistent formulation.
-pub fn compare(s: &Scenario, format: Format) -> Result<String, CliError> {
-    let [old, new] = sweep::compare_formulations(s)?;
+pub fn compare(input: &Input, format: Format) -> Result<String, CliError> {
+    input.arm()?;
+    let s = &input.resolved;
+    let [old, new] = sweep::compare_formulations(&input.scenario)?;
     let mut t = Table::new(
         format!("formulations compared: {} ({})", s.name, s.units.name()),
         &[("pole", ""), ("maizza-neto-1974", ""), ("consistent", "")],
@@ -276,7 +313,7 @@ pub fn compare(s: &Scenario, format: Format) -> Result<String, CliError> {
     }
     let rows = |r: &sweep::FormulationResult| {
         json!({"formulation": r.formulation, "dominant": r.dominant, "max_re": r.max_re,
-               "poles": crate::analysis::pole_rows(&r.poles)})
+               "poles": crate::spectrum::pole_rows(&r.poles)})
     };
     Ok(render(
         &t,

@@ -3,9 +3,10 @@
 //! (to stdout, or atomically to `--out`) and maps errors to exit codes: 1 when a
 //! computation cannot be done, 2 for a bad command line or scenario.
 
-use crate::analysis::{self, ArmAnalysis, Loop};
+use crate::analysis::{self, ArmAnalysis};
 use crate::error::{ModelError, ScenarioError};
-use crate::scenario::Scenario;
+use crate::scenario::{Override, Resolved, Scenario};
+use crate::spectrum::{self, Loop};
 use crate::table::{Cell, Table};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use serde_json::json;
@@ -162,87 +163,233 @@ pub enum LoopArg {
     Closed,
 }
 
-/// Why a command failed, with its exit code.
-#[derive(Debug, thiserror::Error)]
-pub enum CliError {
-    /// Exit code 2.
-    #[error("{0}")]
-    Scenario(#[from] ScenarioError),
-    /// Exit code 1.
-    #[error("{0}")]
-    Model(#[from] ModelError),
-    /// Exit code 1: output could not be written.
-    #[error("{0}")]
-    Io(String),
+/// What is wrong with a command-line flag.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum FlagProblem {
+    /// NaN or infinite.
+    #[error("must be a finite number (got {value})")]
+    NotFinite {
+        /// The value given.
+        value: f64,
+    },
+    /// A count below its minimum.
+    #[error("must be at least {min} (got {got})")]
+    TooSmall {
+        /// The smallest allowed.
+        min: usize,
+        /// Given.
+        got: usize,
+    },
+    /// A count above its maximum.
+    #[error("must be at most {max} (got {got})")]
+    TooLarge {
+        /// The largest allowed.
+        max: usize,
+        /// Given.
+        got: usize,
+    },
+    /// A word of a list that cannot be read.
+    #[error("cannot read '{word}': expected {expected}")]
+    Unreadable {
+        /// The word.
+        word: String,
+        /// What was expected.
+        expected: &'static str,
+    },
+    /// An index past the end of a table.
+    #[error("{what} {index} does not exist (the table has {len})")]
+    NoSuchRow {
+        /// "pole" or "gain".
+        what: &'static str,
+        /// The 1-based index given.
+        index: usize,
+        /// Rows available.
+        len: usize,
+    },
+    /// Flags that do not go together.
+    #[error("{advice}")]
+    Combination {
+        /// What to give.
+        advice: &'static str,
+    },
+    /// A bad `--set` argument.
+    #[error(transparent)]
+    Override(#[from] crate::error::OverrideError),
 }
 
-impl CliError {
-    /// The process exit code.
-    pub fn exit_code(&self) -> i32 {
-        match self {
-            CliError::Scenario(_) => 2,
-            CliError::Model(_) | CliError::Io(_) => 1,
+/// Why a command failed; [`CliError::exit_code`] says 2 (the input is wrong) or 1 (the
+/// computation could not be done), by type.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    /// The scenario breaks a rule (exit 2).
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    /// A command of one system run on the other (exit 2).
+    #[error("{origin}: this command needs {needs} scenario, and the file describes {has}")]
+    WrongSystem {
+        /// The scenario file.
+        origin: String,
+        /// "an [arm]" or "a [beam]".
+        needs: &'static str,
+        /// "an arm" or "a beam".
+        has: &'static str,
+    },
+    /// The scenario lacks the section the command needs (exit 2).
+    #[error("{origin}: {section}: missing: {why}")]
+    NoSection {
+        /// The scenario file.
+        origin: String,
+        /// The section, e.g. `simulation`.
+        section: &'static str,
+        /// What the command needs it for.
+        why: &'static str,
+    },
+    /// A bad command-line flag (exit 2).
+    #[error("{flag}: {problem}")]
+    Flag {
+        /// The flag, e.g. `--steps`.
+        flag: &'static str,
+        /// What is wrong.
+        problem: FlagProblem,
+    },
+    /// The model cannot be built (exit 1).
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// A design or design study failed (exit 1).
+    #[error(transparent)]
+    Design(#[from] crate::design::DesignError),
+    /// A simulation failed (exit 1).
+    #[error(transparent)]
+    Sim(#[from] crate::sim::SimError),
+    /// A beam search failed (exit 1).
+    #[error(transparent)]
+    Beam(#[from] crate::model::tmm::BeamError),
+    /// A study failed at some point (exit 1; a rule broken by a study value is exit 2).
+    #[error(transparent)]
+    Study(crate::study::StudyError),
+    /// Output could not be written (exit 1).
+    #[error(transparent)]
+    Write(#[from] crate::io::WriteError),
+}
+
+impl From<crate::study::StudyError> for CliError {
+    fn from(e: crate::study::StudyError) -> CliError {
+        match e {
+            crate::study::StudyError::Scenario(s) => CliError::Scenario(s),
+            other => CliError::Study(other),
         }
     }
 }
 
-/// Load a scenario and apply the `--set` overrides.
-pub fn load(path: &Path, sets: &[String]) -> Result<Scenario, ScenarioError> {
-    Scenario::load(path)?.with_overrides(sets)
+impl CliError {
+    /// The process exit code: 2 for wrong input, 1 for a computation that failed.
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            CliError::Scenario(_)
+            | CliError::WrongSystem { .. }
+            | CliError::NoSection { .. }
+            | CliError::Flag { .. } => 2,
+            CliError::Model(_)
+            | CliError::Design(_)
+            | CliError::Sim(_)
+            | CliError::Beam(_)
+            | CliError::Study(_)
+            | CliError::Write(_) => 1,
+        }
+    }
 }
 
-/// Write `text` to `path` atomically: a temporary file beside it, then rename.
-pub fn write_atomic(path: &Path, text: &str) -> Result<(), CliError> {
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().to_string())
-        .unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
-    std::fs::write(&tmp, text)
-        .and_then(|_| std::fs::rename(&tmp, path))
-        .map_err(|e| {
-            let _ = std::fs::remove_file(&tmp);
-            CliError::Io(format!("cannot write {}: {e}", path.display()))
+/// A scenario as a command uses it: where it came from, the document, the resolved values.
+#[derive(Debug, Clone)]
+pub struct Input {
+    /// The file as given on the command line.
+    pub origin: String,
+    /// The document's values (after the overrides).
+    pub scenario: Scenario,
+    /// Everything resolved.
+    pub resolved: Resolved,
+}
+
+impl Input {
+    /// The analysed arm (model, linearization, controller, poles); exit 2 on a beam file.
+    pub fn arm(&self) -> Result<ArmAnalysis, CliError> {
+        let p = self.resolved.arm().ok_or_else(|| CliError::WrongSystem {
+            origin: self.origin.clone(),
+            needs: "an [arm]",
+            has: "a beam",
+        })?;
+        Ok(ArmAnalysis::new(p, &self.resolved.control)?)
+    }
+
+    /// The beam chain; exit 2 on an arm file.
+    pub fn beam(&self) -> Result<&crate::model::beam_chain::BeamChain, CliError> {
+        self.resolved.beam().ok_or_else(|| CliError::WrongSystem {
+            origin: self.origin.clone(),
+            needs: "a [beam]",
+            has: "an arm",
         })
+    }
+}
+
+/// Parse `--set KEY=VALUE` arguments.
+pub fn overrides(sets: &[String]) -> Result<Vec<Override>, CliError> {
+    sets.iter()
+        .map(|s| {
+            Override::parse(s).map_err(|e| CliError::Flag {
+                flag: "--set",
+                problem: e.into(),
+            })
+        })
+        .collect()
+}
+
+/// Load a scenario, apply every override together, resolve.
+pub fn load(path: &Path, sets: &[Override]) -> Result<Input, CliError> {
+    let l = crate::scenario::load(path, sets)?;
+    Ok(Input {
+        origin: path.display().to_string(),
+        scenario: l.scenario,
+        resolved: l.resolved,
+    })
+}
+
+fn load_common(c: &Common) -> Result<Input, CliError> {
+    load(&c.scenario, &overrides(&c.sets)?)
+}
+
+/// A finite number given for `flag`.
+pub fn finite_flag(flag: &'static str, value: f64) -> Result<f64, CliError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(CliError::Flag {
+            flag,
+            problem: FlagProblem::NotFinite { value },
+        })
+    }
 }
 
 /// Run a non-interactive command; returns (output text, --out path).
 pub fn execute(cmd: &Command) -> Result<(String, Option<PathBuf>), CliError> {
+    let out = |c: &Common| c.out.clone();
     match cmd {
-        Command::Check(c) => Ok((
-            check(&load(&c.scenario, &c.sets)?, c.format)?,
-            c.out.clone(),
-        )),
+        Command::Check(c) => Ok((check(&load_common(c)?, c.format)?, out(c))),
         Command::Poles { common: c, which } => {
-            let s = load(&c.scenario, &c.sets)?;
-            let which = which.map(|w| {
-                if w == LoopArg::Open {
-                    Loop::Open
-                } else {
-                    Loop::Closed
-                }
+            let which = which.map(|w| match w {
+                LoopArg::Open => Loop::Open,
+                LoopArg::Closed => Loop::Closed,
             });
-            Ok((poles(&s, which, c.format)?, c.out.clone()))
+            Ok((poles(&load_common(c)?, which, c.format)?, out(c)))
         }
-        Command::Gains(c) => Ok((
-            gains(&load(&c.scenario, &c.sets)?, c.format)?,
-            c.out.clone(),
-        )),
+        Command::Gains(c) => Ok((gains(&load_common(c)?, c.format)?, out(c))),
         Command::Sensitivity {
             common: c,
             poles,
             gains,
-        } => {
-            let s = load(&c.scenario, &c.sets)?;
-            Ok((
-                design::sensitivity(&s, poles, gains, c.format)?,
-                c.out.clone(),
-            ))
-        }
+        } => Ok((
+            design::sensitivity(&load_common(c)?, poles, gains, c.format)?,
+            out(c),
+        )),
         Command::Sweep {
             common: c,
             param,
@@ -250,37 +397,33 @@ pub fn execute(cmd: &Command) -> Result<(String, Option<PathBuf>), CliError> {
             to,
             steps,
         } => {
-            let s = load(&c.scenario, &c.sets)?;
+            let from = finite_flag("--from", *from)?;
+            let to = finite_flag("--to", *to)?;
+            let input = load_common(c)?;
             Ok((
-                design::sweep(&s, param, *from, *to, *steps, c.format)?,
-                c.out.clone(),
+                design::sweep(&input, param, from, to, *steps, c.format)?,
+                out(c),
             ))
         }
         Command::Bandwidth {
             common: c,
             threshold,
         } => {
-            let s = load(&c.scenario, &c.sets)?;
-            Ok((design::bandwidth(&s, *threshold, c.format)?, c.out.clone()))
+            let threshold = finite_flag("--threshold", *threshold)?;
+            Ok((
+                design::bandwidth(&load_common(c)?, threshold, c.format)?,
+                out(c),
+            ))
         }
-        Command::Failures(c) => Ok((
-            design::failures(&load(&c.scenario, &c.sets)?, c.format)?,
-            c.out.clone(),
-        )),
-        Command::Compare(c) => Ok((
-            design::compare(&load(&c.scenario, &c.sets)?, c.format)?,
-            c.out.clone(),
-        )),
+        Command::Failures(c) => Ok((design::failures(&load_common(c)?, c.format)?, out(c))),
+        Command::Compare(c) => Ok((design::compare(&load_common(c)?, c.format)?, out(c))),
         Command::Beam {
             common: c,
             mode_shapes,
-        } => {
-            let s = load(&c.scenario, &c.sets)?;
-            Ok((
-                beam::beam_command(&s, *mode_shapes, c.format)?,
-                c.out.clone(),
-            ))
-        }
+        } => Ok((
+            beam::beam_command(&load_common(c)?, *mode_shapes, c.format)?,
+            out(c),
+        )),
         Command::Taper(a) => Ok((beam::taper_command(a)?, None)),
         Command::Simulate(a) => Ok((sim::simulate_command(a)?, a.out.clone())),
         Command::Completions { shell } => {
@@ -289,9 +432,7 @@ pub fn execute(cmd: &Command) -> Result<(String, Option<PathBuf>), CliError> {
             clap_complete::generate(*shell, &mut Cli::command(), "flexarm", &mut buf);
             Ok((String::from_utf8_lossy(&buf).into_owned(), None))
         }
-        Command::Tui { .. } | Command::Script { .. } => {
-            Err(CliError::Io("the workbench is started by main".into()))
-        }
+        Command::Tui { .. } | Command::Script { .. } => Ok((String::new(), None)),
     }
 }
 
@@ -307,39 +448,43 @@ pub(crate) fn render(t: &Table, format: Format, json: serde_json::Value) -> Stri
 }
 
 /// `flexarm poles`.
-pub fn poles(s: &Scenario, which: Option<Loop>, format: Format) -> Result<String, CliError> {
-    let a = ArmAnalysis::new(s)?;
+pub fn poles(input: &Input, which: Option<Loop>, format: Format) -> Result<String, CliError> {
+    let s = &input.resolved;
+    let a = input.arm()?;
     let which = which.unwrap_or(if a.closed.is_some() {
         Loop::Closed
     } else {
         Loop::Open
     });
     let values = a.poles(which)?;
-    let t = analysis::pole_table(s, values, which, &analysis::formulation_label(&a.params));
+    let t = spectrum::pole_table(
+        &s.name,
+        s.units,
+        values,
+        which,
+        &analysis::formulation_label(&a.params),
+    );
     let json = json!({
         "scenario": s.name,
         "units": s.units.name(),
         "loop": which.name(),
         "formulation": analysis::formulation_label(&a.params),
-        "poles": analysis::pole_rows(values),
+        "poles": spectrum::pole_rows(values),
     });
     Ok(render(&t, format, json))
 }
 
 /// `flexarm gains`: the 2 × n matrix in the scenario's units.
-pub fn gains(s: &Scenario, format: Format) -> Result<String, CliError> {
-    let a = ArmAnalysis::new(s)?;
+pub fn gains(input: &Input, format: Format) -> Result<String, CliError> {
+    let s = &input.resolved;
+    let a = input.arm()?;
     let names = a.params.state_names();
     let dof = a.params.dof();
     let k = a
         .gains
         .clone()
         .unwrap_or_else(|| nalgebra::DMatrix::zeros(2, names.len()));
-    let method = s
-        .control
-        .as_ref()
-        .map(|c| c.method.name())
-        .unwrap_or("none");
+    let method = s.control.method().name();
     let mut cols: Vec<(&str, &str)> = vec![("input", "")];
     cols.extend(names.iter().map(|n| (n.as_str(), "")));
     let mut t = Table::new(
@@ -362,14 +507,15 @@ pub fn gains(s: &Scenario, format: Format) -> Result<String, CliError> {
 }
 
 /// `flexarm check`: the resolved scenario and its derived quantities.
-pub fn check(s: &Scenario, format: Format) -> Result<String, CliError> {
+pub fn check(input: &Input, format: Format) -> Result<String, CliError> {
+    let s = &input.resolved;
     let mut t = Table::new(
         format!("check: {} ({}) - valid", s.name, s.units.name()),
         &[("quantity", ""), ("value", ""), ("unit", "")],
     );
     let mut json = json!({"scenario": s.name, "units": s.units.name(), "valid": true});
-    if s.arm.is_some() {
-        let p = s.arm_params()?;
+    if let Some(p) = s.arm() {
+        let p = p.clone();
         let internal = if s.units == crate::units::UnitSystem::English {
             "si"
         } else {

@@ -1,11 +1,10 @@
 //! `flexarm simulate`: the scenario's `[simulation]` run to its end; CSV (the columns of
 //! spec/cli.md), JSON, or a text summary with an optional ASCII chart (`--plot SIGNAL`).
 
-use super::{CliError, Format};
-use crate::error::ModelError;
-use crate::scenario::Scenario;
-use crate::sim::{self, Integrator, Model, SimOptions, SimResult};
-use clap::Args;
+use super::{CliError, Format, Input};
+use crate::scenario::Override;
+use crate::sim::{self, Integrator, Model, SimResult};
+use clap::{Args, ValueEnum};
 use serde_json::json;
 use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
@@ -27,65 +26,53 @@ pub struct SimArgs {
     /// Draw this column against time as an ASCII chart (text format), e.g. theta2.
     #[arg(long)]
     pub plot: Option<String>,
-    /// Override the model: nonlinear | linear.
-    #[arg(long)]
-    pub model: Option<String>,
-    /// Override the integrator: rk4 | dopri5 | dop853 | exact.
-    #[arg(long)]
-    pub integrator: Option<String>,
+    /// Override the model.
+    #[arg(long, value_enum)]
+    pub model: Option<Model>,
+    /// Override the integrator.
+    #[arg(long, value_enum)]
+    pub integrator: Option<Integrator>,
 }
 
-fn sim_error(e: sim::SimError) -> CliError {
-    match e {
-        sim::SimError::BadSetting { key, message } => {
-            CliError::Scenario(crate::error::ScenarioError {
-                origin: "simulation".into(),
-                line: 0,
-                column: 0,
-                key: format!("simulation.{key}"),
-                message,
-            })
-        }
-        other => CliError::Model(ModelError::Unsupported(other.to_string())),
+/// The `--model` and `--integrator` flags as overrides of `[simulation]`, so that they are
+/// checked with the scenario's other rules (`exact` with `nonlinear` is refused at load).
+pub fn flag_overrides(model: Option<Model>, integrator: Option<Integrator>) -> Vec<Override> {
+    let mut out = Vec::new();
+    if let Some(m) = model {
+        let name = m
+            .to_possible_value()
+            .map(|v| v.get_name().to_string())
+            .unwrap_or_default();
+        out.push(Override::new(
+            "simulation.model",
+            format!("\"{name}\""),
+            format!("--model {name}"),
+        ));
     }
+    if let Some(i) = integrator {
+        out.push(Override::new(
+            "simulation.integrator",
+            format!("\"{}\"", i.name()),
+            format!("--integrator {}", i.name()),
+        ));
+    }
+    out
 }
 
-/// Resolve the CLI overrides into simulator options.
-pub fn options(model: Option<&str>, integrator: Option<&str>) -> Result<SimOptions, CliError> {
-    let bad = |k: &str, v: &str| {
-        CliError::Scenario(crate::error::ScenarioError {
-            origin: "command line".into(),
-            line: 0,
-            column: 0,
-            key: k.into(),
-            message: format!("unknown value '{v}'"),
-        })
-    };
-    let model = match model {
-        None => None,
-        Some("nonlinear") => Some(Model::Nonlinear),
-        Some("linear") => Some(Model::Linear),
-        Some(o) => return Err(bad("--model", o)),
-    };
-    let integrator = match integrator {
-        None => None,
-        Some("rk4") => Some(Integrator::Rk4),
-        Some("dopri5") => Some(Integrator::Dopri5),
-        Some("dop853") => Some(Integrator::Dop853),
-        Some("exact") => Some(Integrator::Exact),
-        Some(o) => return Err(bad("--integrator", o)),
-    };
-    Ok(SimOptions {
-        model,
-        integrator,
-        ..Default::default()
-    })
-}
-
-/// Run a scenario's simulation.
-pub fn run(s: &Scenario, opts: &SimOptions) -> Result<SimResult, CliError> {
+/// Run a scenario's simulation: exit 2 without a `[simulation]` section or on a beam.
+pub fn run(input: &Input) -> Result<SimResult, CliError> {
+    let plan = input
+        .resolved
+        .simulation
+        .as_ref()
+        .ok_or_else(|| CliError::NoSection {
+            origin: input.origin.clone(),
+            section: "simulation",
+            why: "simulate runs the scenario's [simulation] section (see scenarios/fig5_1.toml)",
+        })?;
+    let a = input.arm()?;
     let cancel = AtomicBool::new(false);
-    sim::simulate(s, opts, &mut |_| {}, &cancel).map_err(sim_error)
+    Ok(sim::run(&a, plan, &mut |_| {}, &cancel)?)
 }
 
 fn csv(r: &SimResult) -> String {
@@ -101,9 +88,9 @@ fn csv(r: &SimResult) -> String {
 
 /// A few lines that summarize a run: settling of θ2 (2 % band of its travel), energy
 /// change, the nonlinear share, integrator statistics.
-pub fn summary(s: &Scenario, r: &SimResult) -> Vec<(String, String)> {
+pub fn summary(name: &str, r: &SimResult) -> Vec<(String, String)> {
     let mut out = vec![
-        ("scenario".into(), s.name.clone()),
+        ("scenario".into(), name.to_string()),
         ("run".into(), r.label.clone()),
         ("samples".into(), r.rows.len().to_string()),
         ("rhs evaluations".into(), r.stats.rhs_evals.to_string()),
@@ -145,21 +132,26 @@ pub fn summary(s: &Scenario, r: &SimResult) -> Vec<(String, String)> {
 
 /// `flexarm simulate`.
 pub fn simulate_command(a: &SimArgs) -> Result<String, CliError> {
-    let s = super::load(&a.scenario, &a.sets)?;
-    let opts = options(a.model.as_deref(), a.integrator.as_deref())?;
-    let r = run(&s, &opts)?;
+    let mut sets = super::overrides(&a.sets)?;
+    sets.extend(flag_overrides(a.model, a.integrator));
+    let input = super::load(&a.scenario, &sets)?;
+    let name = &input.resolved.name;
+    let r = run(&input)?;
     if let Some(sig) = &a.plot
         && r.column(sig).is_none()
     {
-        return Err(CliError::Model(ModelError::Missing(format!(
-            "--plot: no column '{sig}'; columns: {}",
-            r.header().join(", ")
-        ))));
+        return Err(CliError::Flag {
+            flag: "--plot",
+            problem: super::FlagProblem::Unreadable {
+                word: sig.clone(),
+                expected: "a column of the simulation (see the CSV header)",
+            },
+        });
     }
     match a.format {
         Format::Csv => Ok(csv(&r)),
         Format::Json => {
-            let sum: serde_json::Map<String, serde_json::Value> = summary(&s, &r)
+            let sum: serde_json::Map<String, serde_json::Value> = summary(name, &r)
                 .into_iter()
                 .map(|(k, v)| (k, json!(v)))
                 .collect();
@@ -171,7 +163,7 @@ pub fn simulate_command(a: &SimArgs) -> Result<String, CliError> {
         }
         Format::Text => {
             let mut out = String::new();
-            for (k, v) in summary(&s, &r) {
+            for (k, v) in summary(name, &r) {
                 out.push_str(&format!("{k:<40} {v}\n"));
             }
             if let Some(sig) = &a.plot

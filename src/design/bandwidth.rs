@@ -10,11 +10,12 @@
 //! whole arm as one uniform beam, ω_c = 1.8751² sqrt(EI1/(μ l⁴)) = 3.516 sqrt(EI1/(μ l⁴)),
 //! l = l1 + l2, μ = (m1 + m2)/l (eq. 4.15, errata: l⁴ not l³). Units: rad/s (w_d).
 
-use super::{DesignError, max_re, pole_at};
-use crate::analysis::Pole;
-use crate::linalg::C64;
+use super::{ControllerSpec, DesignError};
+use crate::linalg::{C64, EigenWorkspace, eigenvalues_in};
 use crate::model::arm::ArmParams;
-use crate::scenario::{Method, Scenario};
+use crate::model::twolink::{Linear, TwoLink};
+use crate::spectrum::{Pole, max_re, pole_at};
+use nalgebra::DMatrix;
 use serde::Serialize;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -66,6 +67,17 @@ pub struct Bandwidth {
     pub dominant: Vec<Pole>,
 }
 
+/// `steps` values from `from` to `to` inclusive (one value `from` when steps is 1).
+pub fn linspace(from: f64, to: f64, steps: usize) -> Vec<f64> {
+    match steps {
+        0 => Vec::new(),
+        1 => vec![from],
+        _ => (0..steps)
+            .map(|i| from + (to - from) * i as f64 / (steps - 1) as f64)
+            .collect(),
+    }
+}
+
 /// ω_c = 1.8751² sqrt(EI1/(μ l⁴)) of the arm (uniform-beam equivalent, link 1's EI).
 pub fn clamped_free_frequency(p: &ArmParams) -> f64 {
     let [l1, l2] = p.links;
@@ -96,16 +108,21 @@ fn judge(poles: &[C64], threshold: f64) -> (bool, f64) {
     (ok, dom.iter().map(|&i| poles[i].norm()).fold(0.0, f64::max))
 }
 
-/// Arm bandwidth of a grg or rigid-diagonal scenario. `progress(done, total)` counts grid
-/// points and bisection steps; `cancel` stops with [`DesignError::Cancelled`].
+/// Arm bandwidth of a GRG or rigid-diagonal design on the linearized arm `lin` of `arm`:
+/// the design ω is swept (both joints equal, ζ and the design angle as in `spec`).
+/// `progress(done, total)` counts grid points and bisection steps; `cancel` stops with
+/// [`DesignError::Cancelled`].
 pub fn bandwidth(
-    s: &Scenario,
+    arm: &TwoLink,
+    lin: &Linear,
+    spec: &ControllerSpec,
     opts: BandwidthOptions,
     progress: &mut dyn FnMut(usize, usize),
     cancel: &AtomicBool,
 ) -> Result<Bandwidth, DesignError> {
-    let method = s.control.as_ref().map(|c| c.method).unwrap_or(Method::None);
-    if !matches!(method, Method::Grg | Method::RigidDiagonal) {
+    let method = spec.method();
+    let mut spec = spec.clone();
+    if spec.rigid_mut().is_none() {
         return Err(DesignError::BadInput(format!(
             "bandwidth sweeps the rigid design frequency control.omega: it needs method \"grg\" or \
              \"rigid-diagonal\", not \"{}\"",
@@ -117,21 +134,33 @@ pub fn bandwidth(
             "bandwidth sweep needs 0 < from < to and steps >= 2".into(),
         ));
     }
-    let omega_c = clamped_free_frequency(&s.arm_params()?);
+    let omega_c = clamped_free_frequency(&arm.params);
     let total = opts.steps + opts.bisections;
     let mut done = 0;
+    let n = lin.a.nrows();
+    let mut ws = EigenWorkspace::new(n);
+    let mut k = DMatrix::zeros(2, n);
+    let mut bk = DMatrix::zeros(n, n);
+    let mut closed = lin.a.clone();
     let mut eval = |w: f64| -> Result<(bool, f64, Vec<C64>), DesignError> {
         if cancel.load(Ordering::Relaxed) {
             return Err(DesignError::Cancelled);
         }
-        let poles =
-            super::sweep::scenario_poles(&super::sweep::with_value(s, "control.omega", w)?)?;
+        if let Some(r) = spec.rigid_mut() {
+            r.omega = [w, w];
+        }
+        super::controller_into(&spec, arm, &mut k)?;
+        // A + (B K), as the analysis of a scenario with this ω forms it.
+        lin.b.mul_to(&k, &mut bk);
+        closed.zip_zip_apply(&lin.a, &bk, |c, a, p| *c = a + p);
+        let mut poles = Vec::with_capacity(n);
+        eigenvalues_in(&mut ws, &closed, &mut poles)?;
         let (ok, mag) = judge(&poles, opts.threshold);
         done += 1;
         progress(done, total);
         Ok((ok, mag, poles))
     };
-    let grid = super::sweep::linspace(opts.from * omega_c, opts.to * omega_c, opts.steps);
+    let grid = linspace(opts.from * omega_c, opts.to * omega_c, opts.steps);
     let mut best: Option<(f64, f64, Vec<C64>)> = None;
     let mut boundary: Option<(f64, f64)> = None;
     let mut prev_ok: Option<f64> = None;

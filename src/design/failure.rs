@@ -4,9 +4,9 @@
 //! cross rate gains K[0, dof+1] (k18 with 2 modes per link), K[1, dof] (k27) is cut alone,
 //! then all together, and the closed loop is recomputed. Poles in rad/s (units of w_d).
 
-use super::{DesignError, dominant_rows, gain_name, max_re};
-use crate::analysis::Pole;
+use super::{DesignError, gain_name};
 use crate::linalg;
+use crate::spectrum::{Pole, dominant_rows, max_re};
 use nalgebra::DMatrix;
 use serde::Serialize;
 

@@ -160,7 +160,7 @@ pub fn lqr(
     if closed.iter().any(|z| z.re >= 0.0) {
         return Err(DesignError::NoStabilizingSolution(format!(
             "the computed gains leave a closed-loop pole at re = {:.3e}",
-            super::max_re(&closed)
+            crate::spectrum::max_re(&closed)
         )));
     }
     Ok(Lqr {

@@ -20,19 +20,18 @@ pub mod lqr;
 pub mod robust;
 pub mod sensitivity;
 pub mod simon_mitter;
-pub mod sweep;
+pub mod spec;
 
-use crate::analysis::Pole;
-use crate::error::{ModelError, ScenarioError};
-use crate::linalg::{C64, LinalgError};
+pub use spec::{AngleFeedback, BaseKind, ControllerSpec, Method, RigidDesign, ShiftBase};
+
+use crate::error::ModelError;
+use crate::linalg::LinalgError;
 use crate::model::twolink::TwoLink;
-use crate::scenario::{AngleFeedback, Base, ControlSpec, Method, QWeight, Scenario};
 use crate::units::UnitSystem;
 use nalgebra::DMatrix;
 use thiserror::Error;
 
-/// Failures of a design method or study. Converts into [`ModelError`] (design-specific
-/// variants become `ModelError::Unsupported` with the same message).
+/// Failures of a design method or study.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum DesignError {
     /// The spectrum has repeated (or defective) eigenvalues: modal methods need distinct ones.
@@ -73,53 +72,77 @@ pub enum DesignError {
     /// A model failure.
     #[error(transparent)]
     Model(#[from] ModelError),
-    /// A bad override in a study.
-    #[error(transparent)]
-    Scenario(#[from] ScenarioError),
     /// A linear-algebra failure.
     #[error(transparent)]
     Linalg(#[from] LinalgError),
 }
 
-impl From<DesignError> for ModelError {
-    fn from(e: DesignError) -> ModelError {
-        match e {
-            DesignError::Model(m) => m,
-            DesignError::Linalg(l) => ModelError::Linalg(l),
-            other => ModelError::Unsupported(other.to_string()),
+/// The gain matrix of a resolved controller in internal units (SI or nondimensional);
+/// `None` for the open loop. Simon-Mitter from base "none" on an arm whose open loop has
+/// repeated poles (the rigid-body poles at the origin) first adds
+/// [`simon_mitter::split_repeated`] with [`simon_mitter::DEFAULT_SPLIT`], as the thesis did
+/// for Table 4.5; the split gains stay part of the returned K.
+pub fn controller(
+    spec: &ControllerSpec,
+    arm: &TwoLink,
+) -> Result<Option<DMatrix<f64>>, DesignError> {
+    let n = 2 * arm.dof();
+    match spec {
+        ControllerSpec::None => Ok(None),
+        ControllerSpec::Gains(k) => Ok(Some(k.clone())),
+        ControllerSpec::Grg(r) => Ok(Some(rigid_gains(arm, r, false))),
+        ControllerSpec::RigidDiagonal(r) => Ok(Some(rigid_gains(arm, r, true))),
+        ControllerSpec::SimonMitter { base, shifts } => {
+            let lin = arm.linearize_at_operating_point()?;
+            let k0 = match base {
+                ShiftBase::None => simon_mitter::split_if_repeated(
+                    arm,
+                    &lin.a,
+                    &lin.b,
+                    DMatrix::zeros(2, n),
+                    simon_mitter::DEFAULT_SPLIT,
+                )?,
+                ShiftBase::Grg(r) => rigid_gains(arm, r, false),
+                ShiftBase::Gains(k) => k.clone(),
+            };
+            Ok(Some(
+                simon_mitter::simon_mitter(&lin.a, &lin.b, &k0, shifts)?.gains,
+            ))
+        }
+        ControllerSpec::Robust { targets } => {
+            let lin = arm.linearize_at_operating_point()?;
+            Ok(Some(
+                robust::place(&lin.a, &lin.b, targets, robust::DEFAULT_SWEEPS)?.gains,
+            ))
+        }
+        ControllerSpec::Lqr { q, r } => {
+            let lin = arm.linearize_at_operating_point()?;
+            Ok(Some(lqr::lqr(&lin.a, &lin.b, q, r)?.gains))
         }
     }
 }
 
-/// The gain matrix of a scenario's controller in internal units (SI or nondimensional);
-/// `None` for method "none" or no [control] section. Simon-Mitter from base "none" on an
-/// arm whose open loop has repeated poles (the rigid-body poles at the origin) first adds
-/// [`simon_mitter::split_repeated`] with [`simon_mitter::DEFAULT_SPLIT`], as the thesis did
-/// for Table 4.5; the split gains stay part of the returned K.
-pub fn controller(scenario: &Scenario, arm: &TwoLink) -> Result<Option<DMatrix<f64>>, ModelError> {
-    let Some(c) = &scenario.control else {
-        return Ok(None);
-    };
-    Ok(design(c, arm, scenario.units)?)
-}
-
-/// The scenario's controller gains written into `k` (2 × (4N+4)); false without a
-/// controller (open loop). GRG and rigid-diagonal designs allocate nothing (the locus fast
-/// path); the other methods design as [`controller`] does and copy the result.
+/// The controller's gains written into `k` (2 × (4N+4)); false for the open loop. GRG and
+/// rigid-diagonal designs allocate nothing (the locus fast path); the other methods design
+/// as [`controller`] does and copy the result.
 pub fn controller_into(
-    scenario: &Scenario,
+    spec: &ControllerSpec,
     arm: &TwoLink,
     k: &mut DMatrix<f64>,
-) -> Result<bool, ModelError> {
-    let Some(c) = &scenario.control else {
-        return Ok(false);
-    };
-    if matches!(c.method, Method::Grg | Method::RigidDiagonal) {
-        let (omega, zeta, theta2, diagonal, feedback) = rigid_spec(c, arm)?;
-        grg::rigid_gains_into(arm, omega, zeta, theta2, diagonal, feedback, k);
+) -> Result<bool, DesignError> {
+    if let Some((r, diagonal)) = spec.rigid() {
+        grg::rigid_gains_into(
+            arm,
+            r.omega,
+            r.zeta,
+            r.design_theta2,
+            diagonal,
+            r.feedback,
+            k,
+        );
         return Ok(true);
     }
-    match design(c, arm, scenario.units)? {
+    match controller(spec, arm)? {
         Some(g) => {
             k.copy_from(&g);
             Ok(true)
@@ -128,125 +151,8 @@ pub fn controller_into(
     }
 }
 
-fn design(
-    c: &ControlSpec,
-    arm: &TwoLink,
-    units: UnitSystem,
-) -> Result<Option<DMatrix<f64>>, DesignError> {
-    let n = 2 * arm.dof();
-    match c.method {
-        Method::None => Ok(None),
-        Method::Gains => Ok(Some(explicit_gains(c, arm, units)?)),
-        Method::Grg | Method::RigidDiagonal => Ok(Some(rigid_from_spec(c, arm)?)),
-        Method::SimonMitter => {
-            let base = c.base.unwrap_or(Base::None);
-            let k0 = match base {
-                Base::None => DMatrix::zeros(2, n),
-                Base::Grg => {
-                    let mut spec = c.clone();
-                    spec.method = Method::Grg;
-                    rigid_from_spec(&spec, arm)?
-                }
-                Base::Gains => explicit_gains(c, arm, units)?,
-            };
-            let lin = arm.linearize_at_operating_point()?;
-            let shifts = c
-                .shift
-                .iter()
-                .enumerate()
-                .map(|(i, s)| simon_mitter::Shift::from_spec(s, i))
-                .collect::<Result<Vec<_>, _>>()?;
-            let k0 = if base == Base::None {
-                simon_mitter::split_if_repeated(
-                    arm,
-                    &lin.a,
-                    &lin.b,
-                    k0,
-                    simon_mitter::DEFAULT_SPLIT,
-                )?
-            } else {
-                k0
-            };
-            Ok(Some(
-                simon_mitter::simon_mitter(&lin.a, &lin.b, &k0, &shifts)?.gains,
-            ))
-        }
-        Method::Robust => {
-            let lin = arm.linearize_at_operating_point()?;
-            let t = c.targets.as_ref().ok_or_else(|| {
-                DesignError::BadInput("control.targets is required for method \"robust\"".into())
-            })?;
-            let targets = robust::expand_targets(t)?;
-            Ok(Some(
-                robust::place(&lin.a, &lin.b, &targets, robust::DEFAULT_SWEEPS)?.gains,
-            ))
-        }
-        Method::Lqr => {
-            let lin = arm.linearize_at_operating_point()?;
-            let q = match &c.q {
-                None => DMatrix::identity(n, n),
-                Some(QWeight::Named(s)) if s == "identity" => DMatrix::identity(n, n),
-                Some(QWeight::Named(s)) => {
-                    return Err(DesignError::BadInput(format!(
-                        "control.q: \"{s}\" is not known; use \"identity\" or a list of {n} diagonal entries"
-                    )));
-                }
-                Some(QWeight::Diagonal(d)) if d.len() == n => {
-                    DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(d))
-                }
-                Some(QWeight::Diagonal(d)) => {
-                    return Err(DesignError::BadInput(format!(
-                        "control.q has {} entries; the model has {n} states",
-                        d.len()
-                    )));
-                }
-            };
-            let r = match c.r.as_deref() {
-                None => DMatrix::identity(2, 2),
-                Some(&[r1, r2]) => {
-                    DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(&[r1, r2]))
-                }
-                Some(other) => {
-                    return Err(DesignError::BadInput(format!(
-                        "control.r needs two values (shoulder, elbow), got {}",
-                        other.len()
-                    )));
-                }
-            };
-            Ok(Some(lqr::lqr(&lin.a, &lin.b, &q, &r)?.gains))
-        }
-    }
-}
-
-/// The rigid design's inputs: ω, ζ, design elbow angle [rad], diagonal-only, fed-back angle.
-type RigidSpec = ([f64; 2], [f64; 2], f64, bool, AngleFeedback);
-
-fn rigid_spec(c: &ControlSpec, arm: &TwoLink) -> Result<RigidSpec, DesignError> {
-    let omega = pair(&c.omega, "control.omega")?;
-    let zeta = pair(&c.zeta, "control.zeta")?;
-    let theta2 = c
-        .design_theta2
-        .map(f64::to_radians)
-        .unwrap_or(arm.params.theta2);
-    let diagonal = c.method == Method::RigidDiagonal;
-    let feedback = c.angle_feedback.unwrap_or(AngleFeedback::Flexible);
-    Ok((omega, zeta, theta2, diagonal, feedback))
-}
-
-fn rigid_from_spec(c: &ControlSpec, arm: &TwoLink) -> Result<DMatrix<f64>, DesignError> {
-    let (omega, zeta, theta2, diagonal, feedback) = rigid_spec(c, arm)?;
-    Ok(grg::rigid_gains(
-        arm, omega, zeta, theta2, diagonal, feedback,
-    ))
-}
-
-fn pair(v: &Option<Vec<f64>>, key: &str) -> Result<[f64; 2], DesignError> {
-    match v.as_deref() {
-        Some([a, b]) => Ok([*a, *b]),
-        _ => Err(DesignError::Model(ModelError::Missing(format!(
-            "{key} needs two values"
-        )))),
-    }
+fn rigid_gains(arm: &TwoLink, r: &RigidDesign, diagonal: bool) -> DMatrix<f64> {
+    grg::rigid_gains(arm, r.omega, r.zeta, r.design_theta2, diagonal, r.feedback)
 }
 
 /// Unit factor of gain column j (internal per source unit): angle columns carry torque per
@@ -262,58 +168,6 @@ pub fn gain_unit_factor(units: UnitSystem, dof: usize, j: usize) -> f64 {
     } else {
         torque / crate::units::FT
     }
-}
-
-fn explicit_gains(
-    c: &ControlSpec,
-    arm: &TwoLink,
-    units: UnitSystem,
-) -> Result<DMatrix<f64>, DesignError> {
-    let n = 2 * arm.dof();
-    let rows = c
-        .gains
-        .as_ref()
-        .ok_or_else(|| DesignError::Model(ModelError::Missing("control.gains".into())))?;
-    if rows.len() != 2 || rows.iter().any(|r| r.len() != n) {
-        return Err(DesignError::Model(ModelError::Missing(format!(
-            "control.gains must be 2 x {n}"
-        ))));
-    }
-    Ok(DMatrix::from_fn(2, n, |i, j| {
-        rows[i][j] * gain_unit_factor(units, arm.dof(), j)
-    }))
-}
-
-/// The pole-table row of eigenvalue `i` (0-based) of a sorted spectrum (index 1-based).
-pub fn pole_at(values: &[C64], i: usize) -> Pole {
-    let z = values[i];
-    let mag = z.norm();
-    Pole {
-        index: i + 1,
-        re: z.re + 0.0,
-        im: z.im + 0.0,
-        magnitude: mag,
-        damping: if mag > 0.0 {
-            Some(-z.re / mag + 0.0)
-        } else {
-            None
-        },
-    }
-}
-
-/// The dominant poles (analysis::dominant) of a sorted spectrum as table rows.
-pub fn dominant_rows(values: &[C64]) -> Vec<Pole> {
-    crate::analysis::dominant_indices(values)
-        .map(|i| pole_at(values, i))
-        .collect()
-}
-
-/// Largest real part of a spectrum (−∞ when empty).
-pub fn max_re(values: &[C64]) -> f64 {
-    values
-        .iter()
-        .map(|z| z.re)
-        .fold(f64::NEG_INFINITY, f64::max)
 }
 
 /// The thesis's gain name `k{input}{state}`, 1-based (`k17`, `k110`).

@@ -18,7 +18,6 @@ use super::DesignError;
 use crate::linalg::{self, C64, EigenLR, LinalgError};
 use crate::model::rigid::RigidArm;
 use crate::model::twolink::TwoLink;
-use crate::scenario::ShiftSpec;
 use nalgebra::{DMatrix, Matrix2};
 
 /// Eigenvalues closer than this fraction of the spectral radius count as repeated.
@@ -56,52 +55,6 @@ pub struct Shift {
     pub from: Source,
     /// Their new places.
     pub to: Target,
-}
-
-impl Shift {
-    /// Read a `[[control.shift]]` entry (`index` 0-based, for messages).
-    pub fn from_spec(s: &ShiftSpec, index: usize) -> Result<Shift, DesignError> {
-        let key = format!("control.shift[{index}]");
-        let two = |v: &Vec<f64>, name: &str| -> Result<[f64; 2], DesignError> {
-            match v.as_slice() {
-                [a, b] => Ok([*a, *b]),
-                _ => Err(DesignError::BadInput(format!(
-                    "{key}.{name} needs two values, got {}",
-                    v.len()
-                ))),
-            }
-        };
-        let from = match (&s.from, &s.from_real) {
-            (Some(f), None) => {
-                let [re, im] = two(f, "from")?;
-                Source::Complex(C64::new(re, im.abs()))
-            }
-            (None, Some(f)) => Source::Real(two(f, "from_real")?),
-            _ => {
-                return Err(DesignError::BadInput(format!(
-                    "{key}: give exactly one of `from` and `from_real`"
-                )));
-            }
-        };
-        let to = match (&s.to, &s.to_real) {
-            (Some(t), None) => {
-                let [re, im] = two(t, "to")?;
-                if im == 0.0 {
-                    return Err(DesignError::BadInput(format!(
-                        "{key}.to: a complex target needs im > 0; use to_real for real poles"
-                    )));
-                }
-                Target::Complex(C64::new(re, im.abs()))
-            }
-            (None, Some(t)) => Target::Real(two(t, "to_real")?),
-            _ => {
-                return Err(DesignError::BadInput(format!(
-                    "{key}: give exactly one of `to` and `to_real`"
-                )));
-            }
-        };
-        Ok(Shift { from, to })
-    }
 }
 
 /// What one shift did.

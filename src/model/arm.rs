@@ -3,10 +3,11 @@
 //! nondimensional groups), angles in radians. Built from a scenario by `scenario`, turned
 //! into matrices by [`crate::model::twolink`].
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Where the clamped-free mode roots λ_r l come from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum ModeRoots {
     /// Roots of 1 + cos x cosh x = 0 to machine precision.
     Exact,
@@ -15,7 +16,8 @@ pub enum ModeRoots {
 }
 
 /// Which kinetic energy the mass matrix is the Hessian of (notes/errata.md item 3).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum KineticEnergy {
     /// The exact kinetic energy of the thesis's kinematics, payload as a rigid body.
     Full,

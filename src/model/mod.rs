@@ -6,9 +6,11 @@
 //! - [`twolink`]: mass matrix M(q), stiffness, gravity, input matrix, linearization.
 //! - [`mass`]: the mass matrix's assembly in basis form M = R C(z) Rᵀ + D.
 //! - [`rigid`]: the rigid double pendulum used by the rigid-gain designs.
-//! - [`tmm`], [`taper`], [`beam_modes`]: single flexible link by transfer matrices.
+//! - [`tmm`], [`taper`], [`beam_modes`]: single flexible link by transfer matrices;
+//!   [`beam_chain`]: a resolved beam with its search ranges.
 
 pub mod arm;
+pub mod beam_chain;
 pub mod beam_modes;
 pub mod mass;
 pub mod modes;

@@ -288,9 +288,10 @@ impl TwoLink {
         xi[1] = theta2;
         let mass = self.mass_matrix(&xi);
         let stiffness = self.stiffness() + self.gravity_hessian(&xi);
-        let chol = mass.clone().cholesky().ok_or_else(|| {
-            ModelError::SingularMass(format!("{n}x{n} at theta2 = {:.4} rad", theta2))
-        })?;
+        let chol = mass
+            .clone()
+            .cholesky()
+            .ok_or(ModelError::SingularMass { size: n, theta2 })?;
         let mk = chol.solve(&stiffness);
         let mc = chol.solve(&self.damping());
         let mb = chol.solve(&self.input_matrix());

@@ -64,12 +64,14 @@ pub fn locate(text: &str, path: &str) -> (usize, usize) {
                         + open
                         + 1
                         + (part.as_ptr() as usize - value[open + 1..].as_ptr() as usize);
+                    let after = &part[e2 + 1..];
+                    let lead = after.len() - after.trim_start().len();
                     consider(
                         &mut best,
                         &target,
                         &format!("{full}.{k2}"),
                         i + 1,
-                        off + e2 + 2,
+                        off + e2 + 2 + lead,
                     );
                 }
             }
@@ -78,7 +80,9 @@ pub fn locate(text: &str, path: &str) -> (usize, usize) {
     (best.1, best.2)
 }
 
-/// Keep the candidate if it is a longer prefix (by path segments) of the target.
+/// Keep the candidate if it is a longer prefix (by path segments) of the target; the first
+/// element of an array of tables stands for the whole array (`arm.links` → the first
+/// `[[arm.links]]`).
 fn consider(
     best: &mut (usize, usize, usize),
     target: &str,
@@ -89,8 +93,14 @@ fn consider(
     let is_prefix = target == candidate
         || target.starts_with(&format!("{candidate}."))
         || target.starts_with(&format!("{candidate}["));
-    if is_prefix && candidate.len() > best.0 {
-        *best = (candidate.len(), line, col);
+    let first_of_array = candidate == format!("{target}[0]");
+    let len = if first_of_array {
+        target.len()
+    } else {
+        candidate.len()
+    };
+    if (is_prefix || first_of_array) && len > best.0 {
+        *best = (len, line, col);
     }
 }
 

@@ -1,63 +1,176 @@
 //! Scenario files (spec/scenario.md): serde types for `scenarios/*.toml`, loading with
-//! errors that name file, line, column and key path, validation of ranges, `--set`
-//! overrides, and saving in the same format (a load-save round trip keeps every value).
+//! errors that name file, line, column and key path, `--set` overrides applied together,
+//! the one [`resolve`] step that checks every rule and returns typed values, and saving in
+//! the same format (a load-save round trip keeps every value).
 //!
-//! Angles in files are degrees; [`Scenario::arm_params`] returns radians and SI (or the
-//! nondimensional groups as given). English inputs are converted to SI there.
+//! Angles in files are degrees; the resolved values are radians and SI (or the
+//! nondimensional groups as given). English inputs are converted to SI by `resolve`.
 
 mod locate;
 mod overrides;
+mod resolve;
+pub mod rules;
 mod types;
-mod validate;
 
-pub use overrides::{apply_set, parse_set};
+pub use overrides::{Override, apply_override};
+pub use resolve::{Resolved, System, resolve};
 pub use types::*;
 
-use crate::error::ScenarioError;
-use crate::model::arm::{ArmParams, Formulation, LinkParams, PayloadParams};
-use crate::units::{Dim, UnitSystem};
+use crate::error::{Problem, ScenarioError};
+use rules::Invalid;
+use std::sync::Arc;
 
 /// The default scenario the workbench opens on: the 1974 thesis's Example 3 with general
 /// rigid gains ω = 4, ζ = 0.7 (spec/cli.md).
 pub const DEFAULT_SCENARIO: &str = include_str!("../../scenarios/example3.toml");
 
+/// A scenario read and resolved: the document (for saving and editing) and its typed,
+/// validated values (for computing).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Loaded {
+    /// The document's values.
+    pub scenario: Scenario,
+    /// Everything resolved.
+    pub resolved: Resolved,
+}
+
+/// A scenario's text with its origin, parsed, and the overrides applied to it so far.
+#[derive(Debug, Clone)]
+pub struct Document {
+    origin: String,
+    text: String,
+    tree: toml::Table,
+    overrides: Vec<Override>,
+}
+
+impl Document {
+    /// Parse TOML text; `origin` names the file in errors.
+    pub fn parse(text: &str, origin: &str) -> Result<Document, ScenarioError> {
+        let tree = text
+            .parse::<toml::Table>()
+            .map_err(|e| toml_error(text, origin, "", e))?;
+        Ok(Document {
+            origin: origin.to_string(),
+            text: text.to_string(),
+            tree,
+            overrides: Vec::new(),
+        })
+    }
+
+    /// Read and parse a scenario file (not UTF-8: located at the first bad byte).
+    pub fn read(path: &std::path::Path) -> Result<Document, ScenarioError> {
+        let origin = path.display().to_string();
+        let at = |line, column, problem| ScenarioError {
+            origin: origin.clone(),
+            line,
+            column,
+            key: "(file)".into(),
+            problem,
+        };
+        let bytes = std::fs::read(path).map_err(|e| at(0, 0, Problem::Unreadable(Arc::new(e))))?;
+        let text = String::from_utf8(bytes).map_err(|e| {
+            let good = e.utf8_error().valid_up_to();
+            let bytes = e.as_bytes();
+            // ok: `good` is a char boundary of the valid prefix (Utf8Error::valid_up_to).
+            let prefix = std::str::from_utf8(&bytes[..good]).unwrap_or("");
+            let line = prefix.matches('\n').count() + 1;
+            let column = prefix.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+            at(line, column, Problem::NotUtf8 { byte: bytes[good] })
+        })?;
+        Document::parse(&text, &origin)
+    }
+
+    /// Apply `KEY=VALUE` overrides to the document (all of them, before anything is
+    /// checked, so their order does not matter unless two set the same key).
+    pub fn apply(&mut self, sets: &[Override]) -> Result<(), ScenarioError> {
+        for o in sets {
+            overrides::apply_override(&mut self.tree, o).map_err(|e| ScenarioError {
+                origin: o.label.clone(),
+                line: 0,
+                column: 0,
+                key: o.key.clone(),
+                problem: Problem::Override(e),
+            })?;
+            self.overrides.push(o.clone());
+        }
+        Ok(())
+    }
+
+    /// Deserialize and resolve: the scenario and its typed values, or the first broken
+    /// rule located in the file (or at the override that set the key).
+    pub fn load(&self) -> Result<Loaded, ScenarioError> {
+        let scenario: Scenario = if self.overrides.is_empty() && !self.text.is_empty() {
+            let de = toml::Deserializer::parse(&self.text)
+                .map_err(|e| toml_error(&self.text, &self.origin, "", e))?;
+            serde_path_to_error::deserialize(de).map_err(|e| {
+                let path = path_string(e.path());
+                toml_error(&self.text, &self.origin, &path, e.into_inner())
+            })?
+        } else {
+            serde_path_to_error::deserialize(self.tree.clone()).map_err(|e| {
+                let path = path_string(e.path());
+                let e = toml_error("", &self.origin, &path, e.into_inner());
+                self.place(e.key, e.problem)
+            })?
+        };
+        let resolved = resolve(&scenario).map_err(|e| self.place(e.key, e.problem))?;
+        Ok(Loaded { scenario, resolved })
+    }
+
+    /// Locate a problem at `key`: at the override that set it, or in the text.
+    fn place(&self, key: String, problem: Problem) -> ScenarioError {
+        let overlaps = |o: &&Override| {
+            key == o.key
+                || key.starts_with(&format!("{}.", o.key))
+                || key.starts_with(&format!("{}[", o.key))
+                || o.key.starts_with(&format!("{key}."))
+                || o.key.starts_with(&format!("{key}["))
+        };
+        if let Some(o) = self.overrides.iter().rev().find(overlaps) {
+            return ScenarioError {
+                origin: o.label.clone(),
+                line: 0,
+                column: 0,
+                key,
+                problem,
+            };
+        }
+        let (line, column) = if self.text.is_empty() {
+            (0, 0)
+        } else {
+            locate::locate(&self.text, &key)
+        };
+        ScenarioError {
+            origin: self.origin.clone(),
+            line,
+            column,
+            key,
+            problem,
+        }
+    }
+}
+
+/// Read a scenario file, apply the overrides, resolve.
+pub fn load(path: &std::path::Path, sets: &[Override]) -> Result<Loaded, ScenarioError> {
+    let mut doc = Document::read(path)?;
+    doc.apply(sets)?;
+    doc.load()
+}
+
 impl Scenario {
     /// Parse and validate scenario text; `origin` names the file in errors.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Scenario, ScenarioError> {
-        let de = toml::Deserializer::parse(text).map_err(|e| toml_error(text, origin, "", e))?;
-        let scenario: Scenario = serde_path_to_error::deserialize(de).map_err(|e| {
-            let path = path_string(e.path());
-            toml_error(text, origin, &path, e.into_inner())
-        })?;
-        scenario.validate().map_err(|(key, message)| {
-            let (line, column) = locate::locate(text, &key);
-            ScenarioError {
-                origin: origin.to_string(),
-                line,
-                column,
-                key,
-                message,
-            }
-        })?;
-        Ok(scenario)
+        Ok(Document::parse(text, origin)?.load()?.scenario)
     }
 
     /// Read, parse and validate a scenario file.
     pub fn load(path: &std::path::Path) -> Result<Scenario, ScenarioError> {
-        let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError {
-            origin: origin.clone(),
-            line: 0,
-            column: 0,
-            key: "(file)".into(),
-            message: format!("cannot read: {e}"),
-        })?;
-        Scenario::from_toml_str(&text, &origin)
+        Ok(load(path, &[])?.scenario)
     }
 
     /// The embedded default scenario.
     pub fn default_scenario() -> Scenario {
-        // ok: the embedded file is tested to parse (tests::default_parses).
+        // ok: the embedded file is tested to parse (tests::default_parses_and_round_trips).
         Scenario::from_toml_str(DEFAULT_SCENARIO, "<embedded example3.toml>")
             .expect("embedded default scenario is valid")
     }
@@ -68,105 +181,69 @@ impl Scenario {
         toml::to_string(self).expect("scenario serializes")
     }
 
-    /// The scenario with `KEY=VALUE` overrides applied (each re-validated).
-    pub fn with_overrides(&self, sets: &[String]) -> Result<Scenario, ScenarioError> {
-        let mut s = self.clone();
-        for set in sets {
-            s = overrides::apply_set_str(&s, set)?;
+    /// The scenario as a TOML document (origin `<edit>`, no text to locate errors in).
+    pub fn document(&self) -> Document {
+        // ok: a Scenario serializes to a table (see to_toml_string).
+        let tree = toml::Table::try_from(self).expect("scenario serializes to a table");
+        Document {
+            origin: "<edit>".into(),
+            text: String::new(),
+            tree,
+            overrides: Vec::new(),
         }
-        Ok(s)
     }
 
-    /// Set a numeric controller setting (`control.omega`, `control.zeta`, either with `[i]`,
-    /// or `control.design_theta2`) in place and validated, with no TOML round trip: the fast
-    /// path of sweeps over the controller. Ok(false) when `key` is not one of these (use
-    /// [`Scenario::with_overrides`]); unchanged on error.
-    pub fn set_control_number(&mut self, key: &str, value: f64) -> Result<bool, ScenarioError> {
-        overrides::set_control_number(self, key, value)
-    }
-
-    /// Resolved arm parameters in SI (or as given for nondimensional), angles in radians.
-    pub fn arm_params(&self) -> Result<ArmParams, crate::error::ModelError> {
-        let arm = self.arm.as_ref().ok_or_else(|| {
-            crate::error::ModelError::Missing(format!(
-                "scenario '{}' has no [arm] section (it describes a beam?)",
-                self.name
-            ))
-        })?;
-        Ok(resolve_arm(arm, self.units))
-    }
-}
-
-/// Conversion factor to the internal unit set for a dimension.
-pub fn to_internal(units: UnitSystem, dim: Dim) -> f64 {
-    if units == UnitSystem::English {
-        dim.english_to_si()
-    } else {
-        1.0
-    }
-}
-
-fn resolve_arm(arm: &ArmSpec, units: UnitSystem) -> ArmParams {
-    let f = |dim: Dim| to_internal(units, dim);
-    let link = |l: &LinkSpec| {
-        let (ei, mu) = l.ei_and_mass(units);
-        let r2 = match (l.outer_diameter, l.inner_diameter) {
-            (Some(o), i) => {
-                let (re, ri) = (
-                    0.5 * o * f(Dim::Length),
-                    0.5 * i.unwrap_or(0.0) * f(Dim::Length),
-                );
-                (re * re + ri * ri) / 4.0
-            }
-            _ => 0.0,
-        };
-        LinkParams {
-            length: l.length * f(Dim::Length),
-            ei,
-            mass_per_length: mu,
-            section_radius2: r2,
-        }
-    };
-    let payload = arm
-        .payload
-        .as_ref()
-        .map(|p| PayloadParams {
-            mass: p.mass * f(Dim::Mass),
-            inertia: p.inertia * f(Dim::Inertia),
-            length: p.length * f(Dim::Length),
+    /// Resolve this scenario (every rule checked; errors unlocated, origin `<edit>`).
+    pub fn resolved(&self) -> Result<Resolved, ScenarioError> {
+        resolve(self).map_err(|Invalid { key, problem }| ScenarioError {
+            origin: "<edit>".into(),
+            line: 0,
+            column: 0,
+            key,
+            problem,
         })
-        .unwrap_or_default();
-    ArmParams {
-        links: [link(&arm.links[0]), link(&arm.links[1])],
-        modes_per_link: arm.modes_per_link,
-        joint_mass: arm.joint_mass * f(Dim::Mass),
-        motor_inertia: arm.motor_inertia * f(Dim::Inertia),
-        gravity: arm.gravity * f(Dim::Acceleration),
-        payload,
-        theta1: arm.theta1.to_radians(),
-        theta2: arm.theta2.to_radians(),
-        formulation: arm.formulation.resolve(),
-        modal_damping: arm.modal_damping.clone().unwrap_or_default(),
     }
-}
 
-impl FormulationSpec {
-    /// The preset with the three switches applied over it.
-    pub fn resolve(&self) -> Formulation {
-        let mut f = match self.preset {
-            Preset::MaizzaNeto1974 => Formulation::MAIZZA_NETO_1974,
-            Preset::Consistent => Formulation::CONSISTENT,
-        };
-        if let Some(r) = self.mode_roots {
-            f.mode_roots = r.into();
+    /// The scenario with `--set`-style `KEY=VALUE` strings applied together and checked
+    /// (scripts and tests; [`Scenario::with_overrides`] takes parsed overrides).
+    pub fn with_sets<S: AsRef<str>>(&self, sets: &[S]) -> Result<Scenario, ScenarioError> {
+        let overrides = sets
+            .iter()
+            .map(|s| {
+                Override::parse(s.as_ref()).map_err(|e| ScenarioError {
+                    origin: format!("--set {}", s.as_ref()),
+                    line: 0,
+                    column: 0,
+                    key: "(set)".into(),
+                    problem: Problem::Override(e),
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(self.with_overrides(&overrides)?.scenario)
+    }
+
+    /// The resolved arm parameters (SI or nondimensional, radians); an error for a beam.
+    pub fn arm_params(&self) -> Result<crate::model::arm::ArmParams, ScenarioError> {
+        let r = self.resolved()?;
+        match r.system {
+            System::Arm(p) => Ok(p),
+            System::Beam(_) => Err(ScenarioError {
+                origin: "<edit>".into(),
+                line: 0,
+                column: 0,
+                key: "arm".into(),
+                problem: Problem::Missing {
+                    needed_by: "the scenario describes a beam, not an arm".into(),
+                },
+            }),
         }
-        if let Some(e) = self.elbow_reaction {
-            f.elbow_reaction = e;
-        }
-        if let Some(k) = self.kinetic_energy {
-            f.kinetic_energy = k.into();
-        }
-        f
+    }
+
+    /// The scenario with `KEY=VALUE` overrides applied together, then resolved once.
+    pub fn with_overrides(&self, sets: &[Override]) -> Result<Loaded, ScenarioError> {
+        let mut doc = self.document();
+        doc.apply(sets)?;
+        doc.load()
     }
 }
 
@@ -193,12 +270,8 @@ fn path_string(path: &serde_path_to_error::Path) -> String {
     s
 }
 
-/// Turn a toml/serde error into a located scenario error.
+/// Turn a toml/serde error into a located scenario error (`text` empty: unlocated).
 fn toml_error(text: &str, origin: &str, path: &str, e: toml::de::Error) -> ScenarioError {
-    let (line, column) = match e.span() {
-        Some(span) => locate::line_col(text, span.start),
-        None => locate::locate(text, path),
-    };
     let mut key = path.to_string();
     let message = e.message().trim().replace('\n', " ");
     // An unknown key is reported at the parent: add the key itself to the path.
@@ -212,6 +285,11 @@ fn toml_error(text: &str, origin: &str, path: &str, e: toml::de::Error) -> Scena
             format!("{key}.{name}")
         };
     }
+    let (line, column) = match (e.span(), text.is_empty()) {
+        (_, true) => (0, 0),
+        (Some(span), false) => locate::line_col(text, span.start),
+        (None, false) => locate::locate(text, &key),
+    };
     if key.is_empty() {
         key = "(file)".into();
     }
@@ -220,7 +298,7 @@ fn toml_error(text: &str, origin: &str, path: &str, e: toml::de::Error) -> Scena
         line,
         column,
         key,
-        message,
+        problem: Problem::Format { message },
     }
 }
 

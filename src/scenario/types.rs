@@ -1,7 +1,11 @@
 //! The serde types of a scenario file; field names are the contract of spec/scenario.md.
 
-use crate::model::arm::{KineticEnergy, ModeRoots};
-use crate::units::{Dim, UnitSystem};
+pub use crate::design::{AngleFeedback, BaseKind, Method};
+pub use crate::model::arm::{KineticEnergy, ModeRoots};
+use crate::model::taper::Discretization;
+use crate::model::tmm::Boundary;
+pub use crate::sim::{InputKind, Integrator, Joint, Model};
+use crate::units::UnitSystem;
 use serde::{Deserialize, Serialize};
 
 fn is_zero(x: &f64) -> bool {
@@ -9,6 +13,15 @@ fn is_zero(x: &f64) -> bool {
 }
 fn default_modes() -> usize {
     2
+}
+fn default_t_end() -> f64 {
+    10.0
+}
+fn default_dt() -> f64 {
+    0.001
+}
+fn default_discretization() -> Discretization {
+    Discretization::HalfEnd
 }
 
 /// A whole scenario: a two-link arm or a beam, optionally a controller and a simulation.
@@ -81,13 +94,13 @@ pub struct FormulationSpec {
     pub preset: Preset,
     /// Override: mode roots.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub mode_roots: Option<RootsSpec>,
+    pub mode_roots: Option<ModeRoots>,
     /// Override: elbow reaction on link 1.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub elbow_reaction: Option<bool>,
     /// Override: kinetic energy variant.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub kinetic_energy: Option<EnergySpec>,
+    pub kinetic_energy: Option<KineticEnergy>,
 }
 
 impl Default for FormulationSpec {
@@ -111,44 +124,6 @@ pub enum Preset {
     /// Exact roots, elbow reaction, full kinetic energy.
     #[default]
     Consistent,
-}
-
-/// `mode_roots` values.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum RootsSpec {
-    /// Roots of 1 + cos x cosh x = 0.
-    Exact,
-    /// The 1974 program's values.
-    Thesis,
-}
-
-impl From<RootsSpec> for ModeRoots {
-    fn from(r: RootsSpec) -> Self {
-        match r {
-            RootsSpec::Exact => ModeRoots::Exact,
-            RootsSpec::Thesis => ModeRoots::Thesis,
-        }
-    }
-}
-
-/// `kinetic_energy` values.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum EnergySpec {
-    /// Exact kinetic energy.
-    Full,
-    /// Eq. 2.23 as printed.
-    Thesis,
-}
-
-impl From<EnergySpec> for KineticEnergy {
-    fn from(k: EnergySpec) -> Self {
-        match k {
-            EnergySpec::Full => KineticEnergy::Full,
-            EnergySpec::Thesis => KineticEnergy::Thesis,
-        }
-    }
 }
 
 /// `[arm.payload]`, all >= 0.
@@ -192,33 +167,12 @@ pub struct LinkSpec {
     pub inner_diameter: Option<f64>,
 }
 
-impl LinkSpec {
-    /// (EI, μ) in the internal units: given directly, or E π (d_o⁴ − d_i⁴)/64 and
-    /// ρ π (d_o² − d_i²)/4. Assumes a validated spec.
-    pub fn ei_and_mass(&self, units: UnitSystem) -> (f64, f64) {
-        let f = |d: Dim| super::to_internal(units, d);
-        match (self.ei, self.mass_per_length) {
-            (Some(ei), Some(mu)) => (ei * f(Dim::Stiffness), mu * f(Dim::MassPerLength)),
-            _ => {
-                let o = self.outer_diameter.unwrap_or(0.0) * f(Dim::Length);
-                let i = self.inner_diameter.unwrap_or(0.0) * f(Dim::Length);
-                let e = self.youngs_modulus.unwrap_or(0.0) * f(Dim::Stress);
-                let rho = self.density.unwrap_or(0.0) * f(Dim::Density);
-                let pi = std::f64::consts::PI;
-                (
-                    e * pi * (o.powi(4) - i.powi(4)) / 64.0,
-                    rho * pi * (o * o - i * i) / 4.0,
-                )
-            }
-        }
-    }
-}
-
 /// `[control]`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
 pub struct ControlSpec {
-    /// The design method.
+    /// The design method (default "none").
+    #[serde(default)]
     pub method: Method,
     /// grg / rigid-diagonal: rigid-model frequencies ω1, ω2.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -237,7 +191,7 @@ pub struct ControlSpec {
     pub gains: Option<Vec<Vec<f64>>>,
     /// simon-mitter: the controller the shifts start from.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub base: Option<Base>,
+    pub base: Option<BaseKind>,
     /// simon-mitter: the pole shifts, in order.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub shift: Vec<ShiftSpec>,
@@ -250,63 +204,6 @@ pub struct ControlSpec {
     /// lqr: input weight diagonal.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub r: Option<Vec<f64>>,
-}
-
-/// Control design methods.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Method {
-    /// Open loop.
-    None,
-    /// General rigid gains with cross-joint feedback (thesis 3.4).
-    Grg,
-    /// Independent joint PD on the diagonal of J (thesis 3.5).
-    RigidDiagonal,
-    /// Simon-Mitter pole shifting (thesis 3.3).
-    SimonMitter,
-    /// Robust multi-input pole placement.
-    Robust,
-    /// Linear-quadratic regulator.
-    Lqr,
-    /// An explicit gain matrix.
-    Gains,
-}
-
-impl Method {
-    /// The name used in files.
-    pub fn name(&self) -> &'static str {
-        match self {
-            Method::None => "none",
-            Method::Grg => "grg",
-            Method::RigidDiagonal => "rigid-diagonal",
-            Method::SimonMitter => "simon-mitter",
-            Method::Robust => "robust",
-            Method::Lqr => "lqr",
-            Method::Gains => "gains",
-        }
-    }
-}
-
-/// The elbow angle a rigid design feeds back.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum AngleFeedback {
-    /// θ2 as defined in the model.
-    Flexible,
-    /// The encoder angle θr = θ2 − u1E'.
-    Rigid,
-}
-
-/// Simon-Mitter base controller.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Base {
-    /// Start from the open loop.
-    None,
-    /// Start from general rigid gains.
-    Grg,
-    /// Start from the explicit gains.
-    Gains,
 }
 
 /// One Simon-Mitter shift: a complex pair (from/to) or a real pair (from_real/to_real).
@@ -341,15 +238,17 @@ pub enum QWeight {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SimulationSpec {
-    /// "nonlinear" or "linear".
+    /// The model simulated (default nonlinear).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub model: Option<String>,
-    /// End time in the scenario's time unit.
+    pub model: Option<Model>,
+    /// End time in the scenario's time unit (default 10).
+    #[serde(default = "default_t_end")]
     pub t_end: f64,
-    /// "rk4" or "dopri5".
+    /// The integrator (default rk4).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub integrator: Option<String>,
-    /// RK4 step, or output interval.
+    pub integrator: Option<Integrator>,
+    /// RK4 step, or output interval (default 0.001).
+    #[serde(default = "default_dt")]
     pub dt: f64,
     /// dopri5 relative tolerance.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -370,11 +269,11 @@ pub struct SimulationSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct InputSpec {
-    /// "impulse" | "step" | "double-parabola" | "initial".
-    pub kind: String,
-    /// "shoulder" | "elbow".
+    /// What drives the arm.
+    pub kind: InputKind,
+    /// Which joint (impulse, step; the double parabola drives the elbow).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub joint: Option<String>,
+    pub joint: Option<Joint>,
     /// Impulse angular momentum, step torque, or final angle [deg].
     #[serde(default, skip_serializing_if = "is_zero")]
     pub magnitude: f64,
@@ -393,8 +292,8 @@ pub struct InputSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BeamSpec {
-    /// "pinned-free" | "clamped-free" | "pinned-pinned" | "free-free".
-    pub boundary: String,
+    /// Boundary conditions at base and tip.
+    pub boundary: Boundary,
     /// Rotary inertia at the base, >= 0.
     #[serde(default)]
     pub hub_inertia: f64,
@@ -452,8 +351,9 @@ pub struct TaperSpec {
     pub density: f64,
     /// Number of elements.
     pub elements: usize,
-    /// "half-end" (Method 2) or "equal" (Method 1).
-    pub discretization: String,
+    /// "half-end" (Method 2, the default) or "equal" (Method 1).
+    #[serde(default = "default_discretization")]
+    pub discretization: Discretization,
 }
 
 /// `[beam.search]`.

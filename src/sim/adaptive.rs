@@ -13,15 +13,6 @@ use ode_solvers::{DVector, Dop853, OutputType, System};
 use std::cell::{Cell, RefCell};
 use std::sync::atomic::{AtomicBool, Ordering};
 
-/// Which Dormand-Prince pair.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Method {
-    /// 5(4), ode_solvers `Dopri5`.
-    Dopri5,
-    /// 8(5,3), ode_solvers `Dop853`.
-    Dop853,
-}
-
 /// The right-hand side x' = f(t, x) of a simulation.
 pub type Rhs<'a> = dyn Fn(f64, &[f64], &mut [f64]) -> Result<(), SimError> + 'a;
 
@@ -77,28 +68,28 @@ impl System<f64, DVector<f64>> for SysRef<'_, '_, '_> {
     }
 }
 
-/// Integrate x' = f(t, x) from 0 to `t_end`, output every `dt`; returns (times, states).
+/// Integrate x' = f(t, x) from 0 to `t_end` with Dop853, output every `dt`.
 ///
-/// Dopri5 is one run of [`super::dopri5`] with dense output. Dop853 (ode_solvers) is run
+/// (Dopri5 is one run of [`super::dopri5`] with dense output: [`integrate_dopri5`].)
+/// Dop853 (ode_solvers) is run
 /// output interval by output interval (sparse output, the step size carried over), so every
 /// output is a true step point: an earlier session measured its dense output ~3e-7 off
 /// whatever the tolerance (the energy of a conservative arm drifted by 3e-7 at dense points,
 /// 1e-13 at step points); that was not re-checked for Dop853 since.
-#[allow(clippy::too_many_arguments)]
-pub fn integrate(
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the integrator's inputs are independent numbers; a struct would only rename them"
+)]
+pub fn integrate_dop853(
     f: &Rhs<'_>,
     x0: &[f64],
     t_end: f64,
     dt: f64,
     rtol: f64,
     atol: f64,
-    method: Method,
     progress: &mut dyn FnMut(f64),
     cancel: &AtomicBool,
 ) -> Result<Trajectory, SimError> {
-    if method == Method::Dopri5 {
-        return integrate_dopri5(f, x0, t_end, dt, rtol, atol, progress, cancel);
-    }
     let mut sys = Sys {
         f,
         error: RefCell::new(None),
@@ -174,8 +165,11 @@ pub fn integrate(
 /// Dormand-Prince 5(4) from 0 to `t_end`, one run, states interpolated at every multiple of
 /// `dt` (and at `t_end`) by the 4th-order dense output; step control as Hairer's DOPRI5
 /// (safety 0.9, PI β = 0.04, step ratio in [0.2, 10]). Allocates only the trajectory.
-#[allow(clippy::too_many_arguments)]
-fn integrate_dopri5(
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the integrator's inputs are independent numbers; a struct would only rename them"
+)]
+pub fn integrate_dopri5(
     f: &Rhs<'_>,
     x0: &[f64],
     t_end: f64,

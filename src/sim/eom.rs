@@ -271,7 +271,7 @@ mod tests {
         }
         let s = Scenario::load(std::path::Path::new(path))
             .unwrap()
-            .with_overrides(&sets)
+            .with_sets(&sets)
             .unwrap();
         Eom::new(TwoLink::new(s.arm_params().unwrap()))
     }

@@ -8,14 +8,27 @@
 //! `initial` input has 4N + 4 values in the thesis's order with angles in degrees, angular
 //! rates in degrees per time unit, modal amplitudes in the file's length unit and modal
 //! rates in length per time unit. Internally everything is radians and SI (or
-//! nondimensional).
+//! nondimensional). The conversion from file units is done by `scenario::resolve`.
 
-use super::SimError;
-use crate::scenario::{InputSpec, to_internal};
-use crate::units::{Dim, UnitSystem};
+use serde::{Deserialize, Serialize};
 
-/// A joint of the arm.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// What drives the arm (`simulation.input.kind`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum InputKind {
+    /// A torque impulse at a joint at t = 0.
+    Impulse,
+    /// A constant torque at a joint from t = 0.
+    Step,
+    /// θ2 tracks a double parabola.
+    DoubleParabola,
+    /// The arm starts from a given state.
+    Initial,
+}
+
+/// A joint of the arm (`simulation.input.joint`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum Joint {
     /// θ1, torque τ1.
     Shoulder,
@@ -91,96 +104,4 @@ pub enum Input {
     DoubleParabola(DoubleParabola),
     /// An absolute initial state, 4N + 4 values [rad, m, rad/s, m/s].
     Initial(Vec<f64>),
-}
-
-fn bad(key: &str, message: String) -> SimError {
-    SimError::BadSetting {
-        key: key.to_string(),
-        message,
-    }
-}
-
-fn joint(spec: &InputSpec) -> Result<Joint, SimError> {
-    match spec.joint.as_deref() {
-        Some("shoulder") => Ok(Joint::Shoulder),
-        Some("elbow") => Ok(Joint::Elbow),
-        Some(other) => Err(bad(
-            "input.joint",
-            format!("expected \"shoulder\" or \"elbow\" (got \"{other}\")"),
-        )),
-        None => Err(bad(
-            "input.joint",
-            "missing: say \"shoulder\" or \"elbow\"".into(),
-        )),
-    }
-}
-
-/// Resolve `[simulation.input]` into internal units; `dof` = 2N + 2.
-pub fn resolve(spec: Option<&InputSpec>, units: UnitSystem, dof: usize) -> Result<Input, SimError> {
-    let Some(s) = spec else {
-        return Ok(Input::None);
-    };
-    let torque = to_internal(units, Dim::Stiffness) / to_internal(units, Dim::Length);
-    match s.kind.as_str() {
-        "impulse" => Ok(Input::Impulse {
-            joint: joint(s)?,
-            magnitude: s.magnitude * torque,
-        }),
-        "step" => Ok(Input::Step {
-            joint: joint(s)?,
-            torque: s.magnitude * torque,
-        }),
-        "double-parabola" => {
-            let duration = s.duration.ok_or_else(|| {
-                bad(
-                    "input.duration",
-                    "the double parabola needs a duration".into(),
-                )
-            })?;
-            if duration.is_nan() || duration <= 0.0 {
-                return Err(bad(
-                    "input.duration",
-                    format!("must be > 0 (got {duration})"),
-                ));
-            }
-            if let Some(j) = &s.joint
-                && j != "elbow"
-            {
-                return Err(bad(
-                    "input.joint",
-                    format!("the double parabola drives the elbow (got \"{j}\")"),
-                ));
-            }
-            Ok(Input::DoubleParabola(DoubleParabola {
-                start: s.start.unwrap_or(0.0).to_radians(),
-                end: s.magnitude.to_radians(),
-                duration,
-            }))
-        }
-        "initial" => {
-            let st = s
-                .state
-                .as_ref()
-                .ok_or_else(|| bad("input.state", "an initial input needs state = [...]".into()))?;
-            if st.len() != 2 * dof {
-                return Err(bad(
-                    "input.state",
-                    format!("needs {} values (4N + 4), got {}", 2 * dof, st.len()),
-                ));
-            }
-            let len = to_internal(units, Dim::Length);
-            let x = st
-                .iter()
-                .enumerate()
-                .map(|(i, v)| if i % dof < 2 { v.to_radians() } else { v * len })
-                .collect();
-            Ok(Input::Initial(x))
-        }
-        other => Err(bad(
-            "input.kind",
-            format!(
-                "expected \"impulse\", \"step\", \"double-parabola\" or \"initial\" (got \"{other}\")"
-            ),
-        )),
-    }
 }

@@ -49,11 +49,7 @@ pub fn simulate_exact(
     cancel: &AtomicBool,
 ) -> Result<Trajectory, SimError> {
     if control.limit.is_some() {
-        return Err(SimError::Unsupported(
-            "the exact (matrix exponential) linear simulation cannot apply a torque limit; \
-             use integrator = \"rk4\" or \"dopri5\""
-                .into(),
-        ));
+        return Err(SimError::ExactWithTorqueLimit);
     }
     let ns = lin.a.nrows();
     let f = augmented(lin, control);

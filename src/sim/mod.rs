@@ -31,7 +31,7 @@ pub mod run;
 mod scratch;
 
 pub use eom::Eom;
-pub use inputs::{DoubleParabola, Input, Joint};
+pub use inputs::{DoubleParabola, Input, InputKind, Joint};
 pub use outputs::{Column, SimResult, SimStats, overshoot, settling_time};
 pub use run::{Integrator, Model, SimOptions, SimPlan, run, simulate};
 
@@ -41,16 +41,22 @@ use thiserror::Error;
 /// Why a simulation could not be run or did not finish.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum SimError {
-    /// The scenario has no `[simulation]` section (and the options give no plan).
-    #[error("the scenario has no [simulation] section; add one (see spec/scenario.md)")]
-    NoSimulation,
-    /// A simulation setting has a value the simulator cannot use.
-    #[error("simulation.{key}: {message}")]
-    BadSetting {
-        /// Key below `simulation`, e.g. `input.kind`.
-        key: String,
-        /// What is wrong and what is expected.
-        message: String,
+    /// The matrix exponential was asked for the nonlinear model.
+    #[error("integrator \"exact\" (matrix exponential) needs model = \"linear\"")]
+    ExactNeedsLinear,
+    /// The matrix exponential was asked with a torque limit (a nonlinearity).
+    #[error(
+        "the exact (matrix exponential) linear simulation cannot apply a torque limit; use \
+         integrator = \"rk4\" or \"dopri5\""
+    )]
+    ExactWithTorqueLimit,
+    /// An initial state of the wrong size for the arm.
+    #[error("the initial state needs {expected} values (4N + 4), got {got}")]
+    StateSize {
+        /// 4N + 4.
+        expected: usize,
+        /// Given.
+        got: usize,
     },
     /// The RK4 step would be unstable for a closed-loop pole (|R(h λ)| > 1).
     #[error(
@@ -85,16 +91,16 @@ pub enum SimError {
     /// The adaptive integrator gave up.
     #[error("the adaptive integrator stopped: {0}")]
     Integration(String),
-    /// A combination of settings that is not available.
-    #[error("{0}")]
-    Unsupported(String),
     /// The run was cancelled through the cancel flag.
     #[error("simulation cancelled at t = {t}")]
     Cancelled {
         /// Time reached.
         t: f64,
     },
-    /// Building the model or the controller failed.
+    /// Building the model failed.
     #[error(transparent)]
     Model(#[from] ModelError),
+    /// Designing the controller failed.
+    #[error(transparent)]
+    Design(#[from] crate::design::DesignError),
 }

@@ -1,36 +1,42 @@
-//! Running a simulation (Maizza-Neto 1974, ch. V): a scenario's `[simulation]` resolved
-//! into a [`SimPlan`], the model (nonlinear equations of motion, or the linearization at
+//! Running a simulation (Maizza-Neto 1974, ch. V): a resolved [`SimPlan`] (built from a
+//! scenario's `[simulation]` by `scenario::resolve`), the model (nonlinear equations of motion, or the linearization at
 //! the operating point) integrated with RK4, Dopri5/Dop853 or (linear only) the matrix
 //! exponential, and the output columns of [`super::outputs`]. The cancel flag is polled at
 //! every step; progress is reported as a fraction in [0, 1] at least every 1 %.
 //! Internal units (SI or nondimensional), time in the scenario's time unit.
 
 use super::SimError;
-use super::adaptive::{self, Method};
+use super::adaptive;
 use super::control::Control;
 use super::eom::Eom;
-use super::inputs::{self, Input};
+use super::inputs::Input;
 use super::linear;
 use super::outputs::{self, SimResult, SimStats, Trajectory};
 use super::rk4::{self, Rk4Work};
 use crate::analysis::ArmAnalysis;
-use crate::scenario::{Scenario, to_internal};
-use crate::units::{Dim, UnitSystem};
+use crate::design::ControllerSpec;
+use crate::model::arm::ArmParams;
+use crate::units::UnitSystem;
+use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicBool, Ordering};
 
-/// Which model is simulated.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// Which model is simulated (`simulation.model`, `--model`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
 pub enum Model {
     /// The full nonlinear equations of motion ([`Eom`]).
+    #[default]
     Nonlinear,
     /// x' = A x + B u about the operating point.
     Linear,
 }
 
-/// Which integrator.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// Which integrator (`simulation.integrator`, `--integrator`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
 pub enum Integrator {
     /// Fixed-step classic RK4 with step dt (the thesis's).
+    #[default]
     Rk4,
     /// Adaptive Dormand-Prince 5(4), output every dt.
     Dopri5,
@@ -50,23 +56,27 @@ impl Integrator {
             Integrator::Exact => "exact",
         }
     }
+
+    /// Whether it can integrate `model` (the matrix exponential needs the linear model).
+    pub fn supports(&self, model: Model) -> bool {
+        !(*self == Integrator::Exact && model == Model::Nonlinear)
+    }
 }
 
-/// Caller's options over the scenario's `[simulation]` (CLI flags, workbench settings).
+/// Caller's options over a resolved plan (workbench settings, the linear overlay).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct SimOptions {
-    /// Override the scenario's model.
+    /// Override the plan's model.
     pub model: Option<Model>,
-    /// Override the scenario's integrator.
+    /// Override the plan's integrator.
     pub integrator: Option<Integrator>,
-    /// Symmetric torque limit per joint [shoulder, elbow], in the scenario's torque unit
-    /// (N m, lbf ft, nondimensional); proposed scenario key `simulation.torque_limit`.
-    pub torque_limit: Option<[f64; 2]>,
     /// Add the static gravity torques at the reference configuration to the feedback.
     pub gravity_feedforward: bool,
 }
 
-/// A fully resolved simulation, internal units.
+/// A fully resolved simulation, internal units (built by `scenario::resolve`, which checks
+/// every rule: t_end, dt, tolerances and limits positive and finite, the integrator fit for
+/// the model, the input complete and of the arm's size).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimPlan {
     /// Model.
@@ -91,81 +101,35 @@ pub struct SimPlan {
     pub units: UnitSystem,
 }
 
-fn bad(key: &str, message: String) -> SimError {
-    SimError::BadSetting {
-        key: key.into(),
-        message,
-    }
-}
-
 impl SimPlan {
-    /// Resolve a scenario's `[simulation]` with the caller's options.
-    pub fn from_scenario(scenario: &Scenario, options: &SimOptions) -> Result<SimPlan, SimError> {
-        let s = scenario.simulation.as_ref().ok_or(SimError::NoSimulation)?;
-        let model = match (options.model, s.model.as_deref()) {
-            (Some(m), _) => m,
-            (None, None | Some("nonlinear")) => Model::Nonlinear,
-            (None, Some("linear")) => Model::Linear,
-            (None, Some(o)) => {
-                return Err(bad(
-                    "model",
-                    format!("expected \"nonlinear\" or \"linear\" (got \"{o}\")"),
-                ));
-            }
-        };
-        let integrator = match (options.integrator, s.integrator.as_deref()) {
-            (Some(i), _) => i,
-            (None, None | Some("rk4")) => Integrator::Rk4,
-            (None, Some("dopri5")) => Integrator::Dopri5,
-            (None, Some("dop853")) => Integrator::Dop853,
-            (None, Some("exact")) => Integrator::Exact,
-            (None, Some(o)) => {
-                return Err(bad(
-                    "integrator",
-                    format!("expected \"rk4\", \"dopri5\", \"dop853\" or \"exact\" (got \"{o}\")"),
-                ));
-            }
-        };
-        let dof = scenario.arm_params()?.dof();
-        let torque =
-            to_internal(scenario.units, Dim::Stiffness) / to_internal(scenario.units, Dim::Length);
-        let limit = options.torque_limit.or(match s.torque_limit.as_deref() {
-            Some([a, b]) => Some([*a, *b]),
-            _ => None,
-        });
-        if let Some(l) = limit
-            && !l.iter().all(|v| v.is_finite() && *v > 0.0)
-        {
-            return Err(bad(
-                "torque_limit",
-                format!("both limits must be finite and > 0 (got {l:?})"),
-            ));
+    /// The plan with the caller's options applied; the matrix exponential is refused for
+    /// the nonlinear model.
+    pub fn with_options(&self, options: &SimOptions) -> Result<SimPlan, SimError> {
+        let mut p = self.clone();
+        if let Some(m) = options.model {
+            p.model = m;
         }
-        Ok(SimPlan {
-            model,
-            integrator,
-            t_end: s.t_end,
-            dt: s.dt,
-            rtol: s.rtol.unwrap_or(1e-8),
-            atol: s.atol.unwrap_or(1e-12),
-            input: inputs::resolve(s.input.as_ref(), scenario.units, dof)?,
-            torque_limit: limit.map(|l| [l[0] * torque, l[1] * torque]),
-            gravity_feedforward: options.gravity_feedforward,
-            units: scenario.units,
-        })
+        if let Some(i) = options.integrator {
+            p.integrator = i;
+        }
+        p.gravity_feedforward |= options.gravity_feedforward;
+        if !p.integrator.supports(p.model) {
+            return Err(SimError::ExactNeedsLinear);
+        }
+        Ok(p)
     }
 }
 
-/// Simulate a scenario: build its model and controller, resolve `[simulation]`, run.
+/// Simulate an arm: build its model and controller, run the plan.
 pub fn simulate(
-    scenario: &Scenario,
-    options: &SimOptions,
+    params: &ArmParams,
+    control: &ControllerSpec,
+    plan: &SimPlan,
     progress: &mut dyn FnMut(f64),
     cancel: &AtomicBool,
 ) -> Result<SimResult, SimError> {
-    let plan = SimPlan::from_scenario(scenario, options)?;
-    let analysis = ArmAnalysis::new(scenario)?;
-    run(&analysis, &plan, progress, cancel)
+    let analysis = ArmAnalysis::new(params, control)?;
+    run(&analysis, plan, progress, cancel)
 }
 
 /// Report progress when it advanced by at least 1 % (and at the end).
@@ -183,19 +147,8 @@ pub fn run(
     progress: &mut dyn FnMut(f64),
     cancel: &AtomicBool,
 ) -> Result<SimResult, SimError> {
-    if !(plan.t_end > 0.0 && plan.dt > 0.0 && plan.dt.is_finite() && plan.t_end.is_finite()) {
-        return Err(bad(
-            "dt",
-            format!(
-                "t_end and dt must be finite and > 0 (got {}, {})",
-                plan.t_end, plan.dt
-            ),
-        ));
-    }
-    if plan.integrator == Integrator::Exact && plan.model == Model::Nonlinear {
-        return Err(SimError::Unsupported(
-            "integrator \"exact\" (matrix exponential) needs model = \"linear\"".into(),
-        ));
+    if !plan.integrator.supports(plan.model) {
+        return Err(SimError::ExactNeedsLinear);
     }
     let eom = Eom::new(analysis.arm.clone());
     let arm = &eom.arm;
@@ -241,10 +194,10 @@ pub fn run(
         }
         Input::Initial(x) => {
             if x.len() != 2 * dof {
-                return Err(bad(
-                    "input.state",
-                    format!("needs {} values, got {}", 2 * dof, x.len()),
-                ));
+                return Err(SimError::StateSize {
+                    expected: 2 * dof,
+                    got: x.len(),
+                });
             }
             x0.clone_from(x);
         }
@@ -293,16 +246,12 @@ pub fn run(
     };
     let traj = match plan.integrator {
         Integrator::Rk4 => fixed_rk4(rhs, &start, plan.t_end, plan.dt, progress, cancel)?,
-        Integrator::Dopri5 | Integrator::Dop853 => {
-            let method = if plan.integrator == Integrator::Dopri5 {
-                Method::Dopri5
-            } else {
-                Method::Dop853
-            };
-            adaptive::integrate(
-                rhs, &start, plan.t_end, plan.dt, plan.rtol, plan.atol, method, progress, cancel,
-            )?
-        }
+        Integrator::Dopri5 => adaptive::integrate_dopri5(
+            rhs, &start, plan.t_end, plan.dt, plan.rtol, plan.atol, progress, cancel,
+        )?,
+        Integrator::Dop853 => adaptive::integrate_dop853(
+            rhs, &start, plan.t_end, plan.dt, plan.rtol, plan.atol, progress, cancel,
+        )?,
         Integrator::Exact => {
             linear::simulate_exact(lin, &control, &start, plan.t_end, plan.dt, progress, cancel)?
         }

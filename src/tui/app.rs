@@ -2,14 +2,15 @@
 //! (never in render): the parameter list, the pole and gain tables, the log.
 
 pub use super::views::*;
-use crate::analysis::{self, ArmAnalysis, Loop};
+use crate::analysis::{self, ArmAnalysis};
 use crate::design::sensitivity::ClosedLoop;
-use crate::design::sweep::SweepPoint;
 use crate::error::ScenarioError;
 use crate::linalg::C64;
 use crate::scenario::Scenario;
+use crate::spectrum::{self, Loop};
+use crate::study::sweep::SweepPoint;
 use crate::table::{Cell, Table};
-use crate::units::{Dim, UnitSystem};
+use crate::units::UnitSystem;
 use std::path::{Path, PathBuf};
 
 /// The panes, in Tab order (number keys 1..9, 0 for the tenth).
@@ -326,11 +327,21 @@ impl App {
             // A beam scenario whose beam could be searched (or is being searched) is fine.
             return Ok(());
         }
-        match ArmAnalysis::new(&self.scenario) {
+        let analysed = self
+            .scenario
+            .resolved()
+            .map_err(|e| e.to_string())
+            .and_then(|r| match r.arm() {
+                Some(p) => ArmAnalysis::new(p, &r.control).map_err(|e| e.to_string()),
+                None => Err("this scenario describes no arm".to_string()),
+            });
+        match analysed {
             Ok(a) => {
                 let label = analysis::formulation_label(&a.params);
-                self.open_table = Some(analysis::pole_table(
-                    &self.scenario,
+                let (name, units) = (&self.scenario.name, self.scenario.units);
+                self.open_table = Some(spectrum::pole_table(
+                    name,
+                    units,
                     &a.open,
                     Loop::Open,
                     &label,
@@ -338,7 +349,7 @@ impl App {
                 self.closed_table = a
                     .closed
                     .as_ref()
-                    .map(|c| analysis::pole_table(&self.scenario, c, Loop::Closed, &label));
+                    .map(|c| spectrum::pole_table(name, units, c, Loop::Closed, &label));
                 self.show_loop = if self.closed_table.is_some() {
                     Loop::Closed
                 } else {
@@ -372,8 +383,8 @@ impl App {
                 Ok(())
             }
             Err(e) => {
-                self.results = Err(e.to_string());
-                Err(e.to_string())
+                self.results = Err(e.clone());
+                Err(e)
             }
         }
     }
@@ -468,11 +479,7 @@ impl App {
 /// The gain matrix with one row per state: k1j (shoulder) and k2j (elbow), in the
 /// scenario's units.
 pub fn gains_table(s: &Scenario, a: &ArmAnalysis) -> Table {
-    let method = s
-        .control
-        .as_ref()
-        .map(|c| c.method.name())
-        .unwrap_or("none");
+    let method = s.control.as_ref().map_or("none", |c| c.method.name());
     let mut t = Table::new(
         format!("gains ({method}), u = K x: {} ({})", s.name, s.units.name()),
         &[
@@ -500,30 +507,9 @@ pub fn gains_table(s: &Scenario, a: &ArmAnalysis) -> Table {
     t
 }
 
-/// The unit of a scenario key in a unit system.
+/// The unit of a scenario key in a unit system (the table in [`crate::units`]).
 pub fn unit_of(key: &str, units: UnitSystem) -> String {
-    let last = key.rsplit('.').next().unwrap_or(key);
-    let last = last.split('[').next().unwrap_or(last);
-    let dim = match last {
-        "theta1" | "theta2" | "design_theta2" => return "deg".into(),
-        "length" | "outer_diameter" | "inner_diameter" => Dim::Length,
-        "ei" => Dim::Stiffness,
-        "mass_per_length" => Dim::MassPerLength,
-        "youngs_modulus" => Dim::Stress,
-        "density" => Dim::Density,
-        "joint_mass" | "mass" => Dim::Mass,
-        "motor_inertia" | "inertia" => Dim::Inertia,
-        "gravity" => Dim::Acceleration,
-        "omega" => {
-            return if units == UnitSystem::Nondimensional {
-                "w_d".into()
-            } else {
-                "rad/s".into()
-            };
-        }
-        _ => Dim::None,
-    };
-    dim.symbol(units).to_string()
+    crate::units::unit_of(key, units).to_string()
 }
 
 /// Flatten a scenario into its leaf values: top-level values first, then the sections.

@@ -3,8 +3,8 @@
 //! scenario, recomputes, keeps undo history, and leaves everything as it was on error.
 
 use super::app::{App, Pane};
-use crate::analysis::Loop;
-use crate::scenario::{FormulationSpec, Preset, Scenario};
+use crate::scenario::{BaseKind, FormulationSpec, Method, Override, Preset, Scenario};
+use crate::spectrum::Loop;
 use std::path::PathBuf;
 
 /// Command names with their argument synopsis, for help and completion.
@@ -62,9 +62,8 @@ pub fn transition(
     f: impl FnOnce(&Scenario) -> Result<Scenario, String>,
 ) -> Result<(), String> {
     let new = f(&app.scenario)?;
-    // Re-validate through the file format, so a command can never make an invalid scenario.
-    let new =
-        Scenario::from_toml_str(&new.to_toml_string(), "<edit>").map_err(|e| e.to_string())?;
+    // Resolve it: a command can never make a scenario that breaks a rule.
+    new.resolved().map_err(|e| e.to_string())?;
     if new == app.scenario {
         return Ok(());
     }
@@ -85,9 +84,14 @@ pub fn transition(
 
 /// Apply `KEY=VALUE` overrides as one transition.
 pub fn apply_sets(app: &mut App, sets: &[String]) -> Result<(), String> {
+    let overrides = sets
+        .iter()
+        .map(|s| Override::parse(s).map_err(|e| e.to_string()))
+        .collect::<Result<Vec<_>, _>>()?;
     transition(app, |s| {
-        s.with_overrides(sets)
-            .map_err(|e| format!("{}: {}", e.key, e.message))
+        s.with_overrides(&overrides)
+            .map(|l| l.scenario)
+            .map_err(|e| format!("{}: {}", e.key, e.problem))
     })
 }
 
@@ -174,26 +178,12 @@ pub fn execute(app: &mut App, line: &str) -> Result<Outcome, String> {
             let (fr, fi, tr, ti) = (*fr, fi.abs(), *tr, ti.abs());
             transition(app, |s| {
                 let mut s = s.clone();
-                let c = s
-                    .control
-                    .get_or_insert_with(|| crate::scenario::ControlSpec {
-                        method: crate::scenario::Method::None,
-                        omega: None,
-                        zeta: None,
-                        design_theta2: None,
-                        angle_feedback: None,
-                        gains: None,
-                        base: None,
-                        shift: Vec::new(),
-                        targets: None,
-                        q: None,
-                        r: None,
-                    });
-                if c.method != crate::scenario::Method::SimonMitter {
+                let c = s.control.get_or_insert_with(Default::default);
+                if c.method != Method::SimonMitter {
                     c.base = Some(match c.method {
-                        crate::scenario::Method::Grg => crate::scenario::Base::Grg,
-                        crate::scenario::Method::Gains => crate::scenario::Base::Gains,
-                        crate::scenario::Method::None => crate::scenario::Base::None,
+                        Method::Grg => BaseKind::Grg,
+                        Method::Gains => BaseKind::Gains,
+                        Method::None => BaseKind::None,
                         other => {
                             return Err(format!(
                                 "shifts start from none, grg or gains, not {}",
@@ -201,7 +191,7 @@ pub fn execute(app: &mut App, line: &str) -> Result<Outcome, String> {
                             ));
                         }
                     });
-                    c.method = crate::scenario::Method::SimonMitter;
+                    c.method = Method::SimonMitter;
                 }
                 c.shift.push(crate::scenario::ShiftSpec {
                     from: Some(vec![fr, fi]),
@@ -231,14 +221,12 @@ pub fn execute(app: &mut App, line: &str) -> Result<Outcome, String> {
                 return Err("N must be 1..=100000".into());
             }
             // Check the key once before starting: a bad key fails here, not in the worker.
-            app.scenario
-                .with_overrides(&[format!("{key}={a:?}")])
-                .map_err(|e| format!("{}: {}", e.key, e.message))?;
+            crate::study::sweep::with_value(&app.scenario, key, a).map_err(|e| e.to_string())?;
             app.focus = Pane::RootLocus;
             Ok(Outcome::Start(Box::new(super::worker::Job::Sweep {
                 scenario: app.scenario.clone(),
                 key: key.to_string(),
-                values: crate::design::sweep::linspace(a, b, n),
+                values: crate::study::sweep::linspace(a, b, n),
             })))
         }
         "simulate" => {
@@ -288,7 +276,7 @@ pub fn execute(app: &mut App, line: &str) -> Result<Outcome, String> {
             } else {
                 t.to_csv()
             };
-            crate::cli::write_atomic(std::path::Path::new(path), &text)
+            crate::io::write_atomic(std::path::Path::new(path), &text)
                 .map_err(|e| e.to_string())?;
             done(format!(
                 "exported {table} to {path} ({} rows)",
@@ -303,7 +291,7 @@ pub fn execute(app: &mut App, line: &str) -> Result<Outcome, String> {
                     .clone()
                     .ok_or("the embedded default has no file: save PATH")?,
             };
-            crate::cli::write_atomic(&path, &app.scenario.to_toml_string())
+            crate::io::write_atomic(&path, &app.scenario.to_toml_string())
                 .map_err(|e| e.to_string())?;
             app.saved = app.scenario.clone();
             app.path = Some(path.clone());

@@ -113,7 +113,7 @@ fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut app::App) -> Re
                     let size = terminal.size()?;
                     let text = script::screen_text(app, size.width, size.height);
                     let path = std::path::PathBuf::from(format!("{name}.txt"));
-                    let r = crate::cli::write_atomic(&path, &text)
+                    let r = crate::io::write_atomic(&path, &text)
                         .map(|()| format!("wrote {}", path.display()))
                         .map_err(|e| e.to_string());
                     app.record(format!("snapshot {name}"), r);

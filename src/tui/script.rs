@@ -151,7 +151,7 @@ pub fn run_script(
             let path: PathBuf = dir.join(format!("{name}.txt"));
             std::fs::create_dir_all(dir)
                 .map_err(|e| fail(format!("cannot create {}: {e}", dir.display())))?;
-            crate::cli::write_atomic(&path, &screen_text(app, size.0, size.1))
+            crate::io::write_atomic(&path, &screen_text(app, size.0, size.1))
                 .map_err(|e| fail(e.to_string()))?;
         }
         if app.quit {

@@ -5,7 +5,7 @@ use super::action::Action;
 use super::app::{App, Mode, Pane};
 use super::command::{self, Outcome};
 use super::worker::{Job, JobOutput};
-use crate::analysis::Loop;
+use crate::spectrum::Loop;
 
 /// What the caller must do after an update.
 #[derive(Debug, Clone, PartialEq)]

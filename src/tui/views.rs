@@ -3,9 +3,9 @@
 //! mode-controllability and root-locus tables, the beam views, the simulation view.
 
 use crate::design::sensitivity::ClosedLoop;
-use crate::design::sweep::SweepPoint;
 use crate::linalg::C64;
 use crate::scenario::Scenario;
+use crate::study::sweep::SweepPoint;
 use crate::table::{Cell, Table};
 
 /// Analytic pole sensitivities of one loop: every pole against every nonzero gain.
@@ -197,7 +197,11 @@ pub struct BeamView {
 impl BeamView {
     /// Search the beam of a scenario and prepare its views.
     pub fn of(s: &Scenario) -> Result<BeamView, String> {
-        let a = crate::beam::analyze(s).map_err(|e| e.to_string())?;
+        let r = s.resolved().map_err(|e| e.to_string())?;
+        let chain = r
+            .beam()
+            .ok_or_else(|| "this scenario describes no beam".to_string())?;
+        let a = crate::beam::analyze(chain).map_err(|e| e.to_string())?;
         let shapes = a
             .beam
             .mode_shapes(&a.poles, 4)
@@ -211,7 +215,7 @@ impl BeamView {
             })
             .collect();
         Ok(BeamView {
-            roots: crate::beam::roots_table(s, &a),
+            roots: crate::beam::roots_table(&s.name, s.units, &a),
             elements: crate::beam::elements_table(&a),
             pattern: crate::beam::pattern(&a),
             poles: a.poles.roots.clone(),

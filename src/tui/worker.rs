@@ -3,8 +3,8 @@
 //! until the new ones arrive. Scripts run the same jobs synchronously ([`run_job`]), so
 //! their snapshots are deterministic.
 
-use crate::design::sweep::{self, SweepPoint};
 use crate::scenario::Scenario;
+use crate::study::sweep::{self, SweepPoint};
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::sync::mpsc::{Receiver, Sender, channel};
@@ -118,8 +118,11 @@ pub fn run_job(
             Ok(JobOutput::Beam(Box::new((scenario.clone(), v))))
         }
         Job::Simulate { scenario, overlay } => {
-            let opts = crate::sim::SimOptions::default();
-            let main = crate::sim::simulate(scenario, &opts, &mut *progress, cancel)
+            let r = scenario.resolved().map_err(|e| e.to_string())?;
+            let (Some(params), Some(plan)) = (r.arm(), r.simulation.as_ref()) else {
+                return Err("the scenario has no [arm] with a [simulation] section".into());
+            };
+            let main = crate::sim::simulate(params, &r.control, plan, &mut *progress, cancel)
                 .map_err(|e| e.to_string())?;
             let linear = if *overlay {
                 let lin = crate::sim::SimOptions {
@@ -127,14 +130,15 @@ pub fn run_job(
                     integrator: Some(crate::sim::Integrator::Exact),
                     ..Default::default()
                 };
+                let plan = plan.with_options(&lin).map_err(|e| e.to_string())?;
                 Some(
-                    crate::sim::simulate(scenario, &lin, &mut |_| {}, cancel)
+                    crate::sim::simulate(params, &r.control, &plan, &mut |_| {}, cancel)
                         .map_err(|e| e.to_string())?,
                 )
             } else {
                 None
             };
-            let params = scenario.arm_params().map_err(|e| e.to_string())?;
+            let params = params.clone();
             let arm = crate::model::twolink::TwoLink::new(params);
             Ok(JobOutput::Simulate(Box::new(SimOutput {
                 main,

@@ -13,7 +13,7 @@ fn closed_loop(n: usize) -> DMatrix<f64> {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/example3.toml");
     let s = Scenario::load(&path).expect("example3.toml loads");
     let s = s
-        .with_overrides(&[format!("arm.modes_per_link={n}")])
+        .with_sets(&[format!("arm.modes_per_link={n}")])
         .expect("modes override is valid");
     let arm = TwoLink::new(s.arm_params().expect("valid arm"));
     let lin = arm.linearize(0.0, 0.0).expect("linearize");

@@ -3,12 +3,11 @@
 //! root locus (`sweep_control`) allocates only its result row.
 
 use super::allocations;
-use flexarm::analysis::ArmAnalysis;
-use flexarm::design::sweep::{linspace, sweep_control};
 use flexarm::scenario::Scenario;
 use flexarm::sim::Eom;
 use flexarm::sim::control::Control;
 use flexarm::sim::rk4::{Rk4Work, rk4_step};
+use flexarm::study::sweep::{linspace, sweep_control};
 use std::sync::atomic::AtomicBool;
 
 fn example3(sets: &[&str]) -> Scenario {
@@ -16,7 +15,7 @@ fn example3(sets: &[&str]) -> Scenario {
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     Scenario::load(std::path::Path::new(path))
         .unwrap()
-        .with_overrides(&sets)
+        .with_sets(&sets)
         .unwrap()
 }
 
@@ -33,7 +32,7 @@ fn rhs_and_rk4_step_do_not_allocate() {
             true,
         ),
     ] {
-        let a = ArmAnalysis::new(&example3(sets)).unwrap();
+        let a = flexarm::study::analyse(&example3(sets)).unwrap();
         let eom = Eom::new(a.arm.clone());
         let dof = eom.dof();
         let control = Control {
@@ -77,7 +76,7 @@ fn rhs_and_rk4_step_do_not_allocate() {
 /// once per sweep.
 #[test]
 fn a_locus_point_allocates_only_its_result_row() {
-    let s = example3(&[]);
+    let s = example3(&[]).resolved().unwrap();
     let never = AtomicBool::new(false);
     let run = |points: usize| {
         let values = linspace(1.0, 8.0, points);

@@ -1,0 +1,140 @@
+//! `[simulation]` resolved into a [`SimPlan`]: times and tolerances positive, the
+//! integrator fit for the model, the input complete (joint, duration, a state of 4N + 4
+//! values) and converted from file units: angles in degrees, torques and impulses in the
+//! file's torque unit, an initial state's modal amplitudes in its length unit.
+//! Defaults: model "nonlinear", integrator "rk4", t_end 10, dt 0.001, rtol 1e-8,
+//! atol 1e-12, no input (the arm rests at the operating point).
+
+use crate::error::Problem;
+use crate::model::arm::ArmParams;
+use crate::scenario::rules::{
+    Check, all_finite, conflict, fail, finite, length, missing, positive,
+};
+use crate::scenario::types::{InputSpec, SimulationSpec};
+use crate::sim::{DoubleParabola, Input, InputKind, Joint, SimPlan};
+use crate::units::{Dim, UnitSystem};
+
+/// Check `[simulation]` against the arm and build the plan.
+pub fn resolve_sim(s: &SimulationSpec, arm: &ArmParams, units: UnitSystem) -> Check<SimPlan> {
+    let t_end = positive("simulation.t_end", s.t_end)?;
+    let dt = positive("simulation.dt", s.dt)?;
+    let rtol = positive("simulation.rtol", s.rtol.unwrap_or(1e-8))?;
+    let atol = positive("simulation.atol", s.atol.unwrap_or(1e-12))?;
+    let model = s.model.unwrap_or_default();
+    let integrator = s.integrator.unwrap_or_default();
+    if !integrator.supports(model) {
+        return conflict(
+            "simulation.integrator",
+            "integrator \"exact\" (matrix exponential) needs model = \"linear\"",
+        );
+    }
+    let torque = units.to_internal(Dim::Torque);
+    let torque_limit = match &s.torque_limit {
+        Some(l) => {
+            length("simulation.torque_limit", l, 2, "values (shoulder, elbow)")?;
+            let a = positive("simulation.torque_limit[0]", l[0])?;
+            let b = positive("simulation.torque_limit[1]", l[1])?;
+            if integrator == crate::sim::Integrator::Exact {
+                return conflict(
+                    "simulation.torque_limit",
+                    "the exact (matrix exponential) simulation cannot apply a torque limit; \
+                     use integrator = \"rk4\" or \"dopri5\"",
+                );
+            }
+            Some([a * torque, b * torque])
+        }
+        None => None,
+    };
+    let input = match &s.input {
+        Some(i) => input(i, arm, units)?,
+        None => Input::None,
+    };
+    Ok(SimPlan {
+        model,
+        integrator,
+        t_end,
+        dt,
+        rtol,
+        atol,
+        input,
+        torque_limit,
+        gravity_feedforward: false,
+        units,
+    })
+}
+
+fn joint(s: &InputSpec, kind: &str) -> Check<Joint> {
+    match s.joint {
+        Some(j) => Ok(j),
+        None => missing(
+            "simulation.input.joint",
+            format!("an {kind} input needs joint = \"shoulder\" or \"elbow\""),
+        ),
+    }
+}
+
+/// `[simulation.input]` in internal units; `arm.dof()` = 2N + 2.
+fn input(s: &InputSpec, arm: &ArmParams, units: UnitSystem) -> Check<Input> {
+    let torque = units.to_internal(Dim::Torque);
+    let magnitude = finite("simulation.input.magnitude", s.magnitude)?;
+    Ok(match s.kind {
+        InputKind::Impulse => Input::Impulse {
+            joint: joint(s, "impulse")?,
+            magnitude: magnitude * torque,
+        },
+        InputKind::Step => Input::Step {
+            joint: joint(s, "step")?,
+            torque: magnitude * torque,
+        },
+        InputKind::DoubleParabola => {
+            let duration = match s.duration {
+                Some(d) => positive("simulation.input.duration", d)?,
+                None => missing(
+                    "simulation.input.duration",
+                    "the double parabola needs the time of the manoeuvre",
+                )?,
+            };
+            if s.joint == Some(Joint::Shoulder) {
+                return fail(
+                    "simulation.input.joint",
+                    Problem::Expected {
+                        expected: "\"elbow\" (the double parabola drives the elbow)".into(),
+                        got: "\"shoulder\"".into(),
+                    },
+                );
+            }
+            let start = match s.start {
+                Some(a) => finite("simulation.input.start", a)?,
+                None => 0.0,
+            };
+            Input::DoubleParabola(DoubleParabola {
+                start: start.to_radians(),
+                end: magnitude.to_radians(),
+                duration,
+            })
+        }
+        InputKind::Initial => {
+            let dof = arm.dof();
+            let Some(st) = &s.state else {
+                return missing(
+                    "simulation.input.state",
+                    format!("an initial input needs state = [...] ({} values)", 2 * dof),
+                );
+            };
+            length(
+                "simulation.input.state",
+                st,
+                2 * dof,
+                "values (4N + 4: angles, modal amplitudes, then their rates)",
+            )?;
+            all_finite("simulation.input.state", st)?;
+            let len = units.to_internal(Dim::Length);
+            Input::Initial(
+                st.iter()
+                    .enumerate()
+                    .map(|(i, v)| if i % dof < 2 { v.to_radians() } else { v * len })
+                    .collect(),
+            )
+        }
+    })
+}

@@ -1,0 +1,153 @@
+//! Spectra as results: the pole-table row ([`Pole`]), the dominant-pole rule, the largest
+//! real part, and the pole table every face shows (spec/cli.md `poles`). Below `design`
+//! and `analysis`, which both use it. Frequencies in rad/s (nondimensional: units of w_d).
+
+use crate::linalg::C64;
+use crate::table::{Cell, Table};
+use crate::units::UnitSystem;
+use serde::Serialize;
+
+/// Which loop a pole table shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Loop {
+    /// A.
+    Open,
+    /// A + B K.
+    Closed,
+}
+
+impl Loop {
+    /// "open" / "closed".
+    pub fn name(&self) -> &'static str {
+        match self {
+            Loop::Open => "open",
+            Loop::Closed => "closed",
+        }
+    }
+}
+
+/// One row of a pole table (spec/cli.md JSON shape).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Pole {
+    /// 1-based position in the sorted table.
+    pub index: usize,
+    /// Real part [rad/s].
+    pub re: f64,
+    /// Imaginary part [rad/s].
+    pub im: f64,
+    /// |λ| [rad/s].
+    pub magnitude: f64,
+    /// ζ = −re/|λ|; None at the origin.
+    pub damping: Option<f64>,
+}
+
+/// Rows for sorted eigenvalues.
+pub fn pole_rows(values: &[C64]) -> Vec<Pole> {
+    (0..values.len()).map(|i| pole_at(values, i)).collect()
+}
+
+/// Indices (0-based) of the dominant poles: the two lowest-magnitude poles with positive
+/// imaginary part, and any real pole of smaller magnitude than the second of them.
+pub fn dominant(values: &[C64]) -> Vec<usize> {
+    dominant_indices(values).collect()
+}
+
+/// The indices of [`dominant`], ascending, without allocating.
+pub fn dominant_indices(values: &[C64]) -> impl Iterator<Item = usize> + '_ {
+    let mut complex = [usize::MAX; 2];
+    let mut found = 0;
+    for (i, z) in values.iter().enumerate() {
+        if found < 2 && z.im > 0.0 {
+            complex[found] = i;
+            found += 1;
+        }
+    }
+    let limit = if found > 0 {
+        values[complex[found - 1]].norm()
+    } else {
+        f64::INFINITY
+    };
+    (0..values.len()).filter(move |&i| {
+        complex[..found].contains(&i) || (values[i].im == 0.0 && values[i].norm() < limit)
+    })
+}
+
+/// The pole-table row of eigenvalue `i` (0-based) of a sorted spectrum (index 1-based).
+pub fn pole_at(values: &[C64], i: usize) -> Pole {
+    let z = values[i];
+    let mag = z.norm();
+    Pole {
+        index: i + 1,
+        re: z.re + 0.0,
+        im: z.im + 0.0,
+        magnitude: mag,
+        damping: if mag > 0.0 {
+            Some(-z.re / mag + 0.0)
+        } else {
+            None
+        },
+    }
+}
+
+/// The dominant poles (analysis::dominant) of a sorted spectrum as table rows.
+pub fn dominant_rows(values: &[C64]) -> Vec<Pole> {
+    dominant_indices(values)
+        .map(|i| pole_at(values, i))
+        .collect()
+}
+
+/// Largest real part of a spectrum (−∞ when empty).
+pub fn max_re(values: &[C64]) -> f64 {
+    values
+        .iter()
+        .map(|z| z.re)
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// The pole table: index, Re, Im, |λ|, ζ, and a mark on the dominant poles.
+pub fn pole_table(
+    name: &str,
+    units: UnitSystem,
+    values: &[C64],
+    which: Loop,
+    formulation: &str,
+) -> Table {
+    let unit = if units == UnitSystem::Nondimensional {
+        "w_d"
+    } else {
+        "rad/s"
+    };
+    let mut t = Table::new(
+        format!(
+            "{} poles: {} ({}, {})",
+            which.name(),
+            name,
+            units.name(),
+            formulation
+        ),
+        &[
+            ("index", ""),
+            ("re", unit),
+            ("im", unit),
+            ("magnitude", unit),
+            ("damping", ""),
+            ("dominant", ""),
+        ],
+    );
+    let dom = dominant(values);
+    for (i, p) in pole_rows(values).into_iter().enumerate() {
+        t.rows.push(vec![
+            Cell::Int(p.index as i64),
+            Cell::Num(p.re),
+            Cell::Num(p.im),
+            Cell::Num(p.magnitude),
+            p.damping.map(Cell::Num).unwrap_or(Cell::Empty),
+            Cell::Text(if dom.contains(&i) {
+                "*".into()
+            } else {
+                String::new()
+            }),
+        ]);
+    }
+    t
+}
