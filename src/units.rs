@@ -77,6 +77,8 @@ pub enum Dim {
     Time,
     /// Torque (force × length): joint torques, torque limits, impulse magnitudes per time.
     Torque,
+    /// Energy (force × length): work, kinetic and potential energy.
+    Energy,
     /// Angle, in degrees in files.
     Angle,
     /// Angular frequency (rad/s, or units of w_d for nondimensional scenarios).
@@ -145,7 +147,7 @@ impl Dim {
             Dim::Stress => LBF / (FT * FT),
             Dim::Inertia => SLUG * FT * FT,
             Dim::Acceleration => FT,
-            Dim::Torque => LBF * FT,
+            Dim::Torque | Dim::Energy => LBF * FT,
             Dim::Angle | Dim::Frequency => 1.0,
         }
     }
@@ -166,6 +168,7 @@ impl Dim {
                 Acceleration => "m/s^2",
                 Time => "s",
                 Torque => "N m",
+                Energy => "J",
                 Angle => "deg",
                 Frequency => "rad/s",
             },
@@ -181,6 +184,7 @@ impl Dim {
                 Acceleration => "ft/s^2",
                 Time => "s",
                 Torque => "lbf ft",
+                Energy => "ft lbf",
                 Angle => "deg",
                 Frequency => "rad/s",
             },

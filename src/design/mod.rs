@@ -158,15 +158,12 @@ fn rigid_gains(arm: &TwoLink, r: &RigidDesign, diagonal: bool) -> DMatrix<f64> {
 /// Unit factor of gain column j (internal per source unit): angle columns carry torque per
 /// radian, modal columns torque per length; rate columns the same per second.
 pub fn gain_unit_factor(units: UnitSystem, dof: usize, j: usize) -> f64 {
-    if units != UnitSystem::English {
-        return 1.0;
-    }
-    let pos = j % dof;
-    let torque = crate::units::LBF * crate::units::FT;
-    if pos < 2 {
+    use crate::units::Dim;
+    let torque = units.to_internal(Dim::Torque);
+    if j % dof < 2 {
         torque
     } else {
-        torque / crate::units::FT
+        torque / units.to_internal(Dim::Length)
     }
 }
 

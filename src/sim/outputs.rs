@@ -198,26 +198,13 @@ struct OutUnits {
 }
 
 fn out_units(units: UnitSystem) -> OutUnits {
-    use crate::units::{FT, LBF};
-    match units {
-        UnitSystem::English => OutUnits {
-            time: "s",
-            length: ("ft", 1.0 / FT),
-            torque: ("lbf ft", 1.0 / (LBF * FT)),
-            energy: ("ft lbf", 1.0 / (LBF * FT)),
-        },
-        UnitSystem::Si => OutUnits {
-            time: "s",
-            length: ("m", 1.0),
-            torque: ("N m", 1.0),
-            energy: ("J", 1.0),
-        },
-        UnitSystem::Nondimensional | UnitSystem::Consistent => OutUnits {
-            time: "1/w_d",
-            length: ("", 1.0),
-            torque: ("", 1.0),
-            energy: ("", 1.0),
-        },
+    use crate::units::Dim;
+    let of = |d: Dim| (d.symbol(units), 1.0 / units.to_internal(d));
+    OutUnits {
+        time: Dim::Time.symbol(units),
+        length: of(Dim::Length),
+        torque: of(Dim::Torque),
+        energy: of(Dim::Energy),
     }
 }
 
