@@ -434,3 +434,79 @@ fn robust_placement_example3() {
     let closed = flexarm::study::analyse(&s).unwrap().closed.unwrap();
     assert!(closed.iter().any(|z| close(*z, -1.5, 3.7, 1e-6)));
 }
+
+/// Wrong inputs give the typed error that names them (sizes, symmetry, definiteness,
+/// targets, indices), each with the numbers of the mistake.
+#[test]
+fn typed_input_errors() {
+    use flexarm::design::{lqr::lqr, sensitivity::what_if};
+    let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 100.0, 0.0]);
+    let b = DMatrix::from_row_slice(2, 1, &[0.0, 1.0]);
+    let eye = DMatrix::<f64>::identity(2, 2);
+    let r = DMatrix::from_element(1, 1, 1.0);
+    assert_eq!(
+        expand_targets(&[vec![-1.0]]).unwrap_err(),
+        DesignError::BadTarget {
+            index: 0,
+            got: vec![-1.0]
+        }
+    );
+    let one = expand_targets(&[vec![-20.0, 0.0]]).unwrap();
+    assert_eq!(
+        place(&a, &b, &one, 1).unwrap_err(),
+        DesignError::TargetCount {
+            given: 1,
+            states: 2
+        }
+    );
+    let lonely = [C64::new(-1.0, 2.0), C64::new(-3.0, 0.0)];
+    assert_eq!(
+        place(&a, &b, &lonely, 1).unwrap_err(),
+        DesignError::NoConjugate { target: lonely[0] }
+    );
+    assert_eq!(
+        place(&a, &b.transpose(), &one, 1).unwrap_err(),
+        DesignError::PlacementShape {
+            a: (2, 2),
+            b: (1, 2)
+        }
+    );
+    assert_eq!(
+        lqr(&a, &b, &eye, &eye).unwrap_err(),
+        DesignError::LqrShape {
+            a: (2, 2),
+            b: (2, 1),
+            q: (2, 2),
+            r: (2, 2)
+        }
+    );
+    let skew = DMatrix::from_row_slice(2, 2, &[1.0, 1.0, 0.0, 1.0]);
+    assert_eq!(
+        lqr(&a, &b, &skew, &r).unwrap_err(),
+        DesignError::NotSymmetric {
+            what: "LQR weight Q"
+        }
+    );
+    assert_eq!(
+        lqr(&a, &b, &eye, &(-&r)).unwrap_err(),
+        DesignError::NotPositiveDefinite {
+            what: "LQR weight R"
+        }
+    );
+    let k = DMatrix::from_row_slice(1, 2, &[-300.0, -30.0]);
+    assert_eq!(
+        what_if(&a, &b, &k, &[(0, 5, 1.0)], &[0]).unwrap_err(),
+        DesignError::NoSuchGain { input: 0, state: 5 }
+    );
+    let e = what_if(&a, &b, &k, &[], &[7]).unwrap_err();
+    assert_eq!(e, DesignError::NoSuchPoleIndex { index: 7 });
+    assert_eq!(e.to_string(), "pole 8 does not exist");
+    assert_eq!(
+        what_if(&a, &b, &k.transpose(), &[], &[0]).unwrap_err(),
+        DesignError::GainShape {
+            what: "gains",
+            expected: (1, 2),
+            got: (2, 1)
+        }
+    );
+}

@@ -389,7 +389,11 @@ fn bandwidth_grg_example3() {
     l.control.as_mut().unwrap().method = Method::Lqr;
     assert!(matches!(
         bandwidth(&l, BandwidthOptions::default(), &mut |_, _| {}, &never),
-        Err(flexarm::study::StudyError::Design(DesignError::BadInput(_)))
+        Err(flexarm::study::StudyError::Design(
+            DesignError::NotRigidDesign {
+                method: Method::Lqr
+            }
+        ))
     ));
 }
 

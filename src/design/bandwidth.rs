@@ -123,16 +123,14 @@ pub fn bandwidth(
     let method = spec.method();
     let mut spec = spec.clone();
     if spec.rigid_mut().is_none() {
-        return Err(DesignError::BadInput(format!(
-            "bandwidth sweeps the rigid design frequency control.omega: it needs method \"grg\" or \
-             \"rigid-diagonal\", not \"{}\"",
-            method.name()
-        )));
+        return Err(DesignError::NotRigidDesign { method });
     }
     if !(opts.from > 0.0 && opts.to > opts.from && opts.steps >= 2) {
-        return Err(DesignError::BadInput(
-            "bandwidth sweep needs 0 < from < to and steps >= 2".into(),
-        ));
+        return Err(DesignError::BadRange {
+            from: opts.from,
+            to: opts.to,
+            steps: opts.steps,
+        });
     }
     let omega_c = clamped_free_frequency(&arm.params);
     let total = opts.steps + opts.bisections;
@@ -192,13 +190,10 @@ pub fn bandwidth(
             }
         }
     }
-    let (w, mag, poles) = best.ok_or_else(|| {
-        DesignError::BadInput(format!(
-            "no design frequency in [{:.3}, {:.3}] gives dominant poles with damping >= {}",
-            opts.from * omega_c,
-            opts.to * omega_c,
-            opts.threshold
-        ))
+    let (w, mag, poles) = best.ok_or(DesignError::NoAdmissibleFrequency {
+        from: opts.from * omega_c,
+        to: opts.to * omega_c,
+        threshold: opts.threshold,
     })?;
     Ok(Bandwidth {
         method: method.name().to_string(),

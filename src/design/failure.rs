@@ -38,11 +38,10 @@ pub fn failure_analysis(
 ) -> Result<Vec<FailureCase>, DesignError> {
     let n = a.nrows();
     if !n.is_multiple_of(2) || k.nrows() < 2 || k.ncols() != n || b.ncols() != k.nrows() {
-        return Err(DesignError::BadInput(format!(
-            "failure analysis needs a 2-input second-order model; got A {:?}, K {:?}",
-            a.shape(),
-            k.shape()
-        )));
+        return Err(DesignError::NotTwoInput {
+            a: a.shape(),
+            k: k.shape(),
+        });
     }
     let cross = cross_gains(n / 2);
     let mut cases: Vec<(String, Vec<(usize, usize)>)> = vec![("none".into(), vec![])];

@@ -7,9 +7,9 @@
 //! link-1 modal columns. `diagonal` keeps only J's diagonal and K_g's diagonal (no cross-joint
 //! feedback).
 
+use super::AngleFeedback;
 use crate::model::rigid::RigidArm;
 use crate::model::twolink::TwoLink;
-use crate::scenario::AngleFeedback;
 use nalgebra::{DMatrix, Matrix2};
 
 /// The 2 × (4N+4) gain matrix of the rigid design at elbow angle `theta2` [rad];

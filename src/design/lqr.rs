@@ -6,7 +6,7 @@
 //! (Lyapunov equations solved through their Kronecker form, for n ≤ 40). Sign convention of
 //! the thesis: u = K x, so K = −R⁻¹BᵀP. Units: those of the model; Q and R as given.
 
-use super::DesignError;
+use super::{DesignError, RiccatiFailure};
 use crate::linalg::{self, C64};
 use nalgebra::DMatrix;
 
@@ -37,20 +37,22 @@ fn check(
     let (n, m) = (a.nrows(), b.ncols());
     let ok = a.is_square() && b.nrows() == n && q.shape() == (n, n) && r.shape() == (m, m);
     if !ok {
-        return Err(DesignError::BadInput(format!(
-            "LQR sizes: A {:?}, B {:?}, Q {:?}, R {:?}; need A n×n, B n×m, Q n×n, R m×m",
-            a.shape(),
-            b.shape(),
-            q.shape(),
-            r.shape()
-        )));
+        return Err(DesignError::LqrShape {
+            a: a.shape(),
+            b: b.shape(),
+            q: q.shape(),
+            r: r.shape(),
+        });
     }
-    if (q - q.transpose()).norm() > 1e-12 * q.norm().max(1.0)
-        || (r - r.transpose()).norm() > 1e-12 * r.norm()
-    {
-        return Err(DesignError::BadInput(
-            "LQR weights Q and R must be symmetric".into(),
-        ));
+    if (q - q.transpose()).norm() > 1e-12 * q.norm().max(1.0) {
+        return Err(DesignError::NotSymmetric {
+            what: "LQR weight Q",
+        });
+    }
+    if (r - r.transpose()).norm() > 1e-12 * r.norm() {
+        return Err(DesignError::NotSymmetric {
+            what: "LQR weight R",
+        });
     }
     Ok(())
 }
@@ -96,7 +98,9 @@ pub fn lqr(
     let rchol = r
         .clone()
         .cholesky()
-        .ok_or_else(|| DesignError::BadInput("LQR weight R must be positive definite".into()))?;
+        .ok_or(DesignError::NotPositiveDefinite {
+            what: "LQR weight R",
+        })?;
     let rinv_bt = rchol.solve(&b.transpose());
     let g = b * &rinv_bt;
     let mut h = DMatrix::zeros(2 * n, 2 * n);
@@ -118,21 +122,21 @@ pub fn lqr(
         .filter(|z| z.re.abs() <= 1e-10 * radius)
         .count();
     if stable.len() != n || on_axis > 0 {
-        return Err(DesignError::NoStabilizingSolution(format!(
-            "the Hamiltonian has {} stable eigenvalues of {} and {on_axis} on the imaginary axis: \
-             (A, B) must be stabilizable and (Q, A) detectable",
-            stable.len(),
-            2 * n
-        )));
+        return Err(RiccatiFailure::NoSplit {
+            stable: stable.len(),
+            total: 2 * n,
+            on_axis,
+        }
+        .into());
     }
     let x1 = DMatrix::from_fn(n, n, |i, j| e.right[(i, stable[j])]);
     let x2 = DMatrix::from_fn(n, n, |i, j| e.right[(n + i, stable[j])]);
     // P X1 = X2  ⇔  X1ᵀ Pᵀ = X2ᵀ.
-    let pt = x1.transpose().lu().solve(&x2.transpose()).ok_or_else(|| {
-        DesignError::NoStabilizingSolution(
-            "the stable subspace is not a graph (X1 singular)".into(),
-        )
-    })?;
+    let pt = x1
+        .transpose()
+        .lu()
+        .solve(&x2.transpose())
+        .ok_or(RiccatiFailure::NotAGraph)?;
     let pc = pt.transpose();
     let p0 = pc.map(|z| z.re);
     let mut p = (&p0 + p0.transpose()) * 0.5;
@@ -158,10 +162,10 @@ pub fn lqr(
     let gains = -(&rinv_bt * &p);
     let closed = linalg::eigenvalues(&(a + b * &gains))?;
     if closed.iter().any(|z| z.re >= 0.0) {
-        return Err(DesignError::NoStabilizingSolution(format!(
-            "the computed gains leave a closed-loop pole at re = {:.3e}",
-            crate::spectrum::max_re(&closed)
-        )));
+        return Err(RiccatiFailure::Unstable {
+            max_re: crate::spectrum::max_re(&closed),
+        }
+        .into());
     }
     Ok(Lqr {
         gains,

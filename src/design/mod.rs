@@ -14,6 +14,7 @@
 //! - [`failure`]: cross-joint gains cut alone and together (4.11).
 
 pub mod bandwidth;
+mod error;
 pub mod failure;
 pub mod grg;
 pub mod lqr;
@@ -22,60 +23,12 @@ pub mod sensitivity;
 pub mod simon_mitter;
 pub mod spec;
 
+pub use error::{DesignError, RiccatiFailure, Shape};
 pub use spec::{AngleFeedback, BaseKind, ControllerSpec, Method, RigidDesign, ShiftBase};
 
-use crate::error::ModelError;
-use crate::linalg::LinalgError;
 use crate::model::twolink::TwoLink;
 use crate::units::UnitSystem;
 use nalgebra::DMatrix;
-use thiserror::Error;
-
-/// Failures of a design method or study.
-#[derive(Debug, Error, Clone, PartialEq)]
-pub enum DesignError {
-    /// The spectrum has repeated (or defective) eigenvalues: modal methods need distinct ones.
-    #[error(
-        "repeated or defective eigenvalues {poles}: the Simon-Mitter shift needs distinct poles; \
-         start from a controller that separates them (base = \"grg\") or split them first with \
-         a small rigid feedback (simon_mitter::split_repeated)"
-    )]
-    RepeatedPoles {
-        /// The coinciding eigenvalues, formatted.
-        poles: String,
-    },
-    /// No eigenvalue of the requested kind near the given value.
-    #[error("no {kind} pole to shift near {near}")]
-    NoSuchPole {
-        /// "complex" or "real".
-        kind: &'static str,
-        /// The value asked for.
-        near: String,
-    },
-    /// The pair cannot be moved along the chosen input direction.
-    #[error("the pole pair {pair} is not controllable along g0 (|p·g0| = {value:.3e})")]
-    Uncontrollable {
-        /// The pair, formatted.
-        pair: String,
-        /// The smaller of |p1·g0|, |p2·g0|.
-        value: f64,
-    },
-    /// Inputs of the wrong size or kind (message names the key and what is expected).
-    #[error("{0}")]
-    BadInput(String),
-    /// The Riccati equation has no stabilizing solution.
-    #[error("the Riccati equation has no stabilizing solution: {0}")]
-    NoStabilizingSolution(String),
-    /// A study was stopped through its cancellation flag.
-    #[error("cancelled")]
-    Cancelled,
-    /// A model failure.
-    #[error(transparent)]
-    Model(#[from] ModelError),
-    /// A linear-algebra failure.
-    #[error(transparent)]
-    Linalg(#[from] LinalgError),
-}
 
 /// The gain matrix of a resolved controller in internal units (SI or nondimensional);
 /// `None` for the open loop. Simon-Mitter from base "none" on an arm whose open loop has

@@ -14,7 +14,7 @@
 //! Units: poles in rad/s (w_d), gains in the model's units.
 
 use super::DesignError;
-use crate::linalg::{self, C64};
+use crate::linalg::C64;
 use nalgebra::DMatrix;
 
 /// Default number of method-0 sweeps over all columns.
@@ -54,9 +54,10 @@ pub fn expand_targets(t: &[Vec<f64>]) -> Result<Vec<C64>, DesignError> {
                 }
             }
             _ => {
-                return Err(DesignError::BadInput(format!(
-                    "control.targets[{i}] must be [re, im] (finite numbers), got {v:?}"
-                )));
+                return Err(DesignError::BadTarget {
+                    index: i,
+                    got: v.clone(),
+                });
             }
         }
     }
@@ -106,17 +107,16 @@ pub fn place(
 ) -> Result<Robust, DesignError> {
     let (n, m) = (a.nrows(), b.ncols());
     if !a.is_square() || b.nrows() != n || m == 0 || m > n {
-        return Err(DesignError::BadInput(format!(
-            "pole placement sizes: A {:?}, B {:?}",
-            a.shape(),
-            b.shape()
-        )));
+        return Err(DesignError::PlacementShape {
+            a: a.shape(),
+            b: b.shape(),
+        });
     }
     if targets.len() != n {
-        return Err(DesignError::BadInput(format!(
-            "control.targets gives {} poles (conjugates counted); the model has {n} states",
-            targets.len()
-        )));
+        return Err(DesignError::TargetCount {
+            given: targets.len(),
+            states: n,
+        });
     }
     // Pair each complex target with its conjugate.
     let mut partner: Vec<Option<usize>> = vec![None; n];
@@ -130,21 +130,13 @@ pub fn place(
                     && partner[j].is_none()
                     && (targets[j] - targets[i].conj()).norm() <= 1e-12 * targets[i].norm()
             })
-            .ok_or_else(|| {
-                DesignError::BadInput(format!(
-                    "target {} has no conjugate",
-                    linalg::fmt_c(targets[i])
-                ))
-            })?;
+            .ok_or(DesignError::NoConjugate { target: targets[i] })?;
         partner[i] = Some(j);
         partner[j] = Some(i);
     }
-    let (ub, sb) = full_left_basis(&complexify(b))
-        .ok_or_else(|| DesignError::BadInput("SVD of B failed".into()))?;
+    let (ub, sb) = full_left_basis(&complexify(b)).ok_or(DesignError::SvdFailed { what: "B" })?;
     if sb[m - 1] <= 1e-12 * sb[0] {
-        return Err(DesignError::BadInput(
-            "B does not have full column rank".into(),
-        ));
+        return Err(DesignError::RankDeficientInput);
     }
     let u0 = ub.columns(0, m).map(|z| z.re);
     let u1 = ub.columns(m, n - m).map(|z| z.re);
@@ -161,8 +153,9 @@ pub fn place(
         }
         let shifted = complexify(a) - DMatrix::<C64>::identity(n, n) * lam;
         let mj = complexify(&u1).transpose() * shifted; // (n−m) × n
-        let (basis, _) = full_left_basis(&mj.adjoint())
-            .ok_or_else(|| DesignError::BadInput("SVD failed".into()))?;
+        let (basis, _) = full_left_basis(&mj.adjoint()).ok_or(DesignError::SvdFailed {
+            what: "U1ᵀ(A − λI) (the admissible subspace)",
+        })?;
         let mut s = basis.columns(n - m, m).into_owned();
         if lam.im == 0.0 {
             // A real basis of the (real) null space: real parts, re-orthonormalized.
@@ -173,8 +166,9 @@ pub fn place(
                 2 * m,
                 |r, c| if c < m { re[(r, c)] } else { im[(r, c - m)] },
             );
-            let (bb, _) = full_left_basis(&complexify(&both))
-                .ok_or_else(|| DesignError::BadInput("SVD failed".into()))?;
+            let (bb, _) = full_left_basis(&complexify(&both)).ok_or(DesignError::SvdFailed {
+                what: "a real admissible subspace",
+            })?;
             s = bb.columns(0, m).map(|z| C64::new(z.re, 0.0));
         }
         spaces.push(s);
@@ -238,14 +232,14 @@ pub fn place(
         det_prev = det;
     }
     let det_x = x.determinant().norm();
-    let xinv = x.clone().try_inverse().ok_or_else(|| {
-        DesignError::BadInput("the eigenvector matrix is singular: targets not assignable".into())
+    let xinv = x.clone().try_inverse().ok_or(DesignError::Unassignable {
+        reason: "the eigenvector matrix is singular",
     })?;
     let lam = DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(targets));
     let target_a = (&x * lam * xinv).map(|z| z.re);
-    let zinv = z
-        .try_inverse()
-        .ok_or_else(|| DesignError::BadInput("B's range basis is singular".into()))?;
+    let zinv = z.try_inverse().ok_or(DesignError::Singular {
+        what: "B's range basis",
+    })?;
     let gains = zinv * u0.transpose() * (target_a - a);
     let cl = super::sensitivity::ClosedLoop::new(a, b, &gains)?;
     let mut used = vec![false; n];

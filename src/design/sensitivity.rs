@@ -31,13 +31,11 @@ impl ClosedLoop {
         k: &DMatrix<f64>,
     ) -> Result<ClosedLoop, DesignError> {
         if k.nrows() != b.ncols() || k.ncols() != a.nrows() {
-            return Err(DesignError::BadInput(format!(
-                "gains are {}x{}, the model needs {}x{}",
-                k.nrows(),
-                k.ncols(),
-                b.ncols(),
-                a.nrows()
-            )));
+            return Err(DesignError::GainShape {
+                what: "gains",
+                expected: (b.ncols(), a.nrows()),
+                got: k.shape(),
+            });
         }
         let eigen = linalg::eigen_lr(&(a + b * k))?;
         let bc = b.map(|x| C64::new(x, 0.0));
@@ -166,10 +164,7 @@ pub fn what_if(
     let mut k2 = k.clone();
     for &(i, j, v) in changes {
         if i >= k.nrows() || j >= k.ncols() {
-            return Err(DesignError::BadInput(format!(
-                "gain {} does not exist",
-                gain_name(i, j)
-            )));
+            return Err(DesignError::NoSuchGain { input: i, state: j });
         }
         k2[(i, j)] = v;
     }
@@ -177,10 +172,7 @@ pub fn what_if(
     let mut out = Vec::with_capacity(poles.len());
     for &p in poles {
         if p >= cl.values().len() {
-            return Err(DesignError::BadInput(format!(
-                "pole {} does not exist",
-                p + 1
-            )));
+            return Err(DesignError::NoSuchPoleIndex { index: p });
         }
         let z = cl.values()[p];
         let mut pred = z;

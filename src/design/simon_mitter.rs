@@ -324,12 +324,10 @@ pub fn shift_pair(
         }
     }
     if imag > 1e-6 * real.max(1e-300) {
-        return Err(DesignError::BadInput(format!(
-            "the shift of {} and {} gives complex gains (|Im| = {imag:.3e}): shift a conjugate pair \
-             or two real poles together",
-            linalg::fmt_c(l1),
-            linalg::fmt_c(l2)
-        )));
+        return Err(DesignError::ComplexGains {
+            poles: [l1, l2],
+            imag,
+        });
     }
     let after = balanced_eigenvalues(&(acl + b * &delta))?;
     let target_error = [g1, g2]
@@ -364,13 +362,11 @@ pub fn simon_mitter(
     shifts: &[Shift],
 ) -> Result<SimonMitter, DesignError> {
     if k0.nrows() != b.ncols() || k0.ncols() != a.nrows() {
-        return Err(DesignError::BadInput(format!(
-            "base gains are {}x{}, the model needs {}x{}",
-            k0.nrows(),
-            k0.ncols(),
-            b.ncols(),
-            a.nrows()
-        )));
+        return Err(DesignError::GainShape {
+            what: "base gains",
+            expected: (b.ncols(), a.nrows()),
+            got: k0.shape(),
+        });
     }
     let mut k = k0.clone();
     let mut steps = Vec::with_capacity(shifts.len());
