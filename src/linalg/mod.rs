@@ -29,7 +29,7 @@ pub enum LinalgError {
     NonFinite { row: usize, col: usize },
     /// The matrix is not square, or two matrices disagree in size.
     #[error("dimension mismatch: {0}")]
-    Dimension(String),
+    Dimension(DimensionError),
     /// faer's QR iteration did not converge.
     #[error("eigenvalue iteration did not converge")]
     NoConvergence,
@@ -40,8 +40,32 @@ pub enum LinalgError {
     )]
     Defective { condition: f64, near: String },
     /// A linear system had a singular matrix.
-    #[error("singular matrix: {0}")]
-    Singular(String),
+    #[error("singular matrix: {what}")]
+    Singular {
+        /// Which matrix, e.g. "eigenvector matrix".
+        what: &'static str,
+    },
+}
+
+/// How matrix sizes disagree.
+#[derive(Debug, Error, Clone, Copy, PartialEq)]
+pub enum DimensionError {
+    /// A square matrix was needed.
+    #[error("expected a square matrix, got {rows}x{cols}")]
+    NotSquare {
+        /// Rows given.
+        rows: usize,
+        /// Columns given.
+        cols: usize,
+    },
+    /// A and B of a pencil differ in size.
+    #[error("A is {}x{}, B is {}x{}", a.0, a.1, b.0, b.1)]
+    PencilSizes {
+        /// Shape of A.
+        a: (usize, usize),
+        /// Shape of B.
+        b: (usize, usize),
+    },
 }
 
 /// Eigenvalues and right eigenvectors of a real square matrix, sorted (see module doc).
@@ -67,11 +91,10 @@ pub struct EigenLR {
 
 fn check_square(a: &DMatrix<f64>) -> Result<(), LinalgError> {
     if a.nrows() != a.ncols() {
-        return Err(LinalgError::Dimension(format!(
-            "expected a square matrix, got {}x{}",
-            a.nrows(),
-            a.ncols()
-        )));
+        return Err(LinalgError::Dimension(DimensionError::NotSquare {
+            rows: a.nrows(),
+            cols: a.ncols(),
+        }));
     }
     for j in 0..a.ncols() {
         for i in 0..a.nrows() {
@@ -262,10 +285,9 @@ pub fn eigen_lr(a: &DMatrix<f64>) -> Result<EigenLR, LinalgError> {
         };
         return Err(LinalgError::Defective { condition, near });
     }
-    let inv = right
-        .clone()
-        .try_inverse()
-        .ok_or_else(|| LinalgError::Singular("eigenvector matrix".into()))?;
+    let inv = right.clone().try_inverse().ok_or(LinalgError::Singular {
+        what: "eigenvector matrix",
+    })?;
     let left = inv.adjoint();
     Ok(EigenLR {
         values,
@@ -294,13 +316,10 @@ pub fn generalized_eigenvalues(
     check_square(a)?;
     check_square(b)?;
     if a.nrows() != b.nrows() {
-        return Err(LinalgError::Dimension(format!(
-            "A is {}x{}, B is {}x{}",
-            a.nrows(),
-            a.ncols(),
-            b.nrows(),
-            b.ncols()
-        )));
+        return Err(LinalgError::Dimension(DimensionError::PencilSizes {
+            a: a.shape(),
+            b: b.shape(),
+        }));
     }
     let n = a.nrows();
     if n == 0 {

@@ -9,9 +9,56 @@
 use super::SimError;
 use super::dopri5::{self, Dopri5Error, Dopri5Options, Dopri5Work};
 use super::outputs::{SimStats, Trajectory};
+use ode_solvers::dop_shared::IntegrationError;
 use ode_solvers::{DVector, Dop853, OutputType, System};
 use std::cell::{Cell, RefCell};
 use std::sync::atomic::{AtomicBool, Ordering};
+use thiserror::Error;
+
+/// Why ode_solvers' Dop853 gave up: its `IntegrationError` with the same fields and words
+/// (x is the time), and an output interval without an accepted step.
+#[derive(Debug, Error, Clone, Copy, PartialEq)]
+pub enum Dop853Failure {
+    /// More than the allowed number of steps.
+    #[error("Stopped at x = {t}. Need more than {steps} steps.")]
+    MaxSteps {
+        /// Time reached.
+        t: f64,
+        /// The step limit.
+        steps: u32,
+    },
+    /// The step size underflowed.
+    #[error("Stopped at x = {t}. Step size underflow.")]
+    StepSizeUnderflow {
+        /// Time reached.
+        t: f64,
+    },
+    /// The stiffness test fired.
+    #[error("The problem seems to become stiff at x = {t}.")]
+    Stiff {
+        /// Time reached.
+        t: f64,
+    },
+    /// An output interval ended without an accepted step.
+    #[error("no step taken at t = {t}")]
+    NoStep {
+        /// Start of the interval.
+        t: f64,
+    },
+}
+
+impl From<IntegrationError> for Dop853Failure {
+    fn from(e: IntegrationError) -> Dop853Failure {
+        match e {
+            IntegrationError::MaxNumStepReached { x, n_step } => Dop853Failure::MaxSteps {
+                t: x,
+                steps: n_step,
+            },
+            IntegrationError::StepSizeUnderflow { x } => Dop853Failure::StepSizeUnderflow { t: x },
+            IntegrationError::StiffnessDetected { x } => Dop853Failure::Stiff { t: x },
+        }
+    }
+}
 
 /// The right-hand side x' = f(t, x) of a simulation.
 pub type Rhs<'a> = dyn Fn(f64, &[f64], &mut [f64]) -> Result<(), SimError> + 'a;
@@ -140,12 +187,12 @@ pub fn integrate_dop853(
             }
             return Err(SimError::Diverged { t });
         }
-        let st = result.map_err(|e| SimError::Integration(e.to_string()))?;
+        let st = result.map_err(Dop853Failure::from)?;
         stats.steps += st.accepted_steps as u64;
         stats.rejected += st.rejected_steps as u64;
         let n = x_out.len();
         let Some(last) = y_out.last() else {
-            return Err(SimError::Integration(format!("no step taken at t = {t0}")));
+            return Err(Dop853Failure::NoStep { t: t0 }.into());
         };
         y = last.clone();
         if n >= 2 {
@@ -223,6 +270,6 @@ pub fn integrate_dopri5(
         Err(Dopri5Error::Rhs(e)) => Err(e),
         Err(Dopri5Error::Stopped { t }) if diverged => Err(SimError::Diverged { t }),
         Err(Dopri5Error::Stopped { t }) => Err(SimError::Cancelled { t }),
-        Err(e) => Err(SimError::Integration(e.to_string())),
+        Err(Dopri5Error::Failed(e)) => Err(e.into()),
     }
 }

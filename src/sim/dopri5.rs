@@ -154,6 +154,20 @@ pub enum Dopri5Error<E> {
     /// The right-hand side returned an error; integration stopped there.
     #[error("{0}")]
     Rhs(E),
+    /// The step callback returned false after the accepted step ending at t.
+    #[error("dopri5: stopped by the step callback at t = {t}")]
+    Stopped {
+        /// Time of the last accepted step.
+        t: f64,
+    },
+    /// The integrator itself gave up or refused its arguments.
+    #[error(transparent)]
+    Failed(#[from] Dopri5Failure),
+}
+
+/// The integrator's own failures (neither the right-hand side's nor the callback's).
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+pub enum Dopri5Failure {
     /// The step became smaller than the time's rounding (0.1·|h| ≤ ε·|t|) at t.
     #[error("dopri5: step size too small at t = {t}")]
     StepTooSmall {
@@ -166,15 +180,12 @@ pub enum Dopri5Error<E> {
         /// Time reached.
         t: f64,
     },
-    /// The step callback returned false after the accepted step ending at t.
-    #[error("dopri5: stopped by the step callback at t = {t}")]
-    Stopped {
-        /// Time of the last accepted step.
-        t: f64,
-    },
     /// The arguments cannot be used (dimension mismatch, t_end < t0, dt_out ≤ 0, tolerances).
-    #[error("dopri5: {0}")]
-    BadInput(&'static str),
+    #[error("dopri5: {reason}")]
+    BadInput {
+        /// Which rule the arguments break.
+        reason: &'static str,
+    },
 }
 
 /// Right-hand side f(t, x, dx/dt): writes x' into the third argument.
@@ -231,10 +242,10 @@ pub fn integrate<E>(
     let mut t = t0;
     loop {
         if n_step >= opts.max_steps {
-            return Err(Dopri5Error::MaxSteps { t });
+            return Err(Dopri5Failure::MaxSteps { t }.into());
         }
         if 0.1 * h.abs() <= t.abs() * f64::EPSILON {
-            return Err(Dopri5Error::StepTooSmall { t });
+            return Err(Dopri5Failure::StepTooSmall { t }.into());
         }
         let mut t_new = t + h;
         let last = t + 1.01 * h - t_end > 0.0;
@@ -308,7 +319,7 @@ fn check_input<E>(
     opts: &Dopri5Options,
     work: &Dopri5Work,
 ) -> Result<(), Dopri5Error<E>> {
-    let bad = |m| Err(Dopri5Error::BadInput(m));
+    let bad = |reason| Err(Dopri5Failure::BadInput { reason }.into());
     if x0.len() != work.len() {
         return bad("the work space has another number of components than x0");
     }

@@ -88,9 +88,12 @@ pub enum SimError {
         /// Time of the failure.
         t: f64,
     },
-    /// The adaptive integrator gave up.
+    /// Our Dormand-Prince 5(4) gave up (step too small, too many steps, bad arguments).
     #[error("the adaptive integrator stopped: {0}")]
-    Integration(String),
+    Dopri5(#[from] dopri5::Dopri5Failure),
+    /// ode_solvers' Dop853 gave up.
+    #[error("the adaptive integrator stopped: {0}")]
+    Dop853(#[from] adaptive::Dop853Failure),
     /// The run was cancelled through the cancel flag.
     #[error("simulation cancelled at t = {t}")]
     Cancelled {

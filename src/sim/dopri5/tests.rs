@@ -276,9 +276,14 @@ fn max_steps_and_bad_input() {
         ..opts(1e-10, 1e-12)
     };
     let r = run(&mut oscillator, &[1.0, 0.0], 10.0, 0.1, &o);
-    assert!(matches!(r.result, Err(Dopri5Error::MaxSteps { t }) if t > 0.0 && t < 10.0));
+    assert!(
+        matches!(r.result, Err(Dopri5Error::Failed(Dopri5Failure::MaxSteps { t })) if t > 0.0 && t < 10.0)
+    );
     let r = run(&mut oscillator, &[1.0, 0.0], -1.0, 0.1, &o);
-    assert!(matches!(r.result, Err(Dopri5Error::BadInput(_))));
+    assert!(matches!(
+        r.result,
+        Err(Dopri5Error::Failed(Dopri5Failure::BadInput { .. }))
+    ));
     let mut work = Dopri5Work::new(3);
     let o = Dopri5Options::default();
     let res = integrate(
@@ -292,7 +297,10 @@ fn max_steps_and_bad_input() {
         &mut |_, _| {},
         &mut |_, _| true,
     );
-    assert!(matches!(res, Err(Dopri5Error::BadInput(_))));
+    assert!(matches!(
+        res,
+        Err(Dopri5Error::Failed(Dopri5Failure::BadInput { .. }))
+    ));
     // t_end = t0: only the initial output.
     let r = run(&mut oscillator, &[1.0, 0.0], 0.0, 0.1, &o);
     assert_eq!(r.result.unwrap().accepted, 0);
