@@ -8,7 +8,7 @@
 
 use super::SimError;
 use super::dopri5::{self, Dopri5Error, Dopri5Options, Dopri5Work};
-use super::outputs::{SimStats, Trajectory};
+use super::trajectory::{SimStats, Trajectory};
 use ode_solvers::dop_shared::IntegrationError;
 use ode_solvers::{DVector, Dop853, OutputType, System};
 use std::cell::{Cell, RefCell};

@@ -7,8 +7,7 @@
 
 use super::SimError;
 use super::control::Control;
-use super::outputs::Trajectory;
-use super::run::report;
+use super::trajectory::{Trajectory, report};
 use crate::model::twolink::Linear;
 use nalgebra::{DMatrix, DVector};
 use std::sync::atomic::{AtomicBool, Ordering};

@@ -13,7 +13,12 @@
 //! - [`inputs`]: impulses, step torques, initial states, the double parabola.
 //! - [`outputs`]: the output columns (tip position, end-point deflection, energy, the
 //!   nonlinear share of the joint forces), settling time and overshoot.
+//! - [`plan`]: the resolved [`SimPlan`] (model, integrator, times, input) and options.
+//! - [`trajectory`]: the integrated states and work counts the integrators return.
 //! - [`run`]: [`simulate`] a scenario (or a [`SimPlan`]) with progress and cancellation.
+//!
+//! Dependencies go one way: trajectory and plan at the bottom; rk4, adaptive, linear and
+//! outputs above them; run on top.
 //!
 //! Units: internal (SI, or the nondimensional groups); time in the scenario's time unit
 //! (seconds, or 1/w_d for nondimensional scenarios). Output angles are in degrees.
@@ -26,14 +31,18 @@ pub mod eom;
 pub mod inputs;
 pub mod linear;
 pub mod outputs;
+pub mod plan;
 pub mod rk4;
 pub mod run;
 mod scratch;
+pub mod trajectory;
 
 pub use eom::Eom;
 pub use inputs::{DoubleParabola, Input, InputKind, Joint};
-pub use outputs::{Column, SimResult, SimStats, overshoot, settling_time};
-pub use run::{Integrator, Model, SimOptions, SimPlan, run, simulate};
+pub use outputs::{Column, SimResult, overshoot, settling_time};
+pub use plan::{Integrator, Model, SimOptions, SimPlan};
+pub use run::{run, simulate};
+pub use trajectory::SimStats;
 
 use crate::error::ModelError;
 use thiserror::Error;

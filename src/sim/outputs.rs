@@ -21,7 +21,8 @@
 
 use super::control::Control;
 use super::eom::Eom;
-use super::run::{Integrator, Model, SimPlan};
+use super::plan::{Integrator, Model, SimPlan};
+use super::trajectory::{SimStats, Trajectory};
 use crate::analysis::ArmAnalysis;
 use crate::model::twolink::TwoLink;
 use crate::units::UnitSystem;
@@ -34,60 +35,6 @@ pub struct Column {
     pub name: String,
     /// Unit symbol ("deg", "m", "N m", …; empty for nondimensional).
     pub unit: String,
-}
-
-/// Work counts of a run.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct SimStats {
-    /// Right-hand-side evaluations.
-    pub rhs_evals: u64,
-    /// Accepted steps.
-    pub steps: u64,
-    /// Rejected steps (adaptive only).
-    pub rejected: u64,
-}
-
-/// Integrated states at the output times, before the output columns are formed: one flat
-/// buffer, reserved once, so that recording a step does not allocate.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Trajectory {
-    /// Output times.
-    pub times: Vec<f64>,
-    /// States at those times, `width` values each (absolute, or deviations for the linear
-    /// model).
-    pub states: Vec<f64>,
-    /// Number of states.
-    pub width: usize,
-    /// Work counts.
-    pub stats: SimStats,
-}
-
-impl Trajectory {
-    /// An empty trajectory of `width` states with room for `points` outputs.
-    pub fn with_capacity(width: usize, points: usize) -> Trajectory {
-        Trajectory {
-            times: Vec::with_capacity(points),
-            states: Vec::with_capacity(points * width),
-            width,
-            stats: SimStats::default(),
-        }
-    }
-
-    /// Record the state x at time t.
-    pub fn push(&mut self, t: f64, x: &[f64]) {
-        self.times.push(t);
-        self.states.extend_from_slice(x);
-    }
-
-    /// The states, one slice per output time.
-    pub fn rows(&self) -> impl Iterator<Item = &[f64]> {
-        self.states.chunks_exact(self.width.max(1))
-    }
-
-    /// The last recorded state.
-    pub fn last(&self) -> Option<&[f64]> {
-        self.rows().last()
-    }
 }
 
 /// The time response: named columns and one row per output time.
