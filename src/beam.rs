@@ -23,7 +23,7 @@ pub struct BeamAnalysis {
 
 /// The default search range: from 0 to the frequency where the total wave phase R√ω
 /// reaches 10.5π, i.e. about the first ten poles and zeros.
-pub fn default_range(beam: &Beam) -> (f64, f64) {
+fn default_range(beam: &Beam) -> (f64, f64) {
     let r = beam.phase_coefficient();
     (0.0, (10.5 * std::f64::consts::PI / r).powi(2))
 }

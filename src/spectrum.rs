@@ -53,7 +53,7 @@ pub fn dominant(values: &[C64]) -> Vec<usize> {
 }
 
 /// The indices of [`dominant`], ascending, without allocating.
-pub fn dominant_indices(values: &[C64]) -> impl Iterator<Item = usize> + '_ {
+fn dominant_indices(values: &[C64]) -> impl Iterator<Item = usize> + '_ {
     let mut complex = [usize::MAX; 2];
     let mut found = 0;
     for (i, z) in values.iter().enumerate() {

@@ -117,7 +117,7 @@ pub const KEY_DIMENSIONS: &[(&str, Dim)] = &[
 
 /// The dimension of a scenario key such as `arm.links[1].ei` (Dim::None when unlisted).
 /// `simulation.input.magnitude` depends on the input kind and is listed as None.
-pub fn dimension_of(key: &str) -> Dim {
+fn dimension_of(key: &str) -> Dim {
     let last = key.rsplit('.').next().unwrap_or(key);
     let last = last.split('[').next().unwrap_or(last);
     KEY_DIMENSIONS
@@ -134,7 +134,7 @@ pub fn unit_of(key: &str, units: UnitSystem) -> &'static str {
 
 impl Dim {
     /// SI value of one English unit of this dimension.
-    pub fn english_to_si(&self) -> f64 {
+    fn english_to_si(&self) -> f64 {
         match self {
             Dim::None | Dim::Time => 1.0,
             Dim::Length => FT,
@@ -227,7 +227,7 @@ impl Scales {
         (self.ei1 / (self.mass_per_length * self.length.powi(4))).sqrt()
     }
     /// T_d = 2π/w_d [s] (thesis Table 5.1).
-    pub fn t_d(&self) -> f64 {
+    fn t_d(&self) -> f64 {
         2.0 * std::f64::consts::PI / self.w_d()
     }
     /// Mass scale μ l [kg].
@@ -241,22 +241,6 @@ impl Scales {
     /// Acceleration scale l w_d² [m/s²] (so that ḡ = g μ l³/EI1).
     pub fn acceleration(&self) -> f64 {
         self.length * self.w_d().powi(2)
-    }
-    /// Torque per radian scale EI1/l (angular position gains).
-    pub fn angular_position_gain(&self) -> f64 {
-        self.ei1 / self.length
-    }
-    /// Torque per metre scale EI1/l² (linear, i.e. modal, position gains).
-    pub fn linear_position_gain(&self) -> f64 {
-        self.ei1 / self.length.powi(2)
-    }
-    /// Torque per (rad/s) scale EI1/(w_d l).
-    pub fn angular_velocity_gain(&self) -> f64 {
-        self.ei1 / (self.w_d() * self.length)
-    }
-    /// Torque per (m/s) scale EI1/(w_d l²).
-    pub fn linear_velocity_gain(&self) -> f64 {
-        self.ei1 / (self.w_d() * self.length.powi(2))
     }
 }
 

@@ -79,7 +79,7 @@ pub fn linspace(from: f64, to: f64, steps: usize) -> Vec<f64> {
 }
 
 /// ω_c = 1.8751² sqrt(EI1/(μ l⁴)) of the arm (uniform-beam equivalent, link 1's EI).
-pub fn clamped_free_frequency(p: &ArmParams) -> f64 {
+fn clamped_free_frequency(p: &ArmParams) -> f64 {
     let [l1, l2] = p.links;
     let l = l1.length + l2.length;
     let mu = (l1.mass() + l2.mass()) / l;
@@ -89,7 +89,7 @@ pub fn clamped_free_frequency(p: &ArmParams) -> f64 {
 
 /// The two dominant poles of a sorted spectrum (0-based indices): the two lowest-magnitude
 /// poles with im ≥ 0.
-pub fn two_dominant(poles: &[C64]) -> Vec<usize> {
+fn two_dominant(poles: &[C64]) -> Vec<usize> {
     (0..poles.len())
         .filter(|&i| poles[i].im >= 0.0)
         .take(2)

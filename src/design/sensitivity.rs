@@ -83,7 +83,7 @@ impl ClosedLoop {
 }
 
 /// κ_i = ‖w_i‖ ‖v_i‖ / |w_iᴴ v_i| for every eigenvalue.
-pub fn condition_numbers(e: &EigenLR) -> Vec<f64> {
+fn condition_numbers(e: &EigenLR) -> Vec<f64> {
     (0..e.values.len())
         .map(|i| {
             let v = e.right.column(i);

@@ -85,7 +85,7 @@ pub struct SimonMitter {
 }
 
 /// Index pairs (i < j) of eigenvalues closer than [`REPEATED_TOL`] × spectral radius.
-pub fn repeated_poles(values: &[C64]) -> Vec<(usize, usize)> {
+fn repeated_poles(values: &[C64]) -> Vec<(usize, usize)> {
     let radius = values.iter().map(|z| z.norm()).fold(0.0, f64::max);
     let tol = REPEATED_TOL * radius.max(1e-300);
     let mut out = Vec::new();

@@ -38,7 +38,7 @@ pub struct AssumedModes {
     pub modes: usize,
 }
 
-/// The second-order model M q̈ + K q = e_θ τ, y = c_y·q of [`AssumedModes::matrices`].
+/// The second-order model M q̈ + K q = e_θ τ, y = c_y·q of `AssumedModes::matrices`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModalMatrices {
     /// Mass matrix M, (N+1)×(N+1), coordinates (θ, q_1..q_N).
@@ -121,7 +121,7 @@ impl AssumedModes {
 
     /// Mass matrix M, stiffness matrix K ((N+1)×(N+1), coordinates (θ, q_1..q_N)) and the
     /// output row c_y (tip displacement).
-    pub fn matrices(&self) -> Result<ModalMatrices, BeamError> {
+    fn matrices(&self) -> Result<ModalMatrices, BeamError> {
         self.validate()?;
         let n = self.modes;
         let (l, mu) = (self.length, self.mass_per_length);
@@ -151,7 +151,7 @@ impl AssumedModes {
     }
 
     /// The state-space model (2N+2 states; input hub torque, output tip displacement).
-    pub fn state_space(&self) -> Result<StateSpace, BeamError> {
+    fn state_space(&self) -> Result<StateSpace, BeamError> {
         let ModalMatrices {
             mass: m,
             stiffness: k,
@@ -185,7 +185,7 @@ impl AssumedModes {
     }
 
     /// All finite transmission zeros of tip displacement / hub torque (Rosenbrock pencil).
-    pub fn transmission_zeros(&self) -> Result<Vec<Complex<f64>>, BeamError> {
+    fn transmission_zeros(&self) -> Result<Vec<Complex<f64>>, BeamError> {
         let ss = self.state_space()?;
         let n = ss.a.nrows();
         let mut p = DMatrix::zeros(n + 1, n + 1);
@@ -202,7 +202,7 @@ impl AssumedModes {
 
     /// The right-half-plane real zeros s > 0 (rad/s), ascending: the transmission zeros
     /// with |Im s| <= 1e-6 |s| and Re s > 0.
-    pub fn real_zeros(&self) -> Result<Vec<f64>, BeamError> {
+    fn real_zeros(&self) -> Result<Vec<f64>, BeamError> {
         let mut z: Vec<f64> = self
             .transmission_zeros()?
             .into_iter()

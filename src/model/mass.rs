@@ -148,7 +148,7 @@ const ONE: [f64; 1] = [1.0];
 
 impl TwoLink {
     /// Basis row k as (offset into ξ, values): a contiguous block.
-    pub fn basis_row(&self, k: usize) -> (usize, &[f64]) {
+    fn basis_row(&self, k: usize) -> (usize, &[f64]) {
         let n = self.params.modes_per_link;
         let [k1, k2] = &self.links;
         match k {
@@ -232,7 +232,7 @@ impl TwoLink {
     }
 
     /// The constant modal-mass diagonal D [kg]: entry i of ξ (0 for the joint angles).
-    pub fn modal_mass_diag(&self, i: usize) -> f64 {
+    fn modal_mass_diag(&self, i: usize) -> f64 {
         let n = self.params.modes_per_link;
         if i < 2 {
             0.0

@@ -331,12 +331,8 @@ impl TwoLink {
         Ok(w)
     }
 
-    /// The encoder angle θr = θ2 − u1E' as a row over ξ (thesis eq. 4.26-4.29).
-    pub fn encoder_row(&self) -> DVector<f64> {
-        DVector::from_fn(self.dof(), |c, _| self.encoder_weight(c))
-    }
-
-    /// Entry c of [`TwoLink::encoder_row`]: 1 on θ2, −φ'1i(l1) on q1i, else 0.
+    /// Entry c of the encoder angle θr = θ2 − u1E' as a row over ξ (thesis eq. 4.26-4.29):
+    /// 1 on θ2, −φ'1i(l1) on q1i, else 0.
     pub fn encoder_weight(&self, c: usize) -> f64 {
         let n = self.n();
         match c {

@@ -56,8 +56,10 @@ impl<const K: usize> Sub for DualV<K> {
 
 impl<const K: usize> Mul for DualV<K> {
     type Output = DualV<K>;
-    // The product rule: (a + a'ε)(b + b'ε) = ab + (a'b + ab')ε.
-    #[allow(clippy::suspicious_arithmetic_impl)]
+    #[allow(
+        clippy::suspicious_arithmetic_impl,
+        reason = "the product rule (a + a'ε)(b + b'ε) = ab + (a'b + ab')ε adds inside a product"
+    )]
     #[inline]
     fn mul(self, o: DualV<K>) -> DualV<K> {
         DualV {

@@ -57,7 +57,7 @@ pub fn rk4_step<E>(
 }
 
 /// |R(z)| of classic RK4, R(z) = 1 + z + z²/2 + z³/6 + z⁴/24.
-pub fn amplification(z: C64) -> f64 {
+fn amplification(z: C64) -> f64 {
     let one = C64::new(1.0, 0.0);
     let r = one + z * (one + z * (one / 2.0 + z * (one / 6.0 + z / 24.0)));
     r.norm()

@@ -29,7 +29,7 @@ pub struct SweepPoint {
 pub use crate::design::bandwidth::linspace;
 
 /// The loop's sorted poles of a resolved arm: closed with a controller, open without.
-pub fn scenario_poles(r: &Resolved) -> Result<Vec<C64>, StudyError> {
+fn scenario_poles(r: &Resolved) -> Result<Vec<C64>, StudyError> {
     let a = analysis(r)?;
     Ok(a.closed.unwrap_or(a.open))
 }
@@ -43,7 +43,7 @@ pub fn analysis(r: &Resolved) -> Result<ArmAnalysis, StudyError> {
 /// Root locus through any evaluation: `eval(value)` returns the sorted spectrum. Calls
 /// `progress(done, total)` after each point; stops with [`StudyError::Cancelled`] when
 /// `cancel` is set.
-pub fn sweep_with(
+fn sweep_with(
     values: &[f64],
     eval: &mut dyn FnMut(f64) -> Result<Vec<C64>, StudyError>,
     progress: &mut dyn FnMut(usize, usize),
@@ -226,7 +226,7 @@ pub struct FormulationResult {
 
 /// The scenario under a formulation preset, with the three switches set explicitly so that
 /// no per-key override in the file survives.
-pub fn in_formulation(s: &Scenario, consistent: bool) -> Result<Loaded, StudyError> {
+fn in_formulation(s: &Scenario, consistent: bool) -> Result<Loaded, StudyError> {
     let sets: Vec<Override> = if consistent {
         [
             "preset=consistent",
