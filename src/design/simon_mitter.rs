@@ -15,6 +15,7 @@
 //! Units: poles in rad/s (or w_d), gains in the model's units.
 
 use super::DesignError;
+pub use super::spec::{Shift, Source, Target};
 use crate::linalg::{self, C64, EigenLR, LinalgError};
 use crate::model::rigid::RigidArm;
 use crate::model::twolink::TwoLink;
@@ -29,33 +30,6 @@ pub const REPEATED_TOL: f64 = 1e-6;
 /// pairs to −2.8 ± 2.9j and −1.5 ± 3.7j misses the targets by 8e-4 with ε = 0.01/0.02
 /// (gains ~2e4), by 1e-7 with 0.1/0.2, by 3e-10 with 0.5/1.0 (gains of Table 4.7's size).
 pub const DEFAULT_SPLIT: [f64; 2] = [0.5, 1.0];
-
-/// Which poles a shift moves.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Source {
-    /// The pole with positive imaginary part nearest this value, and its conjugate.
-    Complex(C64),
-    /// The real pole nearest the first value and the (other) real pole nearest the second.
-    Real([f64; 2]),
-}
-
-/// Where a shift sends them.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Target {
-    /// This value (im > 0) and its conjugate.
-    Complex(C64),
-    /// Two real values.
-    Real([f64; 2]),
-}
-
-/// One two-pole shift.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Shift {
-    /// Poles moved.
-    pub from: Source,
-    /// Their new places.
-    pub to: Target,
-}
 
 /// What one shift did.
 #[derive(Debug, Clone, PartialEq)]

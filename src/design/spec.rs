@@ -3,7 +3,6 @@
 //! `scenario::resolve`, consumed by [`super::design`]; nothing here is a string choice, and
 //! a value of these types is valid by construction (sizes match the arm it was resolved for).
 
-use super::simon_mitter::Shift;
 use crate::linalg::C64;
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
@@ -172,4 +171,31 @@ impl ControllerSpec {
             _ => None,
         }
     }
+}
+
+/// Which poles a shift moves.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Source {
+    /// The pole with positive imaginary part nearest this value, and its conjugate.
+    Complex(C64),
+    /// The real pole nearest the first value and the (other) real pole nearest the second.
+    Real([f64; 2]),
+}
+
+/// Where a shift sends them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Target {
+    /// This value (im > 0) and its conjugate.
+    Complex(C64),
+    /// Two real values.
+    Real([f64; 2]),
+}
+
+/// One two-pole shift.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shift {
+    /// Poles moved.
+    pub from: Source,
+    /// Their new places.
+    pub to: Target,
 }
