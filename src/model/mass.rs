@@ -12,7 +12,7 @@
 //! handful of products. Units: those of the arm's parameters (SI or nondimensional).
 
 use crate::model::arm::KineticEnergy;
-use crate::model::twolink::TwoLink;
+use crate::model::arm_modal::TwoLink;
 use std::ops::{Add, Mul, Neg, Sub};
 
 /// Number of basis rows.

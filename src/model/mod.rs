@@ -3,6 +3,7 @@
 //!
 //! - [`modes`]: clamped-free beam modes, their roots and modal integrals.
 //! - [`arm`]: the resolved physical parameters of a two-link arm (SI or any consistent units).
+//! - [`arm_modal`]: the [`twolink::TwoLink`] value: parameters, modal constants, gravity terms.
 //! - [`twolink`]: mass matrix M(q), stiffness, gravity, input matrix, linearization.
 //! - [`mass`]: the mass matrix's assembly in basis form M = R C(z) Rᵀ + D.
 //! - [`rigid`]: the rigid double pendulum used by the rigid-gain designs.
@@ -10,6 +11,7 @@
 //!   [`beam_chain`]: a resolved beam with its search ranges.
 
 pub mod arm;
+pub mod arm_modal;
 pub mod beam_chain;
 pub mod beam_modes;
 pub mod mass;
