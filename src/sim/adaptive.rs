@@ -273,3 +273,41 @@ pub fn integrate_dopri5(
         Err(Dopri5Error::Failed(e)) => Err(e.into()),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::dopri5::Dopri5Failure;
+
+    /// The integrators' own failures arrive typed, with the words they had as strings.
+    #[test]
+    fn integrator_failures_are_typed() {
+        let f = |_: f64, x: &[f64], dx: &mut [f64]| -> Result<(), SimError> {
+            dx[0] = -x[0];
+            Ok(())
+        };
+        let never = AtomicBool::new(false);
+        let e = integrate_dopri5(&f, &[1.0], 1.0, 0.1, 0.0, 0.0, &mut |_| {}, &never).unwrap_err();
+        assert_eq!(
+            e,
+            SimError::Dopri5(Dopri5Failure::BadInput {
+                reason: "rtol and atol must be >= 0, not both 0"
+            })
+        );
+        assert_eq!(
+            e.to_string(),
+            "the adaptive integrator stopped: dopri5: rtol and atol must be >= 0, not both 0"
+        );
+        let stiff = Dop853Failure::from(IntegrationError::StiffnessDetected { x: 1.5 });
+        assert_eq!(stiff, Dop853Failure::Stiff { t: 1.5 });
+        assert_eq!(
+            SimError::from(stiff).to_string(),
+            "the adaptive integrator stopped: The problem seems to become stiff at x = 1.5."
+        );
+        let many = IntegrationError::MaxNumStepReached { x: 2.0, n_step: 7 };
+        assert_eq!(
+            Dop853Failure::from(many),
+            Dop853Failure::MaxSteps { t: 2.0, steps: 7 }
+        );
+    }
+}

@@ -15,7 +15,8 @@
 //!   nonlinear share of the joint forces), settling time and overshoot.
 //! - [`plan`]: the resolved [`SimPlan`] (model, integrator, times, input) and options.
 //! - [`trajectory`]: the integrated states and work counts the integrators return.
-//! - [`run`]: [`simulate`] a scenario (or a [`SimPlan`]) with progress and cancellation.
+//! - [`run`](mod@run): [`simulate`] a scenario (or a [`SimPlan`]) with progress and
+//!   cancellation.
 //!
 //! Dependencies go one way: trajectory and plan at the bottom; rk4, adaptive, linear and
 //! outputs above them; run on top.
