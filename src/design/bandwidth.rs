@@ -79,7 +79,7 @@ pub fn linspace(from: f64, to: f64, steps: usize) -> Vec<f64> {
 }
 
 /// ω_c = 1.8751² sqrt(EI1/(μ l⁴)) of the arm (uniform-beam equivalent, link 1's EI).
-pub fn clamped_free_frequency(p: &ArmParams) -> f64 {
+fn clamped_free_frequency(p: &ArmParams) -> f64 {
     let [l1, l2] = p.links;
     let l = l1.length + l2.length;
     let mu = (l1.mass() + l2.mass()) / l;
@@ -89,7 +89,7 @@ pub fn clamped_free_frequency(p: &ArmParams) -> f64 {
 
 /// The two dominant poles of a sorted spectrum (0-based indices): the two lowest-magnitude
 /// poles with im ≥ 0.
-pub fn two_dominant(poles: &[C64]) -> Vec<usize> {
+fn two_dominant(poles: &[C64]) -> Vec<usize> {
     (0..poles.len())
         .filter(|&i| poles[i].im >= 0.0)
         .take(2)
@@ -123,16 +123,14 @@ pub fn bandwidth(
     let method = spec.method();
     let mut spec = spec.clone();
     if spec.rigid_mut().is_none() {
-        return Err(DesignError::BadInput(format!(
-            "bandwidth sweeps the rigid design frequency control.omega: it needs method \"grg\" or \
-             \"rigid-diagonal\", not \"{}\"",
-            method.name()
-        )));
+        return Err(DesignError::NotRigidDesign { method });
     }
     if !(opts.from > 0.0 && opts.to > opts.from && opts.steps >= 2) {
-        return Err(DesignError::BadInput(
-            "bandwidth sweep needs 0 < from < to and steps >= 2".into(),
-        ));
+        return Err(DesignError::BadRange {
+            from: opts.from,
+            to: opts.to,
+            steps: opts.steps,
+        });
     }
     let omega_c = clamped_free_frequency(&arm.params);
     let total = opts.steps + opts.bisections;
@@ -192,13 +190,10 @@ pub fn bandwidth(
             }
         }
     }
-    let (w, mag, poles) = best.ok_or_else(|| {
-        DesignError::BadInput(format!(
-            "no design frequency in [{:.3}, {:.3}] gives dominant poles with damping >= {}",
-            opts.from * omega_c,
-            opts.to * omega_c,
-            opts.threshold
-        ))
+    let (w, mag, poles) = best.ok_or(DesignError::NoAdmissibleFrequency {
+        from: opts.from * omega_c,
+        to: opts.to * omega_c,
+        threshold: opts.threshold,
     })?;
     Ok(Bandwidth {
         method: method.name().to_string(),

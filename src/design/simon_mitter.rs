@@ -15,6 +15,7 @@
 //! Units: poles in rad/s (or w_d), gains in the model's units.
 
 use super::DesignError;
+pub use super::spec::{Shift, Source, Target};
 use crate::linalg::{self, C64, EigenLR, LinalgError};
 use crate::model::rigid::RigidArm;
 use crate::model::twolink::TwoLink;
@@ -29,33 +30,6 @@ pub const REPEATED_TOL: f64 = 1e-6;
 /// pairs to −2.8 ± 2.9j and −1.5 ± 3.7j misses the targets by 8e-4 with ε = 0.01/0.02
 /// (gains ~2e4), by 1e-7 with 0.1/0.2, by 3e-10 with 0.5/1.0 (gains of Table 4.7's size).
 pub const DEFAULT_SPLIT: [f64; 2] = [0.5, 1.0];
-
-/// Which poles a shift moves.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Source {
-    /// The pole with positive imaginary part nearest this value, and its conjugate.
-    Complex(C64),
-    /// The real pole nearest the first value and the (other) real pole nearest the second.
-    Real([f64; 2]),
-}
-
-/// Where a shift sends them.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Target {
-    /// This value (im > 0) and its conjugate.
-    Complex(C64),
-    /// Two real values.
-    Real([f64; 2]),
-}
-
-/// One two-pole shift.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Shift {
-    /// Poles moved.
-    pub from: Source,
-    /// Their new places.
-    pub to: Target,
-}
 
 /// What one shift did.
 #[derive(Debug, Clone, PartialEq)]
@@ -85,7 +59,7 @@ pub struct SimonMitter {
 }
 
 /// Index pairs (i < j) of eigenvalues closer than [`REPEATED_TOL`] × spectral radius.
-pub fn repeated_poles(values: &[C64]) -> Vec<(usize, usize)> {
+fn repeated_poles(values: &[C64]) -> Vec<(usize, usize)> {
     let radius = values.iter().map(|z| z.norm()).fold(0.0, f64::max);
     let tol = REPEATED_TOL * radius.max(1e-300);
     let mut out = Vec::new();
@@ -324,12 +298,10 @@ pub fn shift_pair(
         }
     }
     if imag > 1e-6 * real.max(1e-300) {
-        return Err(DesignError::BadInput(format!(
-            "the shift of {} and {} gives complex gains (|Im| = {imag:.3e}): shift a conjugate pair \
-             or two real poles together",
-            linalg::fmt_c(l1),
-            linalg::fmt_c(l2)
-        )));
+        return Err(DesignError::ComplexGains {
+            poles: [l1, l2],
+            imag,
+        });
     }
     let after = balanced_eigenvalues(&(acl + b * &delta))?;
     let target_error = [g1, g2]
@@ -364,13 +336,11 @@ pub fn simon_mitter(
     shifts: &[Shift],
 ) -> Result<SimonMitter, DesignError> {
     if k0.nrows() != b.ncols() || k0.ncols() != a.nrows() {
-        return Err(DesignError::BadInput(format!(
-            "base gains are {}x{}, the model needs {}x{}",
-            k0.nrows(),
-            k0.ncols(),
-            b.ncols(),
-            a.nrows()
-        )));
+        return Err(DesignError::GainShape {
+            what: "base gains",
+            expected: (b.ncols(), a.nrows()),
+            got: k0.shape(),
+        });
     }
     let mut k = k0.clone();
     let mut steps = Vec::with_capacity(shifts.len());

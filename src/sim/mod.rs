@@ -13,7 +13,13 @@
 //! - [`inputs`]: impulses, step torques, initial states, the double parabola.
 //! - [`outputs`]: the output columns (tip position, end-point deflection, energy, the
 //!   nonlinear share of the joint forces), settling time and overshoot.
-//! - [`run`]: [`simulate`] a scenario (or a [`SimPlan`]) with progress and cancellation.
+//! - [`plan`]: the resolved [`SimPlan`] (model, integrator, times, input) and options.
+//! - [`trajectory`]: the integrated states and work counts the integrators return.
+//! - [`run`](mod@run): [`simulate`] a scenario (or a [`SimPlan`]) with progress and
+//!   cancellation.
+//!
+//! Dependencies go one way: trajectory and plan at the bottom; rk4, adaptive, linear and
+//! outputs above them; run on top.
 //!
 //! Units: internal (SI, or the nondimensional groups); time in the scenario's time unit
 //! (seconds, or 1/w_d for nondimensional scenarios). Output angles are in degrees.
@@ -26,14 +32,18 @@ pub mod eom;
 pub mod inputs;
 pub mod linear;
 pub mod outputs;
+pub mod plan;
 pub mod rk4;
 pub mod run;
 mod scratch;
+pub mod trajectory;
 
 pub use eom::Eom;
 pub use inputs::{DoubleParabola, Input, InputKind, Joint};
-pub use outputs::{Column, SimResult, SimStats, overshoot, settling_time};
-pub use run::{Integrator, Model, SimOptions, SimPlan, run, simulate};
+pub use outputs::{Column, SimResult, overshoot, settling_time};
+pub use plan::{Integrator, Model, SimOptions, SimPlan};
+pub use run::{run, simulate};
+pub use trajectory::SimStats;
 
 use crate::error::ModelError;
 use thiserror::Error;
@@ -88,9 +98,12 @@ pub enum SimError {
         /// Time of the failure.
         t: f64,
     },
-    /// The adaptive integrator gave up.
+    /// Our Dormand-Prince 5(4) gave up (step too small, too many steps, bad arguments).
     #[error("the adaptive integrator stopped: {0}")]
-    Integration(String),
+    Dopri5(#[from] dopri5::Dopri5Failure),
+    /// ode_solvers' Dop853 gave up.
+    #[error("the adaptive integrator stopped: {0}")]
+    Dop853(#[from] adaptive::Dop853Failure),
     /// The run was cancelled through the cancel flag.
     #[error("simulation cancelled at t = {t}")]
     Cancelled {
