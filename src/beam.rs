@@ -4,7 +4,7 @@
 
 use crate::model::beam_chain::{BeamChain, SearchRange};
 use crate::model::tmm::{Beam, BeamError, Boundary, RootKind, RootSet};
-use crate::table::{Cell, Table};
+use crate::table::{Cell, JsonLayout, Table};
 use crate::units::UnitSystem;
 
 /// Everything the beam views show.
@@ -95,7 +95,10 @@ pub fn pattern(a: &BeamAnalysis) -> (String, Vec<usize>) {
     interleaving(&p, &zz)
 }
 
-/// Poles, zeros (with z/p1) and collocated zeros side by side, n-th of each per row.
+/// Poles, zeros (with z/p1) and collocated zeros side by side, n-th of each per row. JSON:
+/// `{"scenario", "units", "boundary", "elements", "poles": […], "zeros": […],
+/// "collocated_zeros": […], "pole_range": [from, to], "zero_range": [from, to] | null,
+/// "interleaving", "swaps": […]}` (rad/s).
 pub fn roots_table(name: &str, units: UnitSystem, a: &BeamAnalysis) -> Table {
     let mut t = Table::new(
         format!(
@@ -115,7 +118,27 @@ pub fn roots_table(name: &str, units: UnitSystem, a: &BeamAnalysis) -> Table {
             ("z/p1", ""),
             ("collocated", "rad/s"),
         ],
+    )
+    .with_layout(JsonLayout::Lists(&[
+        ("poles", "pole"),
+        ("zeros", "zero"),
+        ("collocated_zeros", "collocated"),
+    ]));
+    let (pattern, swaps) = pattern(a);
+    t.set_meta("scenario", name);
+    t.set_meta("units", units.name());
+    t.set_meta("boundary", a.beam.boundary().name());
+    t.set_meta("elements", a.beam.elements().len());
+    t.set_meta("pole_range", vec![a.poles.from, a.poles.to]);
+    t.set_meta(
+        "zero_range",
+        a.zeros
+            .as_ref()
+            .map(|z| serde_json::Value::from(vec![z.from, z.to]))
+            .unwrap_or(serde_json::Value::Null),
     );
+    t.set_meta("interleaving", pattern);
+    t.set_meta("swaps", swaps);
     let zeros = a
         .zeros
         .as_ref()
@@ -142,6 +165,14 @@ pub fn roots_table(name: &str, units: UnitSystem, a: &BeamAnalysis) -> Table {
         ]);
     }
     t
+}
+
+/// Add the mode shapes to a roots table's JSON (`"mode_shapes": [{omega, points}, …]`).
+pub fn add_mode_shapes(t: &mut Table, shapes: &[crate::model::tmm::ModeShape]) {
+    t.set_meta(
+        "mode_shapes",
+        serde_json::to_value(shapes).unwrap_or_default(),
+    );
 }
 
 /// The element chain: index, length, μ, EI, and the station x0 of its base end.

@@ -18,6 +18,7 @@
 //! - [`sim`]: nonlinear and linear time simulation (RK4, Dopri5/Dop853, exact), inputs,
 //!   outputs (tip, deflection, energy, nonlinear share).
 //! - [`table`]: one table type rendered as aligned text, CSV and JSON.
+//! - [`report`]: each result as its one table (gains, sensitivities, root loci, …).
 //! - [`plot`]: textplots charts as strings.
 #![forbid(unsafe_code)]
 
@@ -30,6 +31,7 @@ pub mod io;
 pub mod linalg;
 pub mod model;
 pub mod plot;
+pub mod report;
 pub mod scenario;
 pub mod sim;
 pub mod spectrum;

@@ -3,7 +3,7 @@
 //! and `analysis`, which both use it. Frequencies in rad/s (nondimensional: units of w_d).
 
 use crate::linalg::C64;
-use crate::table::{Cell, Table};
+use crate::table::{Cell, JsonLayout, Table};
 use crate::units::UnitSystem;
 use serde::Serialize;
 
@@ -104,7 +104,9 @@ pub fn max_re(values: &[C64]) -> f64 {
         .fold(f64::NEG_INFINITY, f64::max)
 }
 
-/// The pole table: index, Re, Im, |λ|, ζ, and a mark on the dominant poles.
+/// The pole table: index, Re, Im, |λ|, ζ, and a mark on the dominant poles. JSON:
+/// `{"scenario", "units", "loop", "formulation", "poles": [{index, re, im, magnitude,
+/// damping, dominant}, …]}`.
 pub fn pole_table(
     name: &str,
     units: UnitSystem,
@@ -133,7 +135,12 @@ pub fn pole_table(
             ("damping", ""),
             ("dominant", ""),
         ],
-    );
+    )
+    .with_layout(JsonLayout::Records { key: "poles" });
+    t.set_meta("scenario", name);
+    t.set_meta("units", units.name());
+    t.set_meta("loop", which.name());
+    t.set_meta("formulation", formulation);
     let dom = dominant(values);
     for (i, p) in pole_rows(values).into_iter().enumerate() {
         t.rows.push(vec![
@@ -142,11 +149,7 @@ pub fn pole_table(
             Cell::Num(p.im),
             Cell::Num(p.magnitude),
             p.damping.map(Cell::Num).unwrap_or(Cell::Empty),
-            Cell::Text(if dom.contains(&i) {
-                "*".into()
-            } else {
-                String::new()
-            }),
+            Cell::Flag(dom.contains(&i)),
         ]);
     }
     t

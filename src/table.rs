@@ -1,6 +1,8 @@
 //! One table type feeding the workbench, CLI text, CSV and JSON, so that every surface
 //! shows the same numbers. Numbers are formatted once, here: 7 significant digits in fixed
-//! notation between 1e-4 and 1e7, scientific outside, and −0.0 printed as 0.0.
+//! notation between 1e-4 and 1e7, scientific outside, and −0.0 printed as 0.0. A table
+//! carries its JSON shape ([`JsonLayout`]) and top-level fields ([`Table::meta`]), so
+//! [`Table::to_json`] gives the documented shapes of spec/cli.md from the same cells.
 
 use serde_json::{Map, Value};
 
@@ -15,6 +17,8 @@ pub enum Cell {
     Text(String),
     /// No value (JSON null, empty in CSV).
     Empty,
+    /// A mark: `*` when set, blank otherwise (JSON true / false).
+    Flag(bool),
 }
 
 impl Cell {
@@ -25,14 +29,17 @@ impl Cell {
             Cell::Num(x) => fmt_num(*x),
             Cell::Text(s) => s.clone(),
             Cell::Empty => "-".into(),
+            Cell::Flag(f) => if *f { "*" } else { "" }.into(),
         }
     }
-    fn json(&self) -> Value {
+    /// The cell as a JSON value (numbers as numbers, −0.0 as 0.0, NaN and empty as null).
+    pub fn json(&self) -> Value {
         match self {
             Cell::Int(i) => Value::from(*i),
             Cell::Num(x) if x.is_finite() => Value::from(*x + 0.0),
             Cell::Num(_) | Cell::Empty => Value::Null,
             Cell::Text(s) => Value::from(s.clone()),
+            Cell::Flag(f) => Value::from(*f),
         }
     }
     fn is_numeric(&self) -> bool {
@@ -49,6 +56,49 @@ pub struct Column {
     pub unit: String,
 }
 
+/// How a table is written as JSON (spec/cli.md's shapes). Every layout starts from the
+/// table's [`Table::meta`] fields; records are objects keyed by column name.
+#[derive(Debug, Clone, PartialEq)]
+pub enum JsonLayout {
+    /// A bare array of records, one per row (tables without a documented shape).
+    Rows,
+    /// The meta fields and the records under `key`: `{…, "poles": [{…}, …]}`.
+    Records {
+        /// Key of the record list.
+        key: &'static str,
+    },
+    /// A matrix: the first column's cells under `rows`, the other columns' names under
+    /// `columns`, and the numbers row by row under `values`
+    /// (`{"inputs": […], "states": […], "gains": [[…], […]]}`).
+    Matrix {
+        /// Key of the first column's cells.
+        rows: &'static str,
+        /// Key of the names of the other columns.
+        columns: &'static str,
+        /// Key of the matrix (one list per row).
+        values: &'static str,
+    },
+    /// Rows grouped by the column `by` (consecutive rows with the same cell): one object
+    /// per group under `key` with the `fields` columns, the other columns as records under
+    /// `nested` (`{"points": [{"value": …, "max_re": …, "poles": [{…}, …]}, …]}`).
+    Grouped {
+        /// Key of the group list.
+        key: &'static str,
+        /// The column that numbers the groups.
+        by: &'static str,
+        /// Columns written once per group (`by` among them or not).
+        fields: &'static [&'static str],
+        /// Key of each group's records.
+        nested: &'static str,
+    },
+    /// Columns as lists of their non-empty cells: `(JSON key, column name)` pairs
+    /// (`{"poles": [15.89, …], "zeros": […]}`).
+    Lists(&'static [(&'static str, &'static str)]),
+    /// A JSON document given whole, for results whose JSON nests what the rows flatten
+    /// (bandwidth, failures, formulation comparison, check); the meta fields are not used.
+    Value(Value),
+}
+
 /// A titled table of cells.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table {
@@ -58,6 +108,10 @@ pub struct Table {
     pub columns: Vec<Column>,
     /// Rows, each as long as `columns`.
     pub rows: Vec<Vec<Cell>>,
+    /// Top-level JSON fields (scenario, units, loop, method, param, …).
+    pub meta: Map<String, Value>,
+    /// The JSON shape.
+    pub layout: JsonLayout,
 }
 
 /// Format a number with 7 significant digits (see module doc).
@@ -102,6 +156,41 @@ impl Table {
                 })
                 .collect(),
             rows: Vec::new(),
+            meta: Map::new(),
+            layout: JsonLayout::Rows,
+        }
+    }
+
+    /// The same table with a JSON layout.
+    pub fn with_layout(mut self, layout: JsonLayout) -> Table {
+        self.layout = layout;
+        self
+    }
+
+    /// Set a top-level JSON field.
+    pub fn set_meta(&mut self, key: &str, value: impl Into<Value>) {
+        self.meta.insert(key.to_string(), value.into());
+    }
+
+    /// Position of the column named `name`.
+    pub fn column(&self, name: &str) -> Option<usize> {
+        self.columns.iter().position(|c| c.name == name)
+    }
+
+    /// A view of some columns (by name, in the order given; unknown names are skipped),
+    /// e.g. the part of a table a pane has room for.
+    pub fn project(&self, names: &[&str]) -> Table {
+        let idx: Vec<usize> = names.iter().filter_map(|n| self.column(n)).collect();
+        Table {
+            title: self.title.clone(),
+            columns: idx.iter().map(|&j| self.columns[j].clone()).collect(),
+            rows: self
+                .rows
+                .iter()
+                .map(|r| idx.iter().map(|&j| r[j].clone()).collect())
+                .collect(),
+            meta: self.meta.clone(),
+            layout: JsonLayout::Rows,
         }
     }
 
@@ -188,19 +277,104 @@ impl Table {
         String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
     }
 
-    /// JSON: an array of objects keyed by column name.
-    pub fn to_json_rows(&self) -> Value {
-        Value::Array(
-            self.rows
-                .iter()
-                .map(|r| {
-                    let mut m = Map::new();
-                    for (c, cell) in self.columns.iter().zip(r) {
-                        m.insert(c.name.clone(), cell.json());
-                    }
-                    Value::Object(m)
-                })
-                .collect(),
+    fn record(&self, row: &[Cell], keep: impl Fn(&str) -> bool) -> Value {
+        let mut m = Map::new();
+        for (c, cell) in self.columns.iter().zip(row) {
+            if keep(&c.name) {
+                m.insert(c.name.clone(), cell.json());
+            }
+        }
+        Value::Object(m)
+    }
+
+    /// JSON in the table's layout (see [`JsonLayout`]).
+    pub fn to_json(&self) -> Value {
+        let records = |rows: &[Vec<Cell>], keep: &dyn Fn(&str) -> bool| -> Value {
+            Value::Array(rows.iter().map(|r| self.record(r, keep)).collect())
+        };
+        let mut m = self.meta.clone();
+        match &self.layout {
+            JsonLayout::Rows => return records(&self.rows, &|_| true),
+            JsonLayout::Records { key } => {
+                m.insert(key.to_string(), records(&self.rows, &|_| true));
+            }
+            JsonLayout::Matrix {
+                rows,
+                columns,
+                values,
+            } => {
+                let first: Vec<Value> = self
+                    .rows
+                    .iter()
+                    .filter_map(|r| r.first())
+                    .map(Cell::json)
+                    .collect();
+                let names: Vec<Value> = self
+                    .columns
+                    .iter()
+                    .skip(1)
+                    .map(|c| Value::from(c.name.clone()))
+                    .collect();
+                let matrix: Vec<Value> = self
+                    .rows
+                    .iter()
+                    .map(|r| Value::Array(r.iter().skip(1).map(Cell::json).collect()))
+                    .collect();
+                m.insert(rows.to_string(), Value::Array(first));
+                m.insert(columns.to_string(), Value::Array(names));
+                m.insert(values.to_string(), Value::Array(matrix));
+            }
+            JsonLayout::Grouped {
+                key,
+                by,
+                fields,
+                nested,
+            } => {
+                let j = self.column(by);
+                let mut groups: Vec<Value> = Vec::new();
+                let mut start = 0;
+                while start < self.rows.len() {
+                    let id = j.map(|j| &self.rows[start][j]);
+                    let end = (start..self.rows.len())
+                        .find(|&r| j.map(|j| &self.rows[r][j]) != id)
+                        .unwrap_or(self.rows.len());
+                    let group = &self.rows[start..end];
+                    let mut g = match self.record(&group[0], |n| fields.contains(&n)) {
+                        Value::Object(g) => g,
+                        _ => Map::new(),
+                    };
+                    let inner = records(group, &|n| !fields.contains(&n) && n != *by);
+                    g.insert(nested.to_string(), inner);
+                    groups.push(Value::Object(g));
+                    start = end;
+                }
+                m.insert(key.to_string(), Value::Array(groups));
+            }
+            JsonLayout::Lists(pairs) => {
+                for (key, name) in pairs.iter() {
+                    let list = match self.column(name) {
+                        Some(j) => self
+                            .rows
+                            .iter()
+                            .filter(|r| r[j] != Cell::Empty)
+                            .map(|r| r[j].json())
+                            .collect(),
+                        None => Vec::new(),
+                    };
+                    m.insert(key.to_string(), Value::Array(list));
+                }
+            }
+            JsonLayout::Value(v) => return v.clone(),
+        }
+        Value::Object(m)
+    }
+
+    /// [`Table::to_json`] pretty-printed, with a final newline (the CLI's and the
+    /// workbench export's JSON text).
+    pub fn to_json_string(&self) -> String {
+        format!(
+            "{}\n",
+            serde_json::to_string_pretty(&self.to_json()).unwrap_or_default()
         )
     }
 }
@@ -223,5 +397,52 @@ mod tests {
         let mut t = Table::new("t", &[("index", ""), ("re", "rad/s")]);
         t.rows.push(vec![Cell::Int(1), Cell::Num(-0.5)]);
         assert_eq!(t.to_csv(), "index,re [rad/s]\n1,-0.5\n");
+    }
+
+    #[test]
+    fn json_layouts() {
+        use serde_json::json;
+        let mut t = Table::new("t", &[("input", ""), ("a", ""), ("b", "")]);
+        t.rows.push(vec![
+            Cell::Text("x".into()),
+            Cell::Num(1.0),
+            Cell::Num(-0.0),
+        ]);
+        t.rows
+            .push(vec![Cell::Text("y".into()), Cell::Num(3.0), Cell::Empty]);
+        assert_eq!(
+            t.to_json(),
+            json!([{"input": "x", "a": 1.0, "b": 0.0}, {"input": "y", "a": 3.0, "b": null}])
+        );
+        let mut m = t.clone().with_layout(JsonLayout::Matrix {
+            rows: "inputs",
+            columns: "states",
+            values: "gains",
+        });
+        m.set_meta("method", "grg");
+        assert_eq!(
+            m.to_json(),
+            json!({"method": "grg", "inputs": ["x", "y"], "states": ["a", "b"],
+                   "gains": [[1.0, 0.0], [3.0, null]]})
+        );
+        let l = t
+            .clone()
+            .with_layout(JsonLayout::Lists(&[("bs", "b"), ("as", "a")]));
+        assert_eq!(l.to_json(), json!({"bs": [0.0], "as": [1.0, 3.0]}));
+        let mut g = Table::new("g", &[("point", ""), ("value", ""), ("re", "")]);
+        for (p, v, re) in [(1, 2.0, -1.0), (1, 2.0, -2.0), (2, 2.0, -3.0)] {
+            g.rows.push(vec![Cell::Int(p), Cell::Num(v), Cell::Num(re)]);
+        }
+        let g = g.with_layout(JsonLayout::Grouped {
+            key: "points",
+            by: "point",
+            fields: &["value"],
+            nested: "poles",
+        });
+        assert_eq!(
+            g.to_json(),
+            json!({"points": [{"value": 2.0, "poles": [{"re": -1.0}, {"re": -2.0}]},
+                              {"value": 2.0, "poles": [{"re": -3.0}]}]})
+        );
     }
 }

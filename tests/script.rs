@@ -60,10 +60,11 @@ fn a_full_session_round_trips_and_matches_the_cli() {
     ]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("12 commands run"), "{out}");
-    // The root locus has the 5 sweep values; the simulation drew a chart.
+    // The root locus has the 5 sweep values (a row per dominant pole of each, numbered
+    // by `point`); the simulation drew a chart.
     let locus = std::fs::read_to_string(dir.join("locus.csv")).unwrap();
-    assert_eq!(locus.lines().count(), 6, "{locus}");
-    assert!(locus.starts_with("value,pole1_re"));
+    assert!(locus.starts_with("point,value,pole,index,re,im"), "{locus}");
+    assert_eq!(locus.lines().last().unwrap().split(',').next(), Some("5"));
     let plots = std::fs::read_to_string(snaps.join("plots.txt")).unwrap();
     assert!(plots.contains("Time plots - theta1"), "{plots}");
     let screen = std::fs::read_to_string(snaps.join("poles.txt")).unwrap();

@@ -53,7 +53,8 @@ fn a_long_simulation_is_cancelled_from_the_workbench() {
         stop.elapsed()
     );
     assert!(
-        done.as_ref().is_err_and(|e| e.contains("cancel")),
+        done.as_ref()
+            .is_err_and(|e| e.to_string().contains("cancel")),
         "{done:?}"
     );
     let _ = update(&mut app, Action::JobDone(done));

@@ -4,7 +4,7 @@
 use super::{CliError, FlagProblem, Format, Input, render};
 use crate::beam;
 use crate::model::taper::{self, DesignSpec, Discretization};
-use crate::table::{Cell, Table};
+use crate::table::{Cell, JsonLayout, Table};
 use clap::Args;
 use serde_json::json;
 
@@ -12,36 +12,18 @@ use serde_json::json;
 pub fn beam_command(input: &Input, mode_shapes: bool, format: Format) -> Result<String, CliError> {
     let s = &input.resolved;
     let a = beam::analyze(input.beam()?)?;
-    let t = beam::roots_table(&s.name, s.units, &a);
-    let zeros = a
-        .zeros
-        .as_ref()
-        .map(|z| z.roots.clone())
-        .unwrap_or_default();
+    let mut t = beam::roots_table(&s.name, s.units, &a);
     let (pattern, swaps) = beam::pattern(&a);
     let shapes = if mode_shapes {
         a.beam.mode_shapes(&a.poles, 4)?
     } else {
         Vec::new()
     };
-    let mut value = json!({
-        "scenario": s.name,
-        "units": s.units.name(),
-        "boundary": a.beam.boundary().name(),
-        "poles": a.poles.roots,
-        "zeros": zeros,
-        "collocated_zeros": a.collocated.as_ref().map(|c| c.roots.clone()).unwrap_or_default(),
-        "elements": a.beam.elements().len(),
-        "pole_range": [a.poles.from, a.poles.to],
-        "zero_range": a.zeros.as_ref().map(|z| vec![z.from, z.to]),
-        "interleaving": pattern,
-        "swaps": swaps,
-    });
     if mode_shapes {
-        value["mode_shapes"] = serde_json::to_value(&shapes).unwrap_or_default();
+        beam::add_mode_shapes(&mut t, &shapes);
     }
     match format {
-        Format::Json => Ok(render(&t, format, value)),
+        Format::Json => Ok(render(&t, format)),
         Format::Csv => {
             let mut out = t.to_csv();
             for (i, sh) in shapes.iter().enumerate() {
@@ -185,5 +167,6 @@ pub fn taper_command(a: &TaperArgs) -> Result<String, CliError> {
             });
         }
     };
-    Ok(render(&t, a.format, value))
+    t.layout = JsonLayout::Value(value);
+    Ok(render(&t, a.format))
 }

@@ -5,11 +5,11 @@
 
 use crate::analysis::{self, ArmAnalysis};
 use crate::error::{ModelError, ScenarioError};
+use crate::report;
 use crate::scenario::{Override, Resolved, Scenario};
 use crate::spectrum::{self, Loop};
-use crate::table::{Cell, Table};
+use crate::table::{Cell, JsonLayout, Table};
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use serde_json::json;
 use std::path::{Path, PathBuf};
 
 pub mod beam;
@@ -436,14 +436,12 @@ pub fn execute(cmd: &Command) -> Result<(String, Option<PathBuf>), CliError> {
     }
 }
 
-pub(crate) fn render(t: &Table, format: Format, json: serde_json::Value) -> String {
+/// A table in the chosen format (the same renderings the workbench exports).
+pub fn render(t: &Table, format: Format) -> String {
     match format {
         Format::Text => t.to_text(),
         Format::Csv => t.to_csv(),
-        Format::Json => format!(
-            "{}\n",
-            serde_json::to_string_pretty(&json).unwrap_or_default()
-        ),
+        Format::Json => t.to_json_string(),
     }
 }
 
@@ -464,46 +462,21 @@ pub fn poles(input: &Input, which: Option<Loop>, format: Format) -> Result<Strin
         which,
         &analysis::formulation_label(&a.params),
     );
-    let json = json!({
-        "scenario": s.name,
-        "units": s.units.name(),
-        "loop": which.name(),
-        "formulation": analysis::formulation_label(&a.params),
-        "poles": spectrum::pole_rows(values),
-    });
-    Ok(render(&t, format, json))
+    Ok(render(&t, format))
 }
 
 /// `flexarm gains`: the 2 × n matrix in the scenario's units.
 pub fn gains(input: &Input, format: Format) -> Result<String, CliError> {
     let s = &input.resolved;
     let a = input.arm()?;
-    let names = a.params.state_names();
-    let dof = a.params.dof();
-    let k = a
-        .gains
-        .clone()
-        .unwrap_or_else(|| nalgebra::DMatrix::zeros(2, names.len()));
-    let method = s.control.method().name();
-    let mut cols: Vec<(&str, &str)> = vec![("input", "")];
-    cols.extend(names.iter().map(|n| (n.as_str(), "")));
-    let mut t = Table::new(
-        format!("gains ({method}): {} ({})", s.name, s.units.name()),
-        &cols,
-    );
-    let mut rows = Vec::new();
-    for (i, input) in ["shoulder", "elbow"].iter().enumerate() {
-        let row: Vec<f64> = (0..names.len())
-            .map(|j| k[(i, j)] / crate::design::gain_unit_factor(s.units, dof, j))
-            .collect();
-        let mut cells = vec![Cell::Text(input.to_string())];
-        cells.extend(row.iter().map(|x| Cell::Num(*x)));
-        t.rows.push(cells);
-        rows.push(row);
-    }
-    let json =
-        json!({"method": method, "states": names, "inputs": ["shoulder", "elbow"], "gains": rows});
-    Ok(render(&t, format, json))
+    let of = report::Of {
+        name: &s.name,
+        units: s.units,
+    };
+    Ok(render(
+        &report::gains_table(of, s.control.method(), &a),
+        format,
+    ))
 }
 
 /// `flexarm check`: the resolved scenario and its derived quantities.
@@ -513,7 +486,7 @@ pub fn check(input: &Input, format: Format) -> Result<String, CliError> {
         format!("check: {} ({}) - valid", s.name, s.units.name()),
         &[("quantity", ""), ("value", ""), ("unit", "")],
     );
-    let mut json = json!({"scenario": s.name, "units": s.units.name(), "valid": true});
+    let mut json = serde_json::json!({"scenario": s.name, "units": s.units.name(), "valid": true});
     if let Some(p) = s.arm() {
         let p = p.clone();
         let internal = if s.units == crate::units::UnitSystem::English {
@@ -616,14 +589,15 @@ pub fn check(input: &Input, format: Format) -> Result<String, CliError> {
                 );
             }
         }
-        json["internal_units"] = json!(internal);
+        json["internal_units"] = serde_json::json!(internal);
         json["params"] = serde_json::to_value(&p).unwrap_or_default();
         json["derived"] = serde_json::Value::Object(
             groups
                 .iter()
-                .map(|(k, v)| (k.to_string(), json!(v)))
+                .map(|(k, v)| (k.to_string(), serde_json::json!(v)))
                 .collect(),
         );
     }
-    Ok(render(&t, format, json))
+    t.layout = JsonLayout::Value(json);
+    Ok(render(&t, format))
 }

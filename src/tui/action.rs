@@ -58,7 +58,7 @@ pub enum Action {
     /// A job reported progress (fraction done).
     JobProgress(f64),
     /// A job finished.
-    JobDone(Result<super::worker::JobOutput, String>),
+    JobDone(Result<super::worker::JobOutput, super::error::TuiError>),
 }
 
 /// (keys, what they do) as shown in the help overlay, in order.

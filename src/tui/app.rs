@@ -1,14 +1,14 @@
 //! Workbench state. Everything the view shows is computed here, when the scenario changes
 //! (never in render): the parameter list, the pole and gain tables, the log.
 
+pub use super::error::TuiError;
 pub use super::views::*;
 use crate::analysis::{self, ArmAnalysis};
 use crate::design::sensitivity::ClosedLoop;
 use crate::error::ScenarioError;
-use crate::linalg::C64;
+use crate::report;
 use crate::scenario::Scenario;
 use crate::spectrum::{self, Loop};
-use crate::study::sweep::SweepPoint;
 use crate::table::{Cell, Table};
 use crate::units::UnitSystem;
 use std::path::{Path, PathBuf};
@@ -134,7 +134,7 @@ pub struct LogEntry {
     /// The action, e.g. `set arm.links[1].ei 0.5`.
     pub action: String,
     /// Its result message, or the error.
-    pub result: Result<String, String>,
+    pub result: Result<String, TuiError>,
 }
 
 /// The workbench state.
@@ -147,25 +147,27 @@ pub struct App {
     /// The scenario as last saved or loaded (unsaved changes = differs).
     pub saved: Scenario,
     /// The model results, or why they could not be computed.
-    pub results: Result<ArmAnalysis, String>,
+    pub results: Result<ArmAnalysis, TuiError>,
     /// Flattened scenario values.
     pub fields: Vec<Field>,
     /// Open-loop pole table.
     pub open_table: Option<Table>,
     /// Closed-loop pole table (with a controller).
     pub closed_table: Option<Table>,
-    /// Gain matrix as a table (states as rows, inputs as columns).
+    /// Gain matrix as a table ([`report::gains_table`]: inputs as rows, states as
+    /// columns; the Gains pane draws it transposed).
     pub gains_table: Option<Table>,
     /// Analytic sensitivities of the closed loop (or why there are none).
-    pub sens: Result<SensData, String>,
-    /// Finite-difference check for one pole: (pole index, dλ/dk per gain of `sens.gains`).
-    pub sens_fd: Option<(usize, Vec<C64>)>,
+    pub sens: Result<SensData, TuiError>,
+    /// The sensitivity table of the selected pole (with the finite-difference check once
+    /// the pane has been focused on it).
+    pub sens_view: Option<SensView>,
     /// Mode-controllability table.
     pub modal_table: Option<Table>,
-    /// The last root locus: key and points.
-    pub locus: Option<(String, Vec<SweepPoint>)>,
+    /// The last root locus.
+    pub locus: Option<LocusView>,
     /// The beam views, for a `[beam]` scenario (or why they could not be computed).
-    pub beam: Option<Result<BeamView, String>>,
+    pub beam: Option<Result<BeamView, TuiError>>,
     /// Set when the beam must be searched on the worker (see [`BIG_BEAM`]).
     pub beam_pending: bool,
     /// The last simulation and how it is viewed.
@@ -209,13 +211,13 @@ impl App {
             saved: scenario.clone(),
             scenario,
             path,
-            results: Err(String::new()),
+            results: Err(TuiError::NotComputed),
             fields: Vec::new(),
             open_table: None,
             closed_table: None,
             gains_table: None,
-            sens: Err(String::new()),
-            sens_fd: None,
+            sens: Err(TuiError::NotComputed),
+            sens_view: None,
             modal_table: None,
             locus: None,
             busy: None,
@@ -246,7 +248,7 @@ impl App {
             .map(|()| format!("{} loaded", app.scenario.name));
         app.status = match &r {
             Ok(_) => "ready - ? for help, : for commands".into(),
-            Err(e) => e.clone(),
+            Err(e) => e.to_string(),
         };
         app.log.push(LogEntry {
             action: opened,
@@ -271,7 +273,7 @@ impl App {
     }
 
     /// Record an action and its result in the log and the status line.
-    pub fn record(&mut self, action: impl Into<String>, result: Result<String, String>) {
+    pub fn record(&mut self, action: impl Into<String>, result: Result<String, TuiError>) {
         self.status = match &result {
             Ok(m) => m.clone(),
             Err(e) => format!("error: {e}"),
@@ -285,7 +287,7 @@ impl App {
     }
 
     /// Recompute every derived view from `scenario`.
-    pub fn recompute(&mut self) -> Result<(), String> {
+    pub fn recompute(&mut self) -> Result<(), TuiError> {
         self.fields = fields(&self.scenario);
         let p = Pane::Parameters.index();
         self.selection[p] = self.selection[p].min(self.fields.len().saturating_sub(1));
@@ -298,7 +300,7 @@ impl App {
             Some(b) if beam_elements(b) > BIG_BEAM => {
                 self.beam_pending = true;
                 if self.beam.is_none() {
-                    self.beam = Some(Err("searching the beam on the worker...".into()));
+                    self.beam = Some(Err(TuiError::BeamSearching));
                 }
             }
             Some(_) => self.beam = Some(BeamView::of(&self.scenario)),
@@ -308,84 +310,103 @@ impl App {
         }
         if let Some(Err(e)) = &self.beam {
             let e = e.clone();
-            self.results = Err(e.clone());
-            self.open_table = None;
-            self.closed_table = None;
-            self.gains_table = None;
-            self.modal_table = None;
-            self.sens = Err(e.clone());
+            self.clear_arm(e.clone());
             return Err(e);
         }
         if self.scenario.arm.is_none() {
-            let msg = "this scenario describes a beam: see the Beam pane (9)".to_string();
-            self.results = Err(msg.clone());
-            self.open_table = None;
-            self.closed_table = None;
-            self.gains_table = None;
-            self.modal_table = None;
-            self.sens = Err(msg);
             // A beam scenario whose beam could be searched (or is being searched) is fine.
+            self.clear_arm(TuiError::BeamScenario);
             return Ok(());
         }
-        let analysed = self
-            .scenario
-            .resolved()
-            .map_err(|e| e.to_string())
-            .and_then(|r| match r.arm() {
-                Some(p) => ArmAnalysis::new(p, &r.control).map_err(|e| e.to_string()),
-                None => Err("this scenario describes no arm".to_string()),
-            });
-        match analysed {
-            Ok(a) => {
-                let label = analysis::formulation_label(&a.params);
-                let (name, units) = (&self.scenario.name, self.scenario.units);
-                self.open_table = Some(spectrum::pole_table(
-                    name,
-                    units,
-                    &a.open,
-                    Loop::Open,
-                    &label,
-                ));
-                self.closed_table = a
-                    .closed
-                    .as_ref()
-                    .map(|c| spectrum::pole_table(name, units, c, Loop::Closed, &label));
-                self.show_loop = if self.closed_table.is_some() {
-                    Loop::Closed
-                } else {
-                    Loop::Open
-                };
-                self.gains_table = Some(gains_table(&self.scenario, &a));
-                self.sens_fd = None;
-                let k = a
-                    .gains
-                    .clone()
-                    .unwrap_or_else(|| nalgebra::DMatrix::zeros(2, a.linear.a.nrows()));
-                match ClosedLoop::new(&a.linear.a, &a.linear.b, &k) {
-                    Ok(cl) => {
-                        self.modal_table = Some(modal_table(&self.scenario, &cl));
-                        self.sens = Ok(SensData::of(&cl, &a.linear.a, &a.linear.b, &k));
-                    }
-                    Err(e) => {
-                        let msg = format!(
-                            "{}: no sensitivities or mode controllability here ({e})",
-                            if a.gains.is_some() {
-                                "closed loop"
-                            } else {
-                                "open loop"
-                            }
-                        );
-                        self.modal_table = None;
-                        self.sens = Err(msg);
-                    }
-                }
-                self.results = Ok(a);
-                Ok(())
-            }
+        match self.analyse() {
+            Ok(()) => Ok(()),
             Err(e) => {
                 self.results = Err(e.clone());
                 Err(e)
             }
+        }
+    }
+
+    /// No arm results: every arm view says why.
+    fn clear_arm(&mut self, why: TuiError) {
+        self.results = Err(why.clone());
+        self.open_table = None;
+        self.closed_table = None;
+        self.gains_table = None;
+        self.modal_table = None;
+        self.sens_view = None;
+        self.sens = Err(why);
+    }
+
+    /// Resolve the arm scenario and fill the arm views.
+    fn analyse(&mut self) -> Result<(), TuiError> {
+        let r = self.scenario.resolved()?;
+        let params = r.arm().ok_or(TuiError::NoArm)?;
+        let a = ArmAnalysis::new(params, &r.control)?;
+        let label = analysis::formulation_label(&a.params);
+        let of = report::Of {
+            name: &self.scenario.name,
+            units: self.scenario.units,
+        };
+        self.open_table = Some(spectrum::pole_table(
+            of.name,
+            of.units,
+            &a.open,
+            Loop::Open,
+            &label,
+        ));
+        self.closed_table = a
+            .closed
+            .as_ref()
+            .map(|c| spectrum::pole_table(of.name, of.units, c, Loop::Closed, &label));
+        self.show_loop = if self.closed_table.is_some() {
+            Loop::Closed
+        } else {
+            Loop::Open
+        };
+        self.gains_table = Some(report::gains_table(of, r.control.method(), &a));
+        let k = a
+            .gains
+            .clone()
+            .unwrap_or_else(|| nalgebra::DMatrix::zeros(2, a.linear.a.nrows()));
+        match ClosedLoop::new(&a.linear.a, &a.linear.b, &k) {
+            Ok(cl) => {
+                self.modal_table = Some(modal_table(&self.scenario, &cl));
+                let d = SensData::of(&cl, &a.linear.a, &a.linear.b, &k, of);
+                let sel = Pane::Sensitivity.index();
+                self.selection[sel] = self.selection[sel].min(d.poles.len().saturating_sub(1));
+                let pole = self.selection[sel];
+                self.sens_view = d.table(pole, false).ok().map(|table| SensView {
+                    pole,
+                    checked: false,
+                    table,
+                });
+                self.sens = Ok(d);
+            }
+            Err(source) => {
+                self.modal_table = None;
+                self.sens_view = None;
+                self.sens = Err(TuiError::NoSensitivities {
+                    which: if a.gains.is_some() {
+                        "closed loop"
+                    } else {
+                        "open loop"
+                    },
+                    source,
+                });
+            }
+        }
+        self.results = Ok(a);
+        Ok(())
+    }
+
+    /// The sensitivity table of the selected pole with the finite-difference check (the
+    /// cached one when it is there).
+    pub fn sensitivity_table(&self) -> Option<Table> {
+        let pole = self.selected(Pane::Sensitivity);
+        match &self.sens_view {
+            Some(v) if v.pole == pole && v.checked => Some(v.table.clone()),
+            _ => self.sens.as_ref().ok()?.table(pole, true).ok(),
         }
     }
 
@@ -420,15 +441,9 @@ impl App {
             }
             Pane::Poles => self.pole_table().cloned(),
             Pane::Gains => self.gains_table.clone(),
-            Pane::Sensitivity => self.sens.as_ref().ok().map(|d| {
-                d.table(
-                    &self.scenario,
-                    self.selected(Pane::Sensitivity),
-                    self.sens_fd.as_ref(),
-                )
-            }),
+            Pane::Sensitivity => self.sensitivity_table(),
             Pane::Controllability => self.modal_table.clone(),
-            Pane::RootLocus => self.locus.as_ref().map(|(k, pts)| locus_table(k, pts)),
+            Pane::RootLocus => self.locus.as_ref().map(|l| l.table.clone()),
             Pane::TimePlots | Pane::ArmView => self.sim.as_ref().map(|v| v.table()),
             Pane::Beam => match &self.beam {
                 Some(Ok(b)) => Some(b.roots.clone()),
@@ -439,7 +454,7 @@ impl App {
                 for (i, e) in self.log.iter().enumerate() {
                     let r = match &e.result {
                         Ok(m) => m.clone(),
-                        Err(m) => format!("error: {m}"),
+                        Err(e) => format!("error: {e}"),
                     };
                     t.rows.push(vec![
                         Cell::Int(i as i64 + 1),
@@ -457,10 +472,15 @@ impl App {
         match pane {
             Pane::Parameters => self.fields.len(),
             Pane::Poles => self.pole_table().map(|t| t.rows.len()).unwrap_or(0),
-            Pane::Gains => self.gains_table.as_ref().map(|t| t.rows.len()).unwrap_or(0),
+            // The pane shows one row per state (the table's columns after `input`).
+            Pane::Gains => self
+                .gains_table
+                .as_ref()
+                .map(|t| t.columns.len().saturating_sub(1))
+                .unwrap_or(0),
             Pane::Sensitivity => self.sens.as_ref().map(|d| d.poles.len()).unwrap_or(0),
             Pane::Controllability => self.modal_table.as_ref().map(|t| t.rows.len()).unwrap_or(0),
-            Pane::RootLocus => self.locus.as_ref().map(|(_, p)| p.len()).unwrap_or(0),
+            Pane::RootLocus => self.locus.as_ref().map(|l| l.points.len()).unwrap_or(0),
             Pane::TimePlots => self.sim.as_ref().map(|v| v.signals.len()).unwrap_or(0),
             Pane::ArmView => self
                 .sim
@@ -474,37 +494,6 @@ impl App {
             Pane::Log => self.log.len(),
         }
     }
-}
-
-/// The gain matrix with one row per state: k1j (shoulder) and k2j (elbow), in the
-/// scenario's units.
-pub fn gains_table(s: &Scenario, a: &ArmAnalysis) -> Table {
-    let method = s.control.as_ref().map_or("none", |c| c.method.name());
-    let mut t = Table::new(
-        format!("gains ({method}), u = K x: {} ({})", s.name, s.units.name()),
-        &[
-            ("state", ""),
-            ("j", ""),
-            ("k1j shoulder", ""),
-            ("k2j elbow", ""),
-        ],
-    );
-    let names = a.params.state_names();
-    let dof = a.params.dof();
-    for (j, n) in names.iter().enumerate() {
-        let f = crate::design::gain_unit_factor(s.units, dof, j);
-        let (k1, k2) = match &a.gains {
-            Some(k) => (k[(0, j)] / f, k[(1, j)] / f),
-            None => (0.0, 0.0),
-        };
-        t.rows.push(vec![
-            Cell::Text(n.clone()),
-            Cell::Int(j as i64 + 1),
-            Cell::Num(k1),
-            Cell::Num(k2),
-        ]);
-    }
-    t
 }
 
 /// The unit of a scenario key in a unit system (the table in [`crate::units`]).

@@ -2,10 +2,15 @@
 //! the state, [`action`] maps keys to [`action::Action`]s, [`update::update`] is the only
 //! mutator, [`view::render`] draws `&App` and computes nothing. The event loop blocks on
 //! input (no busy loop: idle CPU ≈ 0) and redraws only after an event.
+//!
+//! Dependencies go one way: [`error`] ← [`views`] (view models, the simulation output) ←
+//! [`worker`] (jobs) and [`app`] (state) ← [`action`] ← [`command`] ← [`update`] ←
+//! [`script`], [`view`] and [`panes`] (drawing `&App`).
 
 pub mod action;
 pub mod app;
 pub mod command;
+pub mod error;
 pub mod panes;
 pub mod script;
 pub mod update;
@@ -13,35 +18,9 @@ pub mod view;
 pub mod views;
 pub mod worker;
 
+pub use error::TuiError;
 use std::io::IsTerminal;
 use std::path::Path;
-
-/// Why the workbench could not run.
-#[derive(Debug, thiserror::Error)]
-pub enum TuiError {
-    /// stdin or stdout is not a terminal.
-    #[error(
-        "no terminal: the workbench needs an interactive terminal (over SSH use `ssh -t`); \
-         for scripts use a subcommand such as `flexarm poles FILE`"
-    )]
-    NoTerminal,
-    /// The scenario could not be loaded.
-    #[error("{0}")]
-    Scenario(#[from] crate::error::ScenarioError),
-    /// Terminal I/O failed.
-    #[error("terminal: {0}")]
-    Io(#[from] std::io::Error),
-}
-
-impl TuiError {
-    /// Exit code: 2 for bad input or no terminal, 1 for I/O failures.
-    pub fn exit_code(&self) -> i32 {
-        match self {
-            TuiError::NoTerminal | TuiError::Scenario(_) => 2,
-            TuiError::Io(_) => 1,
-        }
-    }
-}
 
 /// Open the workbench on a scenario file (or the embedded default) and run until quit.
 /// The terminal is restored on return, on error and on panic (ratatui's hook).
@@ -115,7 +94,7 @@ fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut app::App) -> Re
                     let path = std::path::PathBuf::from(format!("{name}.txt"));
                     let r = crate::io::write_atomic(&path, &text)
                         .map(|()| format!("wrote {}", path.display()))
-                        .map_err(|e| e.to_string());
+                        .map_err(TuiError::from);
                     app.record(format!("snapshot {name}"), r);
                 }
             }

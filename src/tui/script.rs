@@ -6,6 +6,7 @@
 
 use super::action::map_key;
 use super::app::App;
+use super::error::TuiError;
 use super::update::update;
 use super::view::render;
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
@@ -37,7 +38,7 @@ pub fn screen_text(app: &App, width: u16, height: u16) -> String {
 
 /// A failed script line.
 #[derive(Debug, thiserror::Error)]
-#[error("{file}:{line}: {command}: {message}")]
+#[error("{file}:{line}: {command}: {problem}")]
 pub struct ScriptError {
     /// Script path.
     pub file: String,
@@ -45,25 +46,54 @@ pub struct ScriptError {
     pub line: usize,
     /// The command text.
     pub command: String,
-    /// Why it failed.
-    pub message: String,
+    /// Why it failed (boxed: a script error is rare, its `Result` common).
+    pub problem: Box<ScriptProblem>,
+}
+
+/// Why a script line failed.
+#[derive(Debug, thiserror::Error)]
+pub enum ScriptProblem {
+    /// The command failed.
+    #[error(transparent)]
+    Command(#[from] TuiError),
+    /// `key "text` without the closing quote.
+    #[error("unclosed quote")]
+    UnclosedQuote,
+    /// A key name `key` does not know.
+    #[error("unknown key '{word}'")]
+    UnknownKey {
+        /// The word.
+        word: String,
+    },
+    /// The snapshot directory cannot be made.
+    #[error("cannot create {}: {source}", dir.display())]
+    CreateDir {
+        /// The directory.
+        dir: PathBuf,
+        /// The operating system's reason.
+        source: std::io::Error,
+    },
+    /// A snapshot cannot be written.
+    #[error(transparent)]
+    Write(#[from] crate::io::WriteError),
 }
 
 /// Parse `WxH`.
-pub fn parse_size(s: &str) -> Result<(u16, u16), String> {
-    let (w, h) = s
-        .split_once(['x', 'X'])
-        .ok_or_else(|| format!("size '{s}' is not WxH"))?;
-    let w: u16 = w
-        .trim()
-        .parse()
-        .map_err(|_| format!("width '{w}' is not a number"))?;
-    let h: u16 = h
-        .trim()
-        .parse()
-        .map_err(|_| format!("height '{h}' is not a number"))?;
+pub fn parse_size(s: &str) -> Result<(u16, u16), TuiError> {
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| TuiError::NotASize {
+        text: s.to_string(),
+    })?;
+    let dim = |what: &'static str, word: &str| {
+        word.trim()
+            .parse::<u16>()
+            .map_err(|_| TuiError::NotADimension {
+                what,
+                word: word.to_string(),
+            })
+    };
+    let (w, h) = (dim("width", w)?, dim("height", h)?);
     if w == 0 || h == 0 {
-        return Err("size must be at least 1x1".into());
+        return Err(TuiError::ZeroSize);
     }
     Ok((w, h))
 }
@@ -105,11 +135,11 @@ pub fn run_script(
         if line.is_empty() || line.starts_with('#') {
             continue;
         }
-        let fail = |message: String| ScriptError {
+        let fail = |problem: ScriptProblem| ScriptError {
             file: origin.to_string(),
             line: i + 1,
             command: line.to_string(),
-            message,
+            problem: Box::new(problem),
         };
         count += 1;
         let snapshot = if let Some(keys) = line.strip_prefix("key ") {
@@ -117,13 +147,19 @@ pub fn run_script(
             let events: Vec<KeyEvent> = if let Some(text) = keys.strip_prefix('"') {
                 let text = text
                     .strip_suffix('"')
-                    .ok_or_else(|| fail("unclosed quote".into()))?;
+                    .ok_or_else(|| fail(ScriptProblem::UnclosedQuote))?;
                 text.chars()
                     .map(|c| KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE))
                     .collect()
             } else {
                 keys.split_whitespace()
-                    .map(|w| key_of(w).ok_or_else(|| fail(format!("unknown key '{w}'"))))
+                    .map(|w| {
+                        key_of(w).ok_or_else(|| {
+                            fail(ScriptProblem::UnknownKey {
+                                word: w.to_string(),
+                            })
+                        })
+                    })
                     .collect::<Result<_, _>>()?
             };
             let mut snap = None;
@@ -141,7 +177,7 @@ pub fn run_script(
             if let Some(entry) = app.log.iter().skip(before).find(|e| e.result.is_err())
                 && let Err(e) = &entry.result
             {
-                return Err(fail(e.clone()));
+                return Err(fail(e.clone().into()));
             }
             snap
         };
@@ -149,10 +185,14 @@ pub fn run_script(
             && let Some(dir) = snapshots
         {
             let path: PathBuf = dir.join(format!("{name}.txt"));
-            std::fs::create_dir_all(dir)
-                .map_err(|e| fail(format!("cannot create {}: {e}", dir.display())))?;
+            std::fs::create_dir_all(dir).map_err(|source| {
+                fail(ScriptProblem::CreateDir {
+                    dir: dir.to_path_buf(),
+                    source,
+                })
+            })?;
             crate::io::write_atomic(&path, &screen_text(app, size.0, size.1))
-                .map_err(|e| fail(e.to_string()))?;
+                .map_err(|e| fail(e.into()))?;
         }
         if app.quit {
             break;

@@ -1,118 +1,85 @@
 //! View models the panes draw, computed when the scenario or a job's result changes
 //! (never in render): sensitivities with their finite-difference check, the
-//! mode-controllability and root-locus tables, the beam views, the simulation view.
+//! mode-controllability and root-locus tables, the beam views, the simulation view. The
+//! lowest module of the workbench: it imports only the library and [`super::error`].
 
+use super::error::TuiError;
 use crate::design::sensitivity::ClosedLoop;
+use crate::error::ModelError;
 use crate::linalg::C64;
+use crate::report;
 use crate::scenario::Scenario;
 use crate::study::sweep::SweepPoint;
 use crate::table::{Cell, Table};
+use crate::units::UnitSystem;
+use nalgebra::DMatrix;
 
-/// Analytic pole sensitivities of one loop: every pole against every nonzero gain.
-#[derive(Debug, Clone, PartialEq)]
+/// The closed loop of the Sensitivity pane: its poles, its nonzero gains, the decomposition
+/// and the matrices, from which [`report::sensitivity_table`] makes the table of a pole.
+#[derive(Debug, Clone)]
 pub struct SensData {
     /// Sorted eigenvalues.
     pub poles: Vec<C64>,
     /// Nonzero gains (input, state), 0-based.
     pub gains: Vec<(usize, usize)>,
-    /// ∂λ/∂k, `values[pole][gain]`.
-    pub values: Vec<Vec<C64>>,
-    /// The loop matrices, for the finite-difference check: A, B, K.
-    pub abk: (
-        nalgebra::DMatrix<f64>,
-        nalgebra::DMatrix<f64>,
-        nalgebra::DMatrix<f64>,
-    ),
+    /// The decomposed loop.
+    pub closed: ClosedLoop,
+    /// The loop matrices: A, B, K.
+    pub abk: (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>),
+    /// Scenario name and unit system, for the table's title and JSON.
+    pub of: (String, UnitSystem),
 }
 
 impl SensData {
-    /// From a decomposed loop and its gains.
+    /// From a decomposed loop, its matrices and the scenario it is of.
     pub fn of(
         cl: &ClosedLoop,
-        a: &nalgebra::DMatrix<f64>,
-        b: &nalgebra::DMatrix<f64>,
-        k: &nalgebra::DMatrix<f64>,
+        a: &DMatrix<f64>,
+        b: &DMatrix<f64>,
+        k: &DMatrix<f64>,
+        of: report::Of,
     ) -> SensData {
-        let gains = crate::design::sensitivity::nonzero_gains(k);
-        let poles = cl.values().to_vec();
-        let values = (0..poles.len())
-            .map(|p| {
-                gains
-                    .iter()
-                    .map(|&(i, j)| cl.sensitivity(p, i, j))
-                    .collect()
-            })
-            .collect();
         SensData {
-            poles,
-            gains,
-            values,
+            poles: cl.values().to_vec(),
+            gains: crate::design::sensitivity::nonzero_gains(k),
+            closed: cl.clone(),
             abk: (a.clone(), b.clone(), k.clone()),
+            of: (of.name.to_string(), of.units),
         }
     }
 
-    /// Central finite differences of one pole against every gain (the independent check).
-    pub fn finite_differences(&self, pole: usize) -> Vec<C64> {
+    /// The sensitivity table of one pole (0-based) against every nonzero gain, with the
+    /// finite-difference check when `check` (the same table as `flexarm sensitivity
+    /// --poles N`).
+    pub fn table(&self, pole: usize, check: bool) -> Result<Table, ModelError> {
         let (a, b, k) = &self.abk;
-        let Some(z) = self.poles.get(pole) else {
-            return Vec::new();
+        let l = report::Loop {
+            closed: &self.closed,
+            a,
+            b,
+            k,
         };
-        self.gains
-            .iter()
-            .enumerate()
-            .map(|(g, &(i, j))| {
-                let s = self
-                    .values
-                    .get(pole)
-                    .and_then(|r| r.get(g))
-                    .copied()
-                    .unwrap_or_default();
-                crate::analysis::finite_difference(a, b, k, *z, i, j, s)
-                    .unwrap_or(C64::new(f64::NAN, f64::NAN))
-            })
-            .collect()
+        let of = report::Of {
+            name: &self.of.0,
+            units: self.of.1,
+        };
+        let poles: Vec<usize> = (pole < self.poles.len())
+            .then_some(pole)
+            .into_iter()
+            .collect();
+        report::sensitivity_table(of, &l, &poles, &self.gains, check)
     }
+}
 
-    /// The table for one pole: gain, analytic ∂λ/∂k, and the finite difference when known.
-    pub fn table(&self, s: &Scenario, pole: usize, fd: Option<&(usize, Vec<C64>)>) -> Table {
-        let z = self.poles.get(pole).copied().unwrap_or_default();
-        let mut t = Table::new(
-            format!(
-                "d(lambda)/dk for pole {} = {}: {}",
-                pole + 1,
-                crate::linalg::fmt_c(z),
-                s.name
-            ),
-            &[
-                ("gain", ""),
-                ("re", ""),
-                ("im", ""),
-                ("fd_re", ""),
-                ("fd_im", ""),
-            ],
-        );
-        let fd = fd.filter(|(p, _)| *p == pole).map(|(_, v)| v);
-        for (g, &(i, j)) in self.gains.iter().enumerate() {
-            let v = self
-                .values
-                .get(pole)
-                .and_then(|r| r.get(g))
-                .copied()
-                .unwrap_or_default();
-            let (fr, fi) = match fd.and_then(|f| f.get(g)) {
-                Some(c) => (Cell::Num(c.re), Cell::Num(c.im)),
-                None => (Cell::Empty, Cell::Empty),
-            };
-            t.rows.push(vec![
-                Cell::Text(crate::design::gain_name(i, j)),
-                Cell::Num(v.re),
-                Cell::Num(v.im),
-                fr,
-                fi,
-            ]);
-        }
-        t
-    }
+/// The Sensitivity pane's table: the selected pole's, checked or not yet.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SensView {
+    /// The pole (0-based).
+    pub pole: usize,
+    /// Whether the finite differences are in it.
+    pub checked: bool,
+    /// The table.
+    pub table: Table,
 }
 
 /// Mode controllability |pᵢₖ| = |wᵢᴴ bₖ| (thesis 3.5) and condition numbers, per pole.
@@ -143,10 +110,38 @@ pub fn modal_table(s: &Scenario, cl: &ClosedLoop) -> Table {
     t
 }
 
-/// A root locus as a table: one row per value, the two dominant poles and max Re.
-pub fn locus_table(key: &str, points: &[SweepPoint]) -> Table {
-    let mut t = Table::new(
-        format!("root locus against {key}"),
+/// The last root locus: its points (for the plot), its table (export, CLI), and the table
+/// by value the pane shows (the two dominant poles and max Re per row).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LocusView {
+    /// Key path varied.
+    pub key: String,
+    /// The points.
+    pub points: Vec<SweepPoint>,
+    /// [`report::locus_table`]: one row per dominant pole per point.
+    pub table: Table,
+    /// The same rows by value: value, pole1_re, pole1_im, pole2_re, pole2_im, max_re.
+    pub by_value: Table,
+}
+
+impl LocusView {
+    /// The views of a finished sweep.
+    pub fn new(of: report::Of, key: String, points: Vec<SweepPoint>) -> LocusView {
+        let table = report::locus_table(of, &key, &points);
+        let by_value = by_value(&table);
+        LocusView {
+            key,
+            points,
+            table,
+            by_value,
+        }
+    }
+}
+
+/// A locus table with one row per point: the first two dominant poles side by side.
+pub fn by_value(t: &Table) -> Table {
+    let mut w = Table::new(
+        t.title.clone(),
         &[
             ("value", ""),
             ("pole1_re", ""),
@@ -156,23 +151,40 @@ pub fn locus_table(key: &str, points: &[SweepPoint]) -> Table {
             ("max_re", ""),
         ],
     );
-    for p in points {
-        let c = |i: usize, im: bool| {
-            p.poles
-                .get(i)
-                .map(|q| Cell::Num(if im { q.im } else { q.re }))
+    let col = |n: &str| t.column(n).unwrap_or(0);
+    let (point, value, pole, re, im, max_re) = (
+        col("point"),
+        col("value"),
+        col("pole"),
+        col("re"),
+        col("im"),
+        col("max_re"),
+    );
+    let mut start = 0;
+    while start < t.rows.len() {
+        let id = &t.rows[start][point];
+        let end = (start..t.rows.len())
+            .find(|&r| &t.rows[r][point] != id)
+            .unwrap_or(t.rows.len());
+        let group = &t.rows[start..end];
+        let nth = |n: i64, j: usize| {
+            group
+                .iter()
+                .find(|r| r[pole] == Cell::Int(n))
+                .map(|r| r[j].clone())
                 .unwrap_or(Cell::Empty)
         };
-        t.rows.push(vec![
-            Cell::Num(p.value),
-            c(0, false),
-            c(0, true),
-            c(1, false),
-            c(1, true),
-            Cell::Num(p.max_re),
+        w.rows.push(vec![
+            group[0][value].clone(),
+            nth(1, re),
+            nth(1, im),
+            nth(2, re),
+            nth(2, im),
+            group[0][max_re].clone(),
         ]);
+        start = end;
     }
-    t
+    w
 }
 
 /// Everything the Beam pane shows, computed when the scenario changes.
@@ -196,16 +208,13 @@ pub struct BeamView {
 
 impl BeamView {
     /// Search the beam of a scenario and prepare its views.
-    pub fn of(s: &Scenario) -> Result<BeamView, String> {
-        let r = s.resolved().map_err(|e| e.to_string())?;
-        let chain = r
-            .beam()
-            .ok_or_else(|| "this scenario describes no beam".to_string())?;
-        let a = crate::beam::analyze(chain).map_err(|e| e.to_string())?;
+    pub fn of(s: &Scenario) -> Result<BeamView, TuiError> {
+        let r = s.resolved()?;
+        let chain = r.beam().ok_or(TuiError::NoBeam)?;
+        let a = crate::beam::analyze(chain)?;
         let shapes = a
             .beam
-            .mode_shapes(&a.poles, 4)
-            .map_err(|e| e.to_string())?
+            .mode_shapes(&a.poles, 4)?
             .into_iter()
             .map(|m| {
                 (
@@ -230,11 +239,22 @@ impl BeamView {
     }
 }
 
+/// A finished simulation and its optional linear counterpart.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimOutput {
+    /// The scenario's run.
+    pub main: crate::sim::SimResult,
+    /// The linear model's run (exact integration), for the overlay.
+    pub linear: Option<crate::sim::SimResult>,
+    /// The arm model, to draw the deflected shape.
+    pub arm: crate::model::twolink::TwoLink,
+}
+
 /// A finished simulation and the view settings of the Time-plots and Arm-view panes.
 #[derive(Debug, Clone)]
 pub struct SimView {
     /// The runs.
-    pub out: crate::tui::worker::SimOutput,
+    pub out: SimOutput,
     /// Plottable column names (all but t).
     pub signals: Vec<String>,
     /// Shown time window as a fraction of the run (1 = all), zoomed with + and -.
@@ -251,7 +271,7 @@ pub struct SimView {
 
 impl SimView {
     /// A view of a new simulation.
-    pub fn new(out: crate::tui::worker::SimOutput) -> SimView {
+    pub fn new(out: SimOutput) -> SimView {
         let signals = out
             .main
             .header()

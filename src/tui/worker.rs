@@ -3,6 +3,8 @@
 //! until the new ones arrive. Scripts run the same jobs synchronously ([`run_job`]), so
 //! their snapshots are deterministic.
 
+use super::error::TuiError;
+use super::views::{BeamView, SimOutput};
 use crate::scenario::Scenario;
 use crate::study::sweep::{self, SweepPoint};
 use std::sync::Arc;
@@ -68,18 +70,7 @@ pub enum JobOutput {
     /// A simulation (boxed: it is large).
     Simulate(Box<SimOutput>),
     /// Beam views, for the scenario they were computed from.
-    Beam(Box<(Scenario, crate::tui::app::BeamView)>),
-}
-
-/// A finished simulation and its optional linear counterpart.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SimOutput {
-    /// The scenario's run.
-    pub main: crate::sim::SimResult,
-    /// The linear model's run (exact integration), for the overlay.
-    pub linear: Option<crate::sim::SimResult>,
-    /// The arm model, to draw the deflected shape.
-    pub arm: crate::model::twolink::TwoLink,
+    Beam(Box<(Scenario, BeamView)>),
 }
 
 /// A message from the worker.
@@ -88,7 +79,7 @@ pub enum Msg {
     /// Fraction done, 0..=1.
     Progress(f64),
     /// Finished (or failed, or cancelled).
-    Done(Result<JobOutput, String>),
+    Done(Result<JobOutput, TuiError>),
 }
 
 /// Run a job to the end on this thread.
@@ -96,7 +87,7 @@ pub fn run_job(
     job: &Job,
     progress: &mut dyn FnMut(f64),
     cancel: &AtomicBool,
-) -> Result<JobOutput, String> {
+) -> Result<JobOutput, TuiError> {
     match job {
         Job::Sweep {
             scenario,
@@ -104,8 +95,7 @@ pub fn run_job(
             values,
         } => {
             let mut p = |done: usize, total: usize| progress(done as f64 / total.max(1) as f64);
-            let points = sweep::sweep_key(scenario, key, values, &mut p, cancel)
-                .map_err(|e| e.to_string())?;
+            let points = sweep::sweep_key(scenario, key, values, &mut p, cancel)?;
             Ok(JobOutput::Sweep {
                 key: key.clone(),
                 points,
@@ -113,28 +103,30 @@ pub fn run_job(
         }
         Job::Beam { scenario } => {
             progress(0.0);
-            let v = crate::tui::app::BeamView::of(scenario)?;
+            let v = BeamView::of(scenario)?;
             progress(1.0);
             Ok(JobOutput::Beam(Box::new((scenario.clone(), v))))
         }
         Job::Simulate { scenario, overlay } => {
-            let r = scenario.resolved().map_err(|e| e.to_string())?;
+            let r = scenario.resolved()?;
             let (Some(params), Some(plan)) = (r.arm(), r.simulation.as_ref()) else {
-                return Err("the scenario has no [arm] with a [simulation] section".into());
+                return Err(TuiError::NothingToSimulate);
             };
-            let main = crate::sim::simulate(params, &r.control, plan, &mut *progress, cancel)
-                .map_err(|e| e.to_string())?;
+            let main = crate::sim::simulate(params, &r.control, plan, &mut *progress, cancel)?;
             let linear = if *overlay {
                 let lin = crate::sim::SimOptions {
                     model: Some(crate::sim::Model::Linear),
                     integrator: Some(crate::sim::Integrator::Exact),
                     ..Default::default()
                 };
-                let plan = plan.with_options(&lin).map_err(|e| e.to_string())?;
-                Some(
-                    crate::sim::simulate(params, &r.control, &plan, &mut |_| {}, cancel)
-                        .map_err(|e| e.to_string())?,
-                )
+                let plan = plan.with_options(&lin)?;
+                Some(crate::sim::simulate(
+                    params,
+                    &r.control,
+                    &plan,
+                    &mut |_| {},
+                    cancel,
+                )?)
             } else {
                 None
             };

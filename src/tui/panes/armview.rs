@@ -2,8 +2,8 @@
 //! on a Canvas, with the rigid arm of the same joint angles dotted beside it. Deflections
 //! are drawn to scale (a flexible arm's are small: read the tip deflection in Time plots).
 
+use super::chrome::{block, notice};
 use crate::tui::app::App;
-use crate::tui::view::{block, notice};
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::style::Color;

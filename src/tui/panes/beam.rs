@@ -2,9 +2,9 @@
 //! pole-zero map on a Canvas (poles ×-marked on the imaginary axis, non-minimum-phase zeros
 //! on the real axis at ±s), the mode shape of the selected pole (j/k), and the elements.
 
+use super::chrome::{block, notice};
 use super::table_view::{View, render_table};
 use crate::tui::app::{App, Pane};
-use crate::tui::view::{block, notice};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Color;
@@ -16,7 +16,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     let b = match &app.beam {
         Some(Ok(b)) => b,
         Some(Err(e)) => {
-            notice(app, f, area, "9 Beam", focused, e.clone());
+            notice(app, f, area, "9 Beam", focused, e.to_string());
             return;
         }
         None => {

@@ -1,9 +1,9 @@
 //! Mode-controllability pane: |pᵢₖ| = |wᵢᴴ bₖ| for each pole and input (thesis 3.5: a small
 //! entry means the input barely moves that mode) and the eigenvalue condition numbers.
 
+use super::chrome::notice;
 use super::table_view::{View, render_table};
 use crate::tui::app::{App, Pane};
-use crate::tui::view::notice;
 use ratatui::Frame;
 use ratatui::layout::Rect;
 
@@ -11,7 +11,12 @@ use ratatui::layout::Rect;
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     match &app.modal_table {
         None => {
-            let msg = app.sens.as_ref().err().cloned().unwrap_or_default();
+            let msg = app
+                .sens
+                .as_ref()
+                .err()
+                .map(|e| e.to_string())
+                .unwrap_or_default();
             notice(app, f, area, "5 Controllability", focused, msg);
         }
         Some(t) => render_table(

@@ -1,8 +1,9 @@
 //! Gains pane: the controller's gain matrix, one row per state (k1j shoulder, k2j elbow),
-//! in the scenario's units; zero rows are the unused feedbacks.
+//! in the scenario's units; zero rows are the unused feedbacks. It draws the gains table
+//! ([`crate::report::gains_table`], inputs as rows) transposed: states down the screen.
 
+use super::chrome::{app_style, block};
 use crate::tui::app::{App, Pane};
-use crate::tui::view::{app_style, block};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Rect};
 use ratatui::style::{Modifier, Style};
@@ -11,29 +12,43 @@ use ratatui::widgets::{Cell, Paragraph, Row, Table, TableState};
 /// Draw the gain matrix.
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     let Some(t) = &app.gains_table else {
-        let msg = app.results.as_ref().err().cloned().unwrap_or_default();
+        let msg = app
+            .results
+            .as_ref()
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
         f.render_widget(
             Paragraph::new(msg).block(block(app, "3 Gains".into(), focused)),
             area,
         );
         return;
     };
-    let method = app
-        .scenario
-        .control
-        .as_ref()
-        .map(|c| c.method.name())
+    let method = t
+        .meta
+        .get("method")
+        .and_then(|m| m.as_str())
         .unwrap_or("none");
+    // Column j + 1 of the table is state j; row 0 the shoulder's gains, row 1 the elbow's.
+    let gain = |i: usize, j: usize| {
+        t.rows
+            .get(i)
+            .and_then(|r| r.get(j + 1))
+            .map(|c| c.display())
+            .unwrap_or_default()
+    };
     let rows: Vec<Row> = t
-        .rows
+        .columns
         .iter()
-        .map(|r| {
-            let k = format!("k1{0} / k2{0}", r[1].display());
+        .skip(1)
+        .enumerate()
+        .map(|(j, state)| {
+            let k = format!("k1{0} / k2{0}", j + 1);
             Row::new(vec![
-                Cell::from(r[0].display()),
+                Cell::from(state.name.clone()),
                 Cell::from(format!("{k:<13}")),
-                Cell::from(format!("{:>13}", r[2].display())),
-                Cell::from(format!("{:>13}", r[3].display())),
+                Cell::from(format!("{:>13}", gain(0, j))),
+                Cell::from(format!("{:>13}", gain(1, j))),
             ])
         })
         .collect();

@@ -1,9 +1,9 @@
 //! Root-locus pane: the dominant poles of the last `:sweep` on a Canvas (Re horizontal,
 //! Im vertical; the selected value's poles drawn bold), and the table below it.
 
+use super::chrome::{block, notice};
 use super::table_view::{View, render_table};
-use crate::tui::app::{App, Pane, locus_table};
-use crate::tui::view::{block, notice};
+use crate::tui::app::{App, Pane};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Color;
@@ -12,11 +12,12 @@ use ratatui::widgets::canvas::{Canvas, Line as CLine, Points};
 
 /// Draw the locus plot and table.
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
-    let Some((key, points)) = &app.locus else {
+    let Some(locus) = &app.locus else {
         let msg = "no root locus yet: run e.g. :sweep control.omega 1 8 50 (any scenario key)";
         notice(app, f, area, "6 Root locus", focused, msg);
         return;
     };
+    let (key, points) = (&locus.key, &locus.points);
     let [plot, table] =
         Layout::vertical([Constraint::Percentage(55), Constraint::Percentage(45)]).areas(area);
     let sel = app
@@ -84,13 +85,12 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
             });
         });
     f.render_widget(canvas, plot);
-    let t = locus_table(key, points);
     render_table(
         app,
         f,
         table,
         focused,
-        &t,
+        &locus.by_value,
         View {
             title: format!("{} points", points.len()),
             widths: &[8, 10, 10, 10, 10, 10],

@@ -1,7 +1,7 @@
 //! Log pane: every action with its result or error, newest last.
 
+use super::chrome::{app_style, block, fit};
 use crate::tui::app::{App, Pane};
-use crate::tui::view::{app_style, block, fit};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Rect};
 use ratatui::style::{Color, Modifier, Style};

@@ -3,6 +3,7 @@
 
 pub mod armview;
 pub mod beam;
+pub mod chrome;
 pub mod controllability;
 pub mod gains;
 pub mod locus;

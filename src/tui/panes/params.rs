@@ -1,7 +1,7 @@
 //! Parameters pane: every scenario value with its key path and unit; Enter edits in place.
 
+use super::chrome::{app_style, block};
 use crate::tui::app::{App, Mode};
-use crate::tui::view::{app_style, block};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Rect};
 use ratatui::style::{Modifier, Style};
@@ -28,7 +28,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
                 i == app.selected(crate::tui::app::Pane::Parameters),
             ) {
                 (Mode::Editing { buffer }, true) => format!("{buffer}_"),
-                _ => crate::tui::view::fit(&fld.value, value_w),
+                _ => super::chrome::fit(&fld.value, value_w),
             };
             Row::new(vec![
                 Cell::from(fld.key.clone()),

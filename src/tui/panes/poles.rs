@@ -1,8 +1,8 @@
 //! Poles pane: the open- or closed-loop pole table (index, Re, Im, |λ|, ζ), dominant
 //! poles marked with *, the formulation in the title.
 
+use super::chrome::{app_style, block, notice};
 use crate::tui::app::App;
-use crate::tui::view::{app_style, block, notice};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Rect};
 use ratatui::style::{Modifier, Style};
@@ -11,7 +11,12 @@ use ratatui::widgets::{Cell, Row, Table, TableState};
 /// Draw the pole table, or why there is none.
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     let Some(t) = app.pole_table() else {
-        let msg = app.results.as_ref().err().cloned().unwrap_or_default();
+        let msg = app
+            .results
+            .as_ref()
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
         notice(app, f, area, "2 Poles", focused, msg);
         return;
     };

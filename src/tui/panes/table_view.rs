@@ -1,9 +1,9 @@
 //! A shared way to draw a [`crate::table::Table`] in a pane: headers with units, numbers
 //! right-aligned in fixed-width columns, the selected row highlighted.
 
+use super::chrome::{app_style, block, fit};
 use crate::table::Table;
 use crate::tui::app::App;
-use crate::tui::view::{app_style, block, fit};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Rect};
 use ratatui::style::{Modifier, Style};

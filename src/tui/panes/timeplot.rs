@@ -2,8 +2,8 @@
 //! ratatui Chart sized to the pane, the linear model overlaid, zoomed (+/-) and scrolled
 //! (h/l) in time. The data are sliced to the window here; nothing else is computed.
 
+use super::chrome::{block, notice};
 use crate::tui::app::{App, Pane};
-use crate::tui::view::{block, notice};
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Style};

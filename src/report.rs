@@ -1,0 +1,284 @@
+//! Results as tables: one function per result, each returning the one [`Table`] that the
+//! workbench pane, its export, the CLI text, CSV and JSON all render (architecture rule 5).
+//! The pole table is [`crate::spectrum::pole_table`] and the beam's roots table
+//! [`crate::beam::roots_table`]; the others are here, above `design`, `analysis` and
+//! `study`. Columns, names and units are listed in the README ("Tables"). Poles in rad/s
+//! (nondimensional: units of w_d); gains in the scenario's units.
+
+use crate::analysis::{self, ArmAnalysis};
+use crate::design::bandwidth::Bandwidth;
+use crate::design::failure::FailureCase;
+use crate::design::sensitivity::ClosedLoop;
+use crate::design::{self, Method};
+use crate::error::ModelError;
+use crate::linalg::{self, C64};
+use crate::study::sweep::{FormulationResult, SweepPoint};
+use crate::table::{Cell, JsonLayout, Table};
+use crate::units::UnitSystem;
+use nalgebra::DMatrix;
+use serde_json::{Value, json};
+
+/// The two inputs, in the order of the gain matrix's rows.
+pub const INPUTS: [&str; 2] = ["shoulder", "elbow"];
+
+/// The scenario a table is of: its name and unit system (title line and JSON fields).
+#[derive(Debug, Clone, Copy)]
+pub struct Of<'a> {
+    /// Scenario name.
+    pub name: &'a str,
+    /// Unit system.
+    pub units: UnitSystem,
+}
+
+impl Of<'_> {
+    fn title(&self, what: &str) -> String {
+        format!("{what}: {} ({})", self.name, self.units.name())
+    }
+    fn meta(&self, t: &mut Table) {
+        t.set_meta("scenario", self.name);
+        t.set_meta("units", self.units.name());
+    }
+}
+
+/// The controller's 2 × n gain matrix, inputs as rows (shoulder, elbow), one column per
+/// state, in the scenario's units; zeros without a controller. JSON:
+/// `{"method", "states": […], "inputs": […], "gains": [[…], […]]}`.
+pub fn gains_table(of: Of, method: Method, a: &ArmAnalysis) -> Table {
+    let names = a.params.state_names();
+    let dof = a.params.dof();
+    let k = a
+        .gains
+        .clone()
+        .unwrap_or_else(|| DMatrix::zeros(2, names.len()));
+    let mut cols: Vec<(&str, &str)> = vec![("input", "")];
+    cols.extend(names.iter().map(|n| (n.as_str(), "")));
+    let mut t = Table::new(of.title(&format!("gains ({})", method.name())), &cols).with_layout(
+        JsonLayout::Matrix {
+            rows: "inputs",
+            columns: "states",
+            values: "gains",
+        },
+    );
+    of.meta(&mut t);
+    t.set_meta("method", method.name());
+    for (i, input) in INPUTS.iter().enumerate() {
+        let mut cells = vec![Cell::Text(input.to_string())];
+        cells.extend(
+            (0..names.len())
+                .map(|j| Cell::Num(k[(i, j)] / design::gain_unit_factor(of.units, dof, j))),
+        );
+        t.rows.push(cells);
+    }
+    t
+}
+
+/// A closed loop and its matrices, for sensitivity tables.
+#[derive(Debug, Clone)]
+pub struct Loop<'a> {
+    /// The decomposed loop A + B K.
+    pub closed: &'a ClosedLoop,
+    /// A.
+    pub a: &'a DMatrix<f64>,
+    /// B.
+    pub b: &'a DMatrix<f64>,
+    /// K (internal units).
+    pub k: &'a DMatrix<f64>,
+}
+
+/// Pole sensitivities ∂λ/∂k for `poles` (0-based) × `gains` ((input, state), 0-based): the
+/// pole, the gain name, the analytic value, and (with `check`) the central finite
+/// difference beside it (empty without). JSON: `{"entries": [{pole, pole_re, pole_im,
+/// gain, re, im, fd_re, fd_im}, …]}`.
+pub fn sensitivity_table(
+    of: Of,
+    l: &Loop,
+    poles: &[usize],
+    gains: &[(usize, usize)],
+    check: bool,
+) -> Result<Table, ModelError> {
+    let mut t = Table::new(
+        of.title("pole sensitivities d(lambda)/dk"),
+        &[
+            ("pole", ""),
+            ("pole_re", ""),
+            ("pole_im", ""),
+            ("gain", ""),
+            ("re", ""),
+            ("im", ""),
+            ("fd_re", ""),
+            ("fd_im", ""),
+        ],
+    )
+    .with_layout(JsonLayout::Records { key: "entries" });
+    of.meta(&mut t);
+    for e in l.closed.table(poles, gains) {
+        let (i, j) = design::parse_gain_name(&e.gain).unwrap_or((0, 0));
+        let (fr, fi) = if check {
+            let fd = analysis::finite_difference(
+                l.a,
+                l.b,
+                l.k,
+                C64::new(e.pole_re, e.pole_im),
+                i,
+                j,
+                C64::new(e.re, e.im),
+            )?;
+            (Cell::Num(fd.re), Cell::Num(fd.im))
+        } else {
+            (Cell::Empty, Cell::Empty)
+        };
+        t.rows.push(vec![
+            Cell::Int(e.pole as i64),
+            Cell::Num(e.pole_re),
+            Cell::Num(e.pole_im),
+            Cell::Text(e.gain),
+            Cell::Num(e.re),
+            Cell::Num(e.im),
+            fr,
+            fi,
+        ]);
+    }
+    Ok(t)
+}
+
+/// A root locus: one row per dominant pole per point (`point` numbers the values from 1,
+/// `pole` the dominant poles of a point, `index` is the pole's place in the sorted
+/// spectrum), with the point's largest real part. JSON: `{"param", "points": [{"point",
+/// "value", "max_re", "poles": [{pole, index, re, im, magnitude, damping}, …]}, …]}`.
+pub fn locus_table(of: Of, param: &str, points: &[SweepPoint]) -> Table {
+    let mut t = Table::new(
+        of.title(&format!("root locus against {param}")),
+        &[
+            ("point", ""),
+            ("value", ""),
+            ("pole", ""),
+            ("index", ""),
+            ("re", ""),
+            ("im", ""),
+            ("magnitude", ""),
+            ("damping", ""),
+            ("max_re", ""),
+        ],
+    )
+    .with_layout(JsonLayout::Grouped {
+        key: "points",
+        by: "point",
+        fields: &["point", "value", "max_re"],
+        nested: "poles",
+    });
+    of.meta(&mut t);
+    t.set_meta("param", param);
+    for (n, p) in points.iter().enumerate() {
+        for (i, pole) in p.poles.iter().enumerate() {
+            t.rows.push(vec![
+                Cell::Int(n as i64 + 1),
+                Cell::Num(p.value),
+                Cell::Int(i as i64 + 1),
+                Cell::Int(pole.index as i64),
+                Cell::Num(pole.re),
+                Cell::Num(pole.im),
+                Cell::Num(pole.magnitude),
+                pole.damping.map(Cell::Num).unwrap_or(Cell::Empty),
+                Cell::Num(p.max_re),
+            ]);
+        }
+    }
+    t
+}
+
+/// The arm bandwidth (thesis 4.3) as quantity / value rows. JSON: the whole result,
+/// `{"method", "bandwidth", "omega_c", "ratio", "design_omega", "threshold", "slowest",
+/// "dominant": [{…}, {…}]}`.
+pub fn bandwidth_table(of: Of, b: &Bandwidth) -> Table {
+    let mut t = Table::new(
+        of.title(&format!("arm bandwidth (damping >= {})", b.threshold)),
+        &[("quantity", ""), ("value", "")],
+    )
+    .with_layout(JsonLayout::Value(
+        serde_json::to_value(b).unwrap_or_default(),
+    ));
+    for (q, v) in [
+        ("bandwidth", b.bandwidth),
+        ("omega_c", b.omega_c),
+        ("ratio", b.ratio),
+        ("design omega", b.design_omega),
+    ] {
+        t.rows.push(vec![Cell::Text(q.into()), Cell::Num(v)]);
+    }
+    for (i, p) in b.dominant.iter().enumerate() {
+        t.rows.push(vec![
+            Cell::Text(format!("dominant {} re", i + 1)),
+            Cell::Num(p.re),
+        ]);
+        t.rows.push(vec![
+            Cell::Text(format!("dominant {} im", i + 1)),
+            Cell::Num(p.im),
+        ]);
+        t.rows.push(vec![
+            Cell::Text(format!("dominant {} damping", i + 1)),
+            p.damping.map(Cell::Num).unwrap_or(Cell::Empty),
+        ]);
+    }
+    t
+}
+
+/// Cross-joint gain failures (thesis 6.6): each cut, stable or not, the largest real part
+/// and the two dominant poles. JSON: the cases, `[{"cut", "gains", "stable", "max_re",
+/// "dominant": […]}, …]`.
+pub fn failures_table(of: Of, cases: &[FailureCase]) -> Table {
+    let mut t = Table::new(
+        of.title("cross-joint gain failures"),
+        &[
+            ("cut", ""),
+            ("stable", ""),
+            ("max_re", ""),
+            ("dominant 1", ""),
+            ("dominant 2", ""),
+        ],
+    )
+    .with_layout(JsonLayout::Value(
+        serde_json::to_value(cases).unwrap_or_default(),
+    ));
+    let fmt = |p: Option<&crate::spectrum::Pole>| {
+        p.map(|p| Cell::Text(linalg::fmt_c(C64::new(p.re, p.im))))
+            .unwrap_or(Cell::Empty)
+    };
+    for c in cases {
+        t.rows.push(vec![
+            Cell::Text(c.cut.clone()),
+            Cell::Text(if c.stable { "yes".into() } else { "NO".into() }),
+            Cell::Num(c.max_re),
+            fmt(c.dominant.first()),
+            fmt(c.dominant.get(1)),
+        ]);
+    }
+    t
+}
+
+/// The same controller in the 1974 and the consistent formulation: every pole side by
+/// side. JSON: `{"formulations": [{"formulation", "dominant", "max_re", "poles"}, …]}`.
+pub fn compare_table(of: Of, results: &[FormulationResult; 2]) -> Table {
+    let rows = |r: &FormulationResult| -> Value {
+        json!({"formulation": r.formulation, "dominant": r.dominant, "max_re": r.max_re,
+               "poles": crate::spectrum::pole_rows(&r.poles)})
+    };
+    let [old, new] = results;
+    let mut t = Table::new(
+        of.title("formulations compared"),
+        &[("pole", ""), ("maizza-neto-1974", ""), ("consistent", "")],
+    )
+    .with_layout(JsonLayout::Value(
+        json!({"formulations": [rows(old), rows(new)]}),
+    ));
+    let n = old.poles.len().max(new.poles.len());
+    for i in 0..n {
+        let c = |v: &Vec<C64>| {
+            v.get(i)
+                .map(|z| Cell::Text(linalg::fmt_c(*z)))
+                .unwrap_or(Cell::Empty)
+        };
+        t.rows
+            .push(vec![Cell::Int(i as i64 + 1), c(&old.poles), c(&new.poles)]);
+    }
+    t
+}

@@ -1,0 +1,51 @@
+//! Commands that start long work on the worker: `sweep` and `simulate`. Their arguments
+//! are checked here, before anything starts.
+
+use super::{Outcome, number};
+use crate::tui::app::{App, Pane};
+use crate::tui::error::TuiError;
+use crate::tui::worker::Job;
+
+/// `sweep KEY A B N`: a root locus of N values from A to B.
+pub fn sweep(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
+    let [key, a, b, n] = args else {
+        return Err(TuiError::Usage {
+            command: "sweep",
+            usage: "KEY A B N",
+        });
+    };
+    let a = number("A", a)?;
+    let b = number("B", b)?;
+    let n: usize = n.parse().map_err(|_| TuiError::NotAWholeNumber {
+        what: "N",
+        word: n.to_string(),
+    })?;
+    if !(1..=100_000).contains(&n) {
+        return Err(TuiError::OutOfRange {
+            what: "N",
+            range: "1..=100000",
+        });
+    }
+    // Check the key once before starting: a bad key fails here, not in the worker.
+    crate::study::sweep::with_value(&app.scenario, key, a)?;
+    app.focus = Pane::RootLocus;
+    Ok(Outcome::Start(Box::new(Job::Sweep {
+        scenario: app.scenario.clone(),
+        key: key.to_string(),
+        values: crate::study::sweep::linspace(a, b, n),
+    })))
+}
+
+/// `simulate [nonlinear]`: the scenario's `[simulation]`, the linear model overlaid unless
+/// `nonlinear`.
+pub fn simulate(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
+    if app.scenario.simulation.is_none() {
+        return Err(TuiError::NoSimulation);
+    }
+    let overlay = args.first() != Some(&"nonlinear");
+    app.focus = Pane::TimePlots;
+    Ok(Outcome::Start(Box::new(Job::Simulate {
+        scenario: app.scenario.clone(),
+        overlay,
+    })))
+}

@@ -1,0 +1,75 @@
+//! Commands about what is shown and the history: `loop`, `pane`, `undo`, `redo`, `quit`.
+
+use super::Outcome;
+use crate::spectrum::Loop;
+use crate::tui::app::{App, Pane};
+use crate::tui::error::TuiError;
+
+/// The pane names `pane` and `export` take, as in [`Pane::table_name`].
+pub const PANE_NAMES: &str =
+    "params|poles|gains|sensitivity|controllability|locus|plots|arm|beam|log";
+
+/// `loop open|closed`.
+pub fn show_loop(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
+    app.show_loop = match args {
+        ["open"] => Loop::Open,
+        ["closed"] if app.closed_table.is_some() => Loop::Closed,
+        ["closed"] => return Err(TuiError::OpenLoopOnly),
+        _ => {
+            return Err(TuiError::Usage {
+                command: "loop",
+                usage: "open|closed",
+            });
+        }
+    };
+    app.focus = Pane::Poles;
+    Ok(Outcome::Done(format!(
+        "showing {} loop",
+        app.show_loop.name()
+    )))
+}
+
+/// `pane NAME`.
+pub fn pane(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
+    let p = args
+        .first()
+        .and_then(|n| Pane::named(n))
+        .ok_or(TuiError::Usage {
+            command: "pane",
+            usage: PANE_NAMES,
+        })?;
+    app.focus = p;
+    Ok(Outcome::Done(format!("pane {}", p.title())))
+}
+
+/// `undo` (`undo = true`) or `redo`.
+pub fn undo_redo(app: &mut App, undo: bool) -> Result<Outcome, TuiError> {
+    let action = if undo { "undo" } else { "redo" };
+    let from = if undo { &mut app.undo } else { &mut app.redo };
+    let prev = from.pop().ok_or(TuiError::NothingTo { action })?;
+    let cur = std::mem::replace(&mut app.scenario, prev);
+    if undo {
+        app.redo.push(cur);
+    } else {
+        app.undo.push(cur);
+    }
+    let _ = app.recompute();
+    Ok(Outcome::Done(format!("{action} done")))
+}
+
+/// `quit`.
+pub fn quit(app: &mut App) -> Result<Outcome, TuiError> {
+    app.quit = true;
+    Ok(Outcome::Done("quit".into()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pane_names_are_the_table_names() {
+        let names: Vec<&str> = Pane::ALL.iter().map(|p| p.table_name()).collect();
+        assert_eq!(PANE_NAMES, names.join("|"));
+    }
+}
