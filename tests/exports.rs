@@ -30,8 +30,12 @@ fn cli(args: &[&str], format: &str) -> String {
     out
 }
 
-/// The exported `name.csv` and `name.json` equal the CLI's CSV and JSON text.
+/// The exported `name.csv` and `name.json` (and `name.txt` when there is one) equal the
+/// CLI's CSV, JSON (and text) output.
 fn assert_same(dir: &Path, name: &str, args: &[&str]) {
+    if let Ok(text) = std::fs::read_to_string(dir.join(format!("{name}.txt"))) {
+        assert_eq!(text, cli(args, "text"), "{name}.txt");
+    }
     let csv = std::fs::read_to_string(dir.join(format!("{name}.csv"))).unwrap();
     assert_eq!(csv, cli(args, "csv"), "{name}.csv");
     let json = std::fs::read_to_string(dir.join(format!("{name}.json"))).unwrap();
@@ -51,15 +55,19 @@ fn arm_tables_export_as_the_cli_prints_them() {
         &dir,
         "export poles {dir}/poles.csv\n\
          export poles {dir}/poles.json\n\
+         export poles {dir}/poles.txt\n\
          export gains {dir}/gains.csv\n\
          export gains {dir}/gains.json\n\
+         export gains {dir}/gains.txt\n\
          pane sensitivity\n\
          key l l\n\
          export sensitivity {dir}/sensitivity.csv\n\
          export sensitivity {dir}/sensitivity.json\n\
+         export sensitivity {dir}/sensitivity.txt\n\
          sweep control.omega 2 6 5\n\
          export locus {dir}/locus.csv\n\
          export locus {dir}/locus.json\n\
+         export locus {dir}/locus.txt\n\
          loop open\n\
          export poles {dir}/open.csv\n\
          export poles {dir}/open.json\n",

@@ -1,6 +1,7 @@
 //! Commands that read or write files: `export`, `save`, `load`, `snapshot`. Writes are
 //! atomic ([`crate::io::write_atomic`]); an export is the pane's table rendered as the CLI
-//! renders it (`.json`: [`crate::table::Table::to_json_string`], else CSV).
+//! renders it (`.json`: [`crate::table::Table::to_json_string`], `.txt`: the aligned text,
+//! else CSV).
 
 use super::{Outcome, transition};
 use crate::scenario::Scenario;
@@ -24,6 +25,8 @@ pub fn export(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
     })?;
     let text = if path.ends_with(".json") {
         t.to_json_string()
+    } else if path.ends_with(".txt") {
+        t.to_text()
     } else {
         t.to_csv()
     };

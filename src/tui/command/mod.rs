@@ -39,7 +39,10 @@ pub const COMMANDS: &[(&str, &str)] = &[
     ),
     ("loop", "open|closed: which poles the Poles pane shows"),
     ("pane", "NAME: focus a pane"),
-    ("export", "TABLE PATH: a pane's table to .csv or .json"),
+    (
+        "export",
+        "TABLE PATH: a pane's table to .csv, .json or .txt",
+    ),
     ("save", "[PATH]: save the scenario (atomic)"),
     ("load", "PATH: open another scenario"),
     ("undo", "undo the last change"),
