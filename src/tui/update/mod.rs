@@ -1,7 +1,7 @@
 //! The only place that changes the workbench state. It returns an [`Effect`] for what only
 //! the caller can do (it owns the terminal and the worker thread). One file per group of
-//! actions: [`navigate`] (panes, selections, scrolling), [`input`] (typing, Enter, Esc,
-//! quit), [`jobs`] (progress and results of worker jobs).
+//! actions: `navigate` (panes, selections, scrolling), `input` (typing, Enter, Esc,
+//! quit), `jobs` (progress and results of worker jobs).
 
 mod input;
 mod jobs;
