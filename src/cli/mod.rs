@@ -5,14 +5,15 @@
 
 use crate::analysis::{self, ArmAnalysis};
 use crate::error::{ModelError, ScenarioError};
+use crate::report;
 use crate::scenario::{Override, Resolved, Scenario};
 use crate::spectrum::{self, Loop};
-use crate::table::{Cell, Table};
+use crate::table::Table;
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use serde_json::json;
 use std::path::{Path, PathBuf};
 
 pub mod beam;
+pub mod check;
 pub mod design;
 pub mod sim;
 
@@ -373,7 +374,7 @@ pub fn finite_flag(flag: &'static str, value: f64) -> Result<f64, CliError> {
 pub fn execute(cmd: &Command) -> Result<(String, Option<PathBuf>), CliError> {
     let out = |c: &Common| c.out.clone();
     match cmd {
-        Command::Check(c) => Ok((check(&load_common(c)?, c.format)?, out(c))),
+        Command::Check(c) => Ok((check::check(&load_common(c)?, c.format)?, out(c))),
         Command::Poles { common: c, which } => {
             let which = which.map(|w| match w {
                 LoopArg::Open => Loop::Open,
@@ -436,14 +437,12 @@ pub fn execute(cmd: &Command) -> Result<(String, Option<PathBuf>), CliError> {
     }
 }
 
-pub(crate) fn render(t: &Table, format: Format, json: serde_json::Value) -> String {
+/// A table in the chosen format (the same renderings the workbench exports).
+pub fn render(t: &Table, format: Format) -> String {
     match format {
         Format::Text => t.to_text(),
         Format::Csv => t.to_csv(),
-        Format::Json => format!(
-            "{}\n",
-            serde_json::to_string_pretty(&json).unwrap_or_default()
-        ),
+        Format::Json => t.to_json_string(),
     }
 }
 
@@ -464,166 +463,19 @@ pub fn poles(input: &Input, which: Option<Loop>, format: Format) -> Result<Strin
         which,
         &analysis::formulation_label(&a.params),
     );
-    let json = json!({
-        "scenario": s.name,
-        "units": s.units.name(),
-        "loop": which.name(),
-        "formulation": analysis::formulation_label(&a.params),
-        "poles": spectrum::pole_rows(values),
-    });
-    Ok(render(&t, format, json))
+    Ok(render(&t, format))
 }
 
 /// `flexarm gains`: the 2 × n matrix in the scenario's units.
 pub fn gains(input: &Input, format: Format) -> Result<String, CliError> {
     let s = &input.resolved;
     let a = input.arm()?;
-    let names = a.params.state_names();
-    let dof = a.params.dof();
-    let k = a
-        .gains
-        .clone()
-        .unwrap_or_else(|| nalgebra::DMatrix::zeros(2, names.len()));
-    let method = s.control.method().name();
-    let mut cols: Vec<(&str, &str)> = vec![("input", "")];
-    cols.extend(names.iter().map(|n| (n.as_str(), "")));
-    let mut t = Table::new(
-        format!("gains ({method}): {} ({})", s.name, s.units.name()),
-        &cols,
-    );
-    let mut rows = Vec::new();
-    for (i, input) in ["shoulder", "elbow"].iter().enumerate() {
-        let row: Vec<f64> = (0..names.len())
-            .map(|j| k[(i, j)] / crate::design::gain_unit_factor(s.units, dof, j))
-            .collect();
-        let mut cells = vec![Cell::Text(input.to_string())];
-        cells.extend(row.iter().map(|x| Cell::Num(*x)));
-        t.rows.push(cells);
-        rows.push(row);
-    }
-    let json =
-        json!({"method": method, "states": names, "inputs": ["shoulder", "elbow"], "gains": rows});
-    Ok(render(&t, format, json))
-}
-
-/// `flexarm check`: the resolved scenario and its derived quantities.
-pub fn check(input: &Input, format: Format) -> Result<String, CliError> {
-    let s = &input.resolved;
-    let mut t = Table::new(
-        format!("check: {} ({}) - valid", s.name, s.units.name()),
-        &[("quantity", ""), ("value", ""), ("unit", "")],
-    );
-    let mut json = json!({"scenario": s.name, "units": s.units.name(), "valid": true});
-    if let Some(p) = s.arm() {
-        let p = p.clone();
-        let internal = if s.units == crate::units::UnitSystem::English {
-            "si"
-        } else {
-            s.units.name()
-        };
-        let f = p.formulation;
-        let row = |t: &mut Table, q: &str, v: Cell, u: &str| {
-            t.rows
-                .push(vec![Cell::Text(q.into()), v, Cell::Text(u.into())])
-        };
-        row(
-            &mut t,
-            "formulation",
-            Cell::Text(analysis::formulation_label(&p)),
-            "",
-        );
-        row(
-            &mut t,
-            "mode_roots",
-            Cell::Text(format!("{:?}", f.mode_roots).to_lowercase()),
-            "",
-        );
-        row(
-            &mut t,
-            "elbow_reaction",
-            Cell::Text(f.elbow_reaction.to_string()),
-            "",
-        );
-        row(
-            &mut t,
-            "kinetic_energy",
-            Cell::Text(format!("{:?}", f.kinetic_energy).to_lowercase()),
-            "",
-        );
-        row(
-            &mut t,
-            "modes_per_link",
-            Cell::Int(p.modes_per_link as i64),
-            "",
-        );
-        let u = |si: &'static str| if internal == "si" { si } else { "" };
-        for (i, l) in p.links.iter().enumerate() {
-            row(
-                &mut t,
-                &format!("link {} length", i + 1),
-                Cell::Num(l.length),
-                u("m"),
-            );
-            row(
-                &mut t,
-                &format!("link {} EI", i + 1),
-                Cell::Num(l.ei),
-                u("N m^2"),
-            );
-            row(
-                &mut t,
-                &format!("link {} mass/length", i + 1),
-                Cell::Num(l.mass_per_length),
-                u("kg/m"),
-            );
-            row(
-                &mut t,
-                &format!("link {} mass", i + 1),
-                Cell::Num(l.mass()),
-                u("kg"),
-            );
-            row(
-                &mut t,
-                &format!("link {} root inertia", i + 1),
-                Cell::Num(l.root_inertia()),
-                u("kg m^2"),
-            );
-        }
-        let groups = crate::units::derived_groups(&p);
-        for (name, v) in &groups {
-            row(&mut t, name, Cell::Num(*v), "");
-        }
-        let arm = crate::model::twolink::TwoLink::new(p.clone());
-        for (li, lm) in arm.links.iter().enumerate() {
-            for (i, m) in lm.modes.iter().enumerate() {
-                row(
-                    &mut t,
-                    &format!("link {} mode {} lambda*l", li + 1, i + 1),
-                    Cell::Num(m.x),
-                    "",
-                );
-                row(
-                    &mut t,
-                    &format!("link {} mode {} sigma", li + 1, i + 1),
-                    Cell::Num(m.sigma),
-                    "",
-                );
-                row(
-                    &mut t,
-                    &format!("link {} mode {} tip slope", li + 1, i + 1),
-                    Cell::Num(lm.slope[i]),
-                    u("1/m"),
-                );
-            }
-        }
-        json["internal_units"] = json!(internal);
-        json["params"] = serde_json::to_value(&p).unwrap_or_default();
-        json["derived"] = serde_json::Value::Object(
-            groups
-                .iter()
-                .map(|(k, v)| (k.to_string(), json!(v)))
-                .collect(),
-        );
-    }
-    Ok(render(&t, format, json))
+    let of = report::Of {
+        name: &s.name,
+        units: s.units,
+    };
+    Ok(render(
+        &report::gains_table(of, s.control.method(), &a),
+        format,
+    ))
 }
