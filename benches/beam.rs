@@ -7,8 +7,8 @@
 //! Run: `cargo bench --bench beam`.
 
 use divan::{Bencher, black_box};
-use flexarm::model::taper::{Discretization, LinearTaper};
-use flexarm::model::tmm::{Beam, Boundary, RootKind};
+use flexarm::model::beam::taper::{Discretization, LinearTaper};
+use flexarm::model::beam::tmm::{Beam, Boundary, RootKind};
 use flexarm::scenario::Scenario;
 use std::path::Path;
 

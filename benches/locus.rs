@@ -9,7 +9,7 @@
 use divan::{Bencher, black_box};
 use flexarm::design::grg::rigid_gains;
 use flexarm::linalg::eigenvalues;
-use flexarm::model::twolink::TwoLink;
+use flexarm::model::arm::twolink::TwoLink;
 use flexarm::scenario::{AngleFeedback, Scenario};
 use flexarm::study::sweep::{linspace, sweep_key};
 use std::path::Path;

@@ -6,7 +6,7 @@
 use divan::{Bencher, black_box};
 use flexarm::design::grg::rigid_gains;
 use flexarm::linalg::{EigenWorkspace, eigenvalues, eigenvalues_in};
-use flexarm::model::twolink::TwoLink;
+use flexarm::model::arm::twolink::TwoLink;
 use flexarm::scenario::{AngleFeedback, Scenario};
 use std::path::Path;
 

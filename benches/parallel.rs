@@ -7,7 +7,7 @@
 use divan::Bencher;
 use flexarm::design::grg::rigid_gains;
 use flexarm::linalg::eigenvalues;
-use flexarm::model::twolink::{Linear, TwoLink};
+use flexarm::model::arm::twolink::{Linear, TwoLink};
 use flexarm::scenario::{AngleFeedback, Scenario};
 use flexarm::study::sweep::linspace;
 use rayon::prelude::*;

@@ -6,7 +6,7 @@ use crate::design::{self, ControllerSpec, DesignError};
 use crate::error::ModelError;
 use crate::linalg::{self, C64};
 use crate::model::arm::ArmParams;
-use crate::model::twolink::{Linear, TwoLink};
+use crate::model::arm::twolink::{Linear, TwoLink};
 use nalgebra::DMatrix;
 
 use crate::spectrum::Loop;

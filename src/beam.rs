@@ -2,8 +2,8 @@
 //! pattern, the element chain, mode shapes. Frequencies in rad/s (in the units of the file:
 //! "consistent" reproduces the thesis's numbers, whose mass density is a weight density).
 
-use crate::model::beam_chain::{BeamChain, SearchRange};
-use crate::model::tmm::{Beam, BeamError, Boundary, RootKind, RootSet};
+use crate::model::beam::chain::{BeamChain, SearchRange};
+use crate::model::beam::tmm::{Beam, BeamError, Boundary, RootKind, RootSet};
 use crate::table::{Cell, JsonLayout, Table};
 use crate::units::UnitSystem;
 
@@ -168,7 +168,7 @@ pub fn roots_table(name: &str, units: UnitSystem, a: &BeamAnalysis) -> Table {
 }
 
 /// Add the mode shapes to a roots table's JSON (`"mode_shapes": [{omega, points}, …]`).
-pub fn add_mode_shapes(t: &mut Table, shapes: &[crate::model::tmm::ModeShape]) {
+pub fn add_mode_shapes(t: &mut Table, shapes: &[crate::model::beam::tmm::ModeShape]) {
     t.set_meta(
         "mode_shapes",
         serde_json::to_value(shapes).unwrap_or_default(),
@@ -202,7 +202,7 @@ pub fn elements_table(a: &BeamAnalysis) -> Table {
 }
 
 /// One mode shape: x, displacement, slope, moment, shear at every station.
-pub fn shape_table(shape: &crate::model::tmm::ModeShape, index: usize) -> Table {
+pub fn shape_table(shape: &crate::model::beam::tmm::ModeShape, index: usize) -> Table {
     let mut t = Table::new(
         format!(
             "mode shape {} at {} rad/s",

@@ -1,7 +1,7 @@
 //! Typed errors of the library. Every message says what is wrong and, where it can, what
 //! to change. Scenario errors carry the file, line and column, the key path and a typed
 //! [`Problem`]; computation errors are the enums of each layer (`ModelError` here,
-//! `design::DesignError`, `sim::SimError`, `model::tmm::BeamError`, `linalg::LinalgError`).
+//! `design::DesignError`, `sim::SimError`, `model::beam::tmm::BeamError`, `linalg::LinalgError`).
 
 use std::sync::Arc;
 use thiserror::Error;
@@ -137,7 +137,7 @@ pub enum Problem {
     Empty,
     /// A beam chain the transfer-matrix code refuses (e.g. an EI that overflows).
     #[error(transparent)]
-    Beam(#[from] crate::model::tmm::BeamError),
+    Beam(#[from] crate::model::beam::tmm::BeamError),
     /// A `--set` or workbench edit that cannot be applied to the document.
     #[error("{0}")]
     Override(#[from] OverrideError),
@@ -209,5 +209,5 @@ pub enum ModelError {
     Linalg(#[from] crate::linalg::LinalgError),
     /// A transfer-matrix beam failure.
     #[error(transparent)]
-    Beam(#[from] crate::model::tmm::BeamError),
+    Beam(#[from] crate::model::beam::tmm::BeamError),
 }

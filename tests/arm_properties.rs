@@ -8,8 +8,8 @@
 use flexarm::model::arm::{
     ArmParams, Formulation, KineticEnergy, LinkParams, ModeRoots, PayloadParams,
 };
-use flexarm::model::modes::{Mode, THESIS_ROOTS, exact_root, gauss_legendre};
-use flexarm::model::twolink::TwoLink;
+use flexarm::model::arm::modes::{Mode, THESIS_ROOTS, exact_root, gauss_legendre};
+use flexarm::model::arm::twolink::TwoLink;
 use nalgebra::{Complex, DMatrix, DVector};
 use std::f64::consts::PI;
 

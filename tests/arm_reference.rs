@@ -2,8 +2,8 @@
 //! analytic limits. Tolerances are stated at each assertion with where they come from.
 
 use flexarm::model::arm::Formulation;
-use flexarm::model::rigid::RigidArm;
-use flexarm::model::twolink::TwoLink;
+use flexarm::model::arm::rigid::RigidArm;
+use flexarm::model::arm::twolink::TwoLink;
 use flexarm::scenario::Scenario;
 use flexarm::spectrum::dominant;
 use flexarm::units;

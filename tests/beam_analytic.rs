@@ -12,9 +12,9 @@
 //! elements, and the search must find exactly 20 roots below the midpoint between the
 //! 20th and the 21st.
 
-use flexarm::model::beam_modes::{AssumedModes, zero_convergence};
-use flexarm::model::taper::{Discretization, LinearTaper};
-use flexarm::model::tmm::{Beam, BeamError, Boundary, Element, RootKind};
+use flexarm::model::beam::modes::{AssumedModes, zero_convergence};
+use flexarm::model::beam::taper::{Discretization, LinearTaper};
+use flexarm::model::beam::tmm::{Beam, BeamError, Boundary, Element, RootKind};
 use std::f64::consts::PI;
 
 const MU: f64 = 9.55e-2 * 0.5;

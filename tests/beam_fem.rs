@@ -10,7 +10,7 @@
 //! 1/ω² of K'⁻¹M' (nalgebra Schur). Hermite elements converge as h⁴: with 40 per element the
 //! 6th pole is good to ~1e-6 (6e-6 with 24), the zeros to ~1e-8: tolerance 2e-6.
 
-use flexarm::model::tmm::{Beam, Boundary, Element, RootKind};
+use flexarm::model::beam::tmm::{Beam, Boundary, Element, RootKind};
 use nalgebra::DMatrix;
 
 const SUB: usize = 40;

@@ -8,11 +8,11 @@
 //! evaluation of the thesis's own literal eq. 3.16 with mpmath, or the exact uniform-beam
 //! solution), and the counts of misses are those the errata reports.
 
-use flexarm::model::taper::{
+use flexarm::model::beam::taper::{
     DesignSpec, Discretization, LinearTaper, base_inertia, design_for_zero_ratio, first_zero_pole,
     height_for_inertia, tip_width_for_inertia,
 };
-use flexarm::model::tmm::{Beam, BeamError, Boundary, Element, RootKind};
+use flexarm::model::beam::tmm::{Beam, BeamError, Boundary, Element, RootKind};
 
 const E: f64 = 1.0e7;
 const RHO: f64 = 9.55e-2;

@@ -3,7 +3,7 @@
 //! ∫φrφs dx = l δrs, ∫φr''φs'' dx = λr⁴ l δrs), for all 8 modes.
 
 use flexarm::model::arm::ModeRoots;
-use flexarm::model::modes::{LinkModes, Mode, exact_root, integrate, root};
+use flexarm::model::arm::modes::{LinkModes, Mode, exact_root, integrate, root};
 
 /// Quadrature: 64 panels × 24 Gauss points, far past convergence for ≤ 8 half-waves, so the
 /// comparison is limited by round-off (~1e-15); 1e-12 relative is asked.

@@ -3,7 +3,7 @@
 
 use super::{CliError, FlagProblem, Format, Input, render};
 use crate::beam;
-use crate::model::taper::{self, DesignSpec, Discretization};
+use crate::model::beam::taper::{self, DesignSpec, Discretization};
 use crate::table::{Cell, JsonLayout, Table};
 use clap::Args;
 use serde_json::json;

@@ -93,7 +93,7 @@ pub fn check(input: &Input, format: Format) -> Result<String, CliError> {
         for (name, v) in &groups {
             row(&mut t, name, Cell::Num(*v), "");
         }
-        let arm = crate::model::twolink::TwoLink::new(p.clone());
+        let arm = crate::model::arm::twolink::TwoLink::new(p.clone());
         for (li, lm) in arm.links.iter().enumerate() {
             for (i, m) in lm.modes.iter().enumerate() {
                 row(

@@ -264,7 +264,7 @@ pub enum CliError {
     Sim(#[from] crate::sim::SimError),
     /// A beam search failed (exit 1).
     #[error(transparent)]
-    Beam(#[from] crate::model::tmm::BeamError),
+    Beam(#[from] crate::model::beam::tmm::BeamError),
     /// A study failed at some point (exit 1; a rule broken by a study value is exit 2).
     #[error(transparent)]
     Study(crate::study::StudyError),
@@ -323,7 +323,7 @@ impl Input {
     }
 
     /// The beam chain; exit 2 on an arm file.
-    pub fn beam(&self) -> Result<&crate::model::beam_chain::BeamChain, CliError> {
+    pub fn beam(&self) -> Result<&crate::model::beam::chain::BeamChain, CliError> {
         self.resolved.beam().ok_or_else(|| CliError::WrongSystem {
             origin: self.origin.clone(),
             needs: "a [beam]",

@@ -13,7 +13,7 @@
 use super::{ControllerSpec, DesignError};
 use crate::linalg::{C64, EigenWorkspace, eigenvalues_in};
 use crate::model::arm::ArmParams;
-use crate::model::twolink::{Linear, TwoLink};
+use crate::model::arm::twolink::{Linear, TwoLink};
 use crate::spectrum::{Pole, max_re, pole_at};
 use nalgebra::DMatrix;
 use serde::Serialize;
@@ -83,7 +83,7 @@ fn clamped_free_frequency(p: &ArmParams) -> f64 {
     let [l1, l2] = p.links;
     let l = l1.length + l2.length;
     let mu = (l1.mass() + l2.mass()) / l;
-    let x = crate::model::modes::exact_root(1);
+    let x = crate::model::arm::modes::exact_root(1);
     x * x * (l1.ei / (mu * l.powi(4))).sqrt()
 }
 

@@ -8,8 +8,8 @@
 //! feedback).
 
 use super::AngleFeedback;
-use crate::model::rigid::RigidArm;
-use crate::model::twolink::TwoLink;
+use crate::model::arm::rigid::RigidArm;
+use crate::model::arm::twolink::TwoLink;
 use nalgebra::{DMatrix, Matrix2};
 
 /// The 2 × (4N+4) gain matrix of the rigid design at elbow angle `theta2` [rad];

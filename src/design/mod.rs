@@ -26,7 +26,7 @@ pub mod spec;
 pub use error::{DesignError, RiccatiFailure, Shape};
 pub use spec::{AngleFeedback, BaseKind, ControllerSpec, Method, RigidDesign, ShiftBase};
 
-use crate::model::twolink::TwoLink;
+use crate::model::arm::twolink::TwoLink;
 use crate::units::UnitSystem;
 use nalgebra::DMatrix;
 

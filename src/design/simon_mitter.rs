@@ -17,8 +17,8 @@
 use super::DesignError;
 pub use super::spec::{Shift, Source, Target};
 use crate::linalg::{self, C64, EigenLR, LinalgError};
-use crate::model::rigid::RigidArm;
-use crate::model::twolink::TwoLink;
+use crate::model::arm::rigid::RigidArm;
+use crate::model::arm::twolink::TwoLink;
 use nalgebra::{DMatrix, Matrix2};
 
 /// Eigenvalues closer than this fraction of the spectral radius count as repeated.

@@ -1,22 +1,9 @@
-//! Physical models: the two-link flexible arm of Maizza-Neto (1974) and the single
-//! transfer-matrix beam of Girvin (1992).
+//! Physical models, one group per system:
 //!
-//! - [`modes`]: clamped-free beam modes, their roots and modal integrals.
-//! - [`arm`]: the resolved physical parameters of a two-link arm (SI or any consistent units).
-//! - [`arm_modal`]: the [`twolink::TwoLink`] value: parameters, modal constants, gravity terms.
-//! - [`twolink`]: mass matrix M(q), stiffness, gravity, input matrix, linearization.
-//! - [`mass`]: the mass matrix's assembly in basis form M = R C(z) Rᵀ + D.
-//! - [`rigid`]: the rigid double pendulum used by the rigid-gain designs.
-//! - [`tmm`], [`taper`], [`beam_modes`]: single flexible link by transfer matrices;
-//!   [`beam_chain`]: a resolved beam with its search ranges.
+//! - [`arm`]: the two-link flexible arm of Maizza-Neto (1974): parameters, assumed modes,
+//!   mass matrix, linearization, rigid pendulum.
+//! - [`beam`]: the single transfer-matrix beam of Girvin (1992): chain, root search, tapers,
+//!   its state-space model, the resolved beam.
 
 pub mod arm;
-pub mod arm_modal;
-pub mod beam_chain;
-pub mod beam_modes;
-pub mod mass;
-pub mod modes;
-pub mod rigid;
-pub mod taper;
-pub mod tmm;
-pub mod twolink;
+pub mod beam;

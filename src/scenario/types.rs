@@ -2,8 +2,8 @@
 
 pub use crate::design::{AngleFeedback, BaseKind, Method};
 pub use crate::model::arm::{KineticEnergy, ModeRoots};
-use crate::model::taper::Discretization;
-use crate::model::tmm::Boundary;
+use crate::model::beam::taper::Discretization;
+use crate::model::beam::tmm::Boundary;
 pub use crate::sim::{InputKind, Integrator, Joint, Model};
 use crate::units::UnitSystem;
 use serde::{Deserialize, Serialize};

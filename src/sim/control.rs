@@ -7,7 +7,7 @@
 
 use super::inputs::DoubleParabola;
 use super::scratch::Scratch;
-use crate::model::twolink::TwoLink;
+use crate::model::arm::twolink::TwoLink;
 use nalgebra::DMatrix;
 
 /// The torque law of one run.

@@ -1,8 +1,8 @@
 //! Forward-mode dual numbers with K derivative parts, v + Σ d_k ε_k (ε_j ε_k = 0): the
 //! simulator differentiates the mass matrix's coefficient matrix C(z) with respect to its
-//! seven configuration scalars in one pass (model::mass). Fixed size, `Copy`, no allocation.
+//! seven configuration scalars in one pass (model::arm::mass). Fixed size, `Copy`, no allocation.
 
-use crate::model::mass::MassScalar;
+use crate::model::arm::mass::MassScalar;
 use std::ops::{Add, Mul, Neg, Sub};
 
 /// A dual number with K derivative parts.

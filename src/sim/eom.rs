@@ -4,7 +4,7 @@
 //!   M(ξ) ξ̈ + h(ξ, ξ̇) + K ξ + g(ξ) + C ξ̇ = Q τ,
 //!
 //! ξ = [θ1, θ2, q11..q1N, q21..q2N] [rad, m]; M = R C(z) Rᵀ + D from
-//! [`TwoLink::assemble_mass`] (model::mass); the velocity terms h = Ṁ ξ̇ − ½ ∂(ξ̇ᵀ M ξ̇)/∂ξ
+//! [`TwoLink::assemble_mass`] (model::arm::mass); the velocity terms h = Ṁ ξ̇ − ½ ∂(ξ̇ᵀ M ξ̇)/∂ξ
 //! (Christoffel symbols of the kinetic energy) computed exactly by one pass of forward-mode
 //! duals over the seven configuration scalars z through the same assembly code: with
 //! y = C v, v = Rᵀ ξ̇, Ṁ ξ̇ = R Σ_j (∂y/∂z_j) ż_j and ∂(ξ̇ᵀMξ̇)/∂z_j = v·∂y/∂z_j, so the
@@ -16,8 +16,8 @@
 //! Units: those of the arm's parameters (SI, or nondimensional).
 
 use crate::model::arm::KineticEnergy;
-use crate::model::mass::{BASIS, MassScalar, MassSink, MassVars, Row};
-use crate::model::twolink::TwoLink;
+use crate::model::arm::mass::{BASIS, MassScalar, MassSink, MassVars, Row};
+use crate::model::arm::twolink::TwoLink;
 use crate::sim::dual::DualV;
 use nalgebra::{DMatrix, DVector};
 

@@ -8,7 +8,7 @@
 use super::SimError;
 use super::control::Control;
 use super::trajectory::{Trajectory, report};
-use crate::model::twolink::Linear;
+use crate::model::arm::twolink::Linear;
 use nalgebra::{DMatrix, DVector};
 use std::sync::atomic::{AtomicBool, Ordering};
 

@@ -24,7 +24,7 @@ use super::eom::Eom;
 use super::plan::{Integrator, Model, SimPlan};
 use super::trajectory::{SimStats, Trajectory};
 use crate::analysis::ArmAnalysis;
-use crate::model::twolink::TwoLink;
+use crate::model::arm::twolink::TwoLink;
 use crate::units::UnitSystem;
 use nalgebra::DVector;
 

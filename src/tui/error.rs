@@ -5,7 +5,7 @@
 use crate::design::DesignError;
 use crate::error::{OverrideError, ScenarioError};
 use crate::io::WriteError;
-use crate::model::tmm::BeamError;
+use crate::model::beam::tmm::BeamError;
 use crate::sim::SimError;
 use crate::study::StudyError;
 use std::sync::Arc;

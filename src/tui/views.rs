@@ -247,7 +247,7 @@ pub struct SimOutput {
     /// The linear model's run (exact integration), for the overlay.
     pub linear: Option<crate::sim::SimResult>,
     /// The arm model, to draw the deflected shape.
-    pub arm: crate::model::twolink::TwoLink,
+    pub arm: crate::model::arm::twolink::TwoLink,
 }
 
 /// A finished simulation and the view settings of the Time-plots and Arm-view panes.

@@ -131,7 +131,7 @@ pub fn run_job(
                 None
             };
             let params = params.clone();
-            let arm = crate::model::twolink::TwoLink::new(params);
+            let arm = crate::model::arm::twolink::TwoLink::new(params);
             Ok(JobOutput::Simulate(Box::new(SimOutput {
                 main,
                 linear,

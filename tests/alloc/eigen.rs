@@ -3,7 +3,7 @@
 use super::allocations;
 use flexarm::design::grg::rigid_gains;
 use flexarm::linalg::{self, EigenWorkspace, eigenvalues_in};
-use flexarm::model::twolink::TwoLink;
+use flexarm::model::arm::twolink::TwoLink;
 use flexarm::scenario::{AngleFeedback, Scenario};
 use nalgebra::DMatrix;
 use std::path::Path;

@@ -4,8 +4,8 @@
 //! parallel do not interfere.
 
 use super::allocations;
-use flexarm::model::taper::{Discretization, LinearTaper};
-use flexarm::model::tmm::{Beam, Boundary, RootKind};
+use flexarm::model::beam::taper::{Discretization, LinearTaper};
+use flexarm::model::beam::tmm::{Beam, Boundary, RootKind};
 
 /// Girvin's Method-2 taper (benches/beam.rs) at `ne` elements.
 fn taper(ne: usize, boundary: Boundary) -> Beam {

@@ -3,9 +3,9 @@
 //! 0 <= from < to. Numbers are used as given ("si" or "consistent" units).
 
 use crate::error::Problem;
-use crate::model::beam_chain::{BeamChain, SearchRange};
-use crate::model::taper::LinearTaper;
-use crate::model::tmm::{Beam, BeamError, Element};
+use crate::model::beam::chain::{BeamChain, SearchRange};
+use crate::model::beam::taper::LinearTaper;
+use crate::model::beam::tmm::{Beam, BeamError, Element};
 use crate::scenario::rules::{Check, conflict, fail, missing, non_negative, positive};
 use crate::scenario::types::{BeamSpec, RangeSpec};
 

@@ -16,7 +16,7 @@ use super::types::Scenario;
 use crate::design::ControllerSpec;
 use crate::error::Problem;
 use crate::model::arm::ArmParams;
-use crate::model::beam_chain::BeamChain;
+use crate::model::beam::chain::BeamChain;
 use crate::sim::SimPlan;
 use crate::units::UnitSystem;
 

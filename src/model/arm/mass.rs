@@ -1,5 +1,5 @@
 //! The mass matrix of the two-link arm in basis form, M(ξ) = R C(z) Rᵀ + D (the velocity
-//! forms themselves are listed in the module doc of [`crate::model::twolink`]).
+//! forms themselves are listed in the module doc of [`crate::model::arm::twolink`]).
 //!
 //! Every velocity form of the kinetic energy combines, with coefficients that depend on the
 //! configuration, eight constant rows over ξ, the *basis*: θ̇1, θ̇2, and the modal rows
@@ -12,7 +12,7 @@
 //! handful of products. Units: those of the arm's parameters (SI or nondimensional).
 
 use crate::model::arm::KineticEnergy;
-use crate::model::arm_modal::TwoLink;
+use crate::model::arm::modal::TwoLink;
 use std::ops::{Add, Mul, Neg, Sub};
 
 /// Number of basis rows.

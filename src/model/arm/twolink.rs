@@ -7,7 +7,7 @@
 //!
 //! The kinetic energy is a sum of squares and products of velocity-linear forms r·ξ̇
 //! (rows `r` depending on q); M(q) is assembled as Σ c r rᵀ + c (r sᵀ + s rᵀ), which is
-//! exactly its Hessian with respect to ξ̇ (the assembly, in basis form, is [`crate::model::mass`]). The forms, in the frame of link 1 (a, b) and of
+//! exactly its Hessian with respect to ξ̇ (the assembly, in basis form, is [`crate::model::arm::mass`]). The forms, in the frame of link 1 (a, b) and of
 //! link 2 (P, Q), are
 //!   a = −u1E θ̇1,  b = l1 θ̇1 + u̇1E              (elbow velocity),
 //!   P = a c2 + b s2 − u2E ψ̇,  Q = −a s2 + b c2 + u̇2E + l2 ψ̇   (tip of link 2), ψ = θ1 + θ2.
@@ -20,8 +20,8 @@
 use crate::error::ModelError;
 use nalgebra::{DMatrix, DVector};
 
-pub use crate::model::arm_modal::TwoLink;
-pub use crate::model::mass::{MassScalar, MassSink};
+pub use crate::model::arm::modal::TwoLink;
+pub use crate::model::arm::mass::{MassScalar, MassSink};
 
 /// A linear time-invariant model x' = A x + B u with its operating point.
 #[derive(Debug, Clone)]

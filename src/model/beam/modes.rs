@@ -1,6 +1,6 @@
 //! Single-link assumed-modes model, the second way to the zeros of Girvin (1992): hub
 //! rotation θ plus N clamped-free modes of a uniform link (Maizza-Neto 1974 eq. 2.18, see
-//! [`crate::model::modes`]), with the transfer-matrix model's hub inertia, tip mass and
+//! [`crate::model::arm::modes`]), with the transfer-matrix model's hub inertia, tip mass and
 //! tip rotary inertia; input the hub torque τ, output the tip displacement
 //! y = Lθ + Σ φ_i(L) q_i. Any consistent units; frequencies in rad/s.
 //!
@@ -14,8 +14,8 @@
 
 use crate::linalg::generalized_eigenvalues;
 use crate::model::arm::ModeRoots;
-use crate::model::modes::LinkModes;
-use crate::model::tmm::{Beam, BeamError, Boundary};
+use crate::model::arm::modes::LinkModes;
+use crate::model::beam::tmm::{Beam, BeamError, Boundary};
 use nalgebra::{Complex, DMatrix};
 use serde::Serialize;
 

@@ -1,7 +1,7 @@
 //! The resolved physical description of a planar two-link flexible arm (Maizza-Neto 1974,
 //! sec. 2.1 and Fig. 2.1): numbers only, in one consistent unit set (SI, or the thesis's
 //! nondimensional groups), angles in radians. Built from a scenario by `scenario`, turned
-//! into matrices by [`crate::model::twolink`].
+//! into matrices by [`crate::model::arm::twolink`].
 
 use serde::{Deserialize, Serialize};
 

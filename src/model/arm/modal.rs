@@ -1,11 +1,11 @@
 //! The two-link arm as the model layers share it: its parameters, each link's modal
-//! constants (clamped-free assumed modes, [`crate::model::modes`]) and the gravity height
+//! constants (clamped-free assumed modes, [`crate::model::arm::modes`]) and the gravity height
 //! function's terms, computed once. The physics built on it — the mass matrix in
-//! [`crate::model::mass`], stiffness, gravity and linearization in
-//! [`crate::model::twolink`] — sits above this module. Units: those of the parameters.
+//! [`crate::model::arm::mass`], stiffness, gravity and linearization in
+//! [`crate::model::arm::twolink`] — sits above this module. Units: those of the parameters.
 
 use crate::model::arm::ArmParams;
-use crate::model::modes::LinkModes;
+use crate::model::arm::modes::LinkModes;
 use nalgebra::DVector;
 
 /// A two-link arm with its modal constants precomputed.

@@ -15,7 +15,7 @@
 //!   zero / first pole ratio is the wanted one, then the size that puts the first pole
 //!   where asked, then H for the wanted I_y (Table 4.10).
 
-use crate::model::tmm::{Beam, BeamError, Boundary, Element, RootKind};
+use crate::model::beam::tmm::{Beam, BeamError, Boundary, Element, RootKind};
 use serde::{Deserialize, Serialize};
 
 /// How a linear taper is cut into uniform elements.

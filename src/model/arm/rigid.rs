@@ -2,7 +2,7 @@
 //! the RIGID program): inertia J(θ2) and gravity stiffness, both the θ-block of the
 //! flexible model at q = 0, so the rigid and flexible models share one mass distribution.
 
-use crate::model::twolink::TwoLink;
+use crate::model::arm::twolink::TwoLink;
 use nalgebra::Matrix2;
 
 /// The rigid model at an operating point.
