@@ -95,8 +95,9 @@ fn closed_eigen(bencher: Bencher, n: usize) {
 }
 
 /// Closed-loop A + B K formed in a reused matrix and its eigenvalues through the
-/// allocation-free `linalg::eigenvalues_in` (the same numbers as `closed_eigen`).
-#[divan::bench(args = [2, 8])]
+/// allocation-free `linalg::eigenvalues_in` (the same numbers as `closed_eigen`), at 12, 20
+/// and 36 states.
+#[divan::bench(args = [2, 4, 8])]
 fn closed_eigen_workspace(bencher: Bencher, n: usize) {
     let a = arm(n);
     let lin = a.linearize(0.0, 0.0).expect("linearize");
@@ -109,6 +110,49 @@ fn closed_eigen_workspace(bencher: Bencher, n: usize) {
         acl.gemm(1.0, &lin.b, black_box(&k), 1.0);
         eigenvalues_in(&mut ws, &acl, &mut out).expect("eigen");
         out[0]
+    });
+}
+
+/// Comparison only (issue 10's choice of one eigenvalue path): the same A + B K, balanced once
+/// outside the loop (`linalg::balance`), copied into a reused faer matrix and solved by faer's
+/// `evd_real` without eigenvectors in a reused `MemBuffer` (unsorted).
+#[divan::bench(args = [2, 4, 8])]
+fn closed_eigen_faer(bencher: Bencher, n: usize) {
+    use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::linalg::evd::{ComputeEigenvectors, evd_real, evd_scratch};
+    let a = arm(n);
+    let lin = a.linearize(0.0, 0.0).expect("linearize");
+    let k = grg(&a);
+    let m = lin.a.nrows();
+    let acl = &lin.a + &lin.b * &k;
+    let bal = flexarm::linalg::scaled(&acl, &flexarm::linalg::balance(&acl));
+    let no = ComputeEigenvectors::No;
+    let scratch = evd_scratch::<f64>(m, no, no, faer::Par::Seq, Default::default());
+    let mut mem = MemBuffer::new(scratch);
+    let mut h = faer::Mat::<f64>::zeros(m, m);
+    let (mut re, mut im) = (faer::diag::Diag::zeros(m), faer::diag::Diag::zeros(m));
+    bencher.bench_local(|| {
+        let src = black_box(&bal);
+        let mut hm = h.as_mut();
+        for j in 0..m {
+            for i in 0..m {
+                hm[(i, j)] = src[(i, j)];
+            }
+        }
+        let stack = MemStack::new(&mut mem);
+        let par = faer::Par::Seq;
+        evd_real(
+            h.as_ref(),
+            re.as_mut(),
+            im.as_mut(),
+            None,
+            None,
+            par,
+            stack,
+            Default::default(),
+        )
+        .expect("faer evd");
+        re[0]
     });
 }
 

@@ -10,12 +10,16 @@
 //! thesis's 3.14.7/3.15 with the errata's correction) and real ↔ complex alike; the gain
 //! increment ΔK = g0 (n1 w1ᴴ + n2 w2ᴴ) is real to round-off. g0 is the sign rule (3.12)
 //! g0_i = sign(p_1i), read with the eigenvector's phase removed (see `sign_rule`).
-//! The eigenvectors are computed on the balanced loop D⁻¹(A + BK)D (D powers of 2): on
-//! Example 3 that makes the shifts exact to ~1e-11 instead of ~1e-10.
+//! Eigenvalues and eigenvectors come from `linalg`, which computes them on the balanced loop
+//! D⁻¹(A + BK)D (D powers of 2). On Example 3 (tests/design_placement.rs: four shifts of
+//! GRG's loop, two of the split open loop) the new loop's poles meet their targets to
+//! 2.8e-13 relative to max(|γ|, 1) (`target_error`); an independent check finds the targets
+//! to 4.8e-13 and the other poles unmoved to 8.4e-13 (measured 2026-12-17; 6e-10 when the
+//! eigenvectors came from the unbalanced loop).
 //! Units: poles in rad/s (or w_d), gains in the model's units.
 
 use super::DesignError;
-use crate::linalg::{self, C64, EigenLR, LinalgError};
+use crate::linalg::{self, C64, LinalgError};
 use crate::model::rigid::RigidArm;
 use crate::model::twolink::TwoLink;
 use crate::scenario::ShiftSpec;
@@ -232,57 +236,6 @@ fn select(values: &[C64], from: Source) -> Result<(usize, usize), DesignError> {
     }
 }
 
-/// Sorted eigenvalues of `a`, computed on its balanced form (same spectrum, less round-off).
-fn balanced_eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, DesignError> {
-    Ok(linalg::eigenvalues(&linalg::scaled(
-        a,
-        &linalg::balance(a),
-    ))?)
-}
-
-/// [`linalg::eigen_lr`] of `a` computed on its balanced form D⁻¹ A D and mapped back
-/// (V = D V_b, W = D⁻¹ W_b), each pair rescaled to `linalg`'s normalization (unit right
-/// vector, largest component real positive; w scaled to keep wᴴ v = 1) so that g0's sign
-/// rule sees the same vectors as without balancing. Balancing matters: on Example 3 it
-/// takes the error of a real-pair shift (−6.14, −1361.5 → −10, −1000) from 6e-10 to 1e-11.
-fn balanced_eigen_lr(a: &DMatrix<f64>) -> Result<EigenLR, DesignError> {
-    let d = linalg::balance(a);
-    let e = linalg::eigen_lr(&linalg::scaled(a, &d)).map_err(|err| match err {
-        LinalgError::Defective { near, .. } => DesignError::RepeatedPoles { poles: near },
-        other => DesignError::Linalg(other),
-    })?;
-    let n = a.nrows();
-    let mut right = e.right;
-    let mut left = e.left;
-    for j in 0..n {
-        for i in 0..n {
-            right[(i, j)] *= d[i];
-            left[(i, j)] /= d[i];
-        }
-        let norm = right.column(j).norm();
-        let mut big = C64::new(0.0, 0.0);
-        for z in right.column(j).iter() {
-            if z.norm() > big.norm() * (1.0 + 1e-9) {
-                big = *z;
-            }
-        }
-        if norm == 0.0 || big.norm() == 0.0 {
-            continue;
-        }
-        let c = big.conj() / big.norm() / norm; // v ← c v, w ← w / c̄
-        let cw = C64::new(1.0, 0.0) / c.conj();
-        for i in 0..n {
-            right[(i, j)] *= c;
-            left[(i, j)] *= cw;
-        }
-    }
-    Ok(EigenLR {
-        values: e.values,
-        right,
-        left,
-    })
-}
-
 /// The sign rule (3.12) g0_i = sign(p_1i), with the phase of the eigenvector removed:
 /// g0_i = sign Re(p_1i p̄_1k), k the largest |p_1k| (so g0_k = +1). For a real pair this is
 /// POLE2's sign(p_1i) up to a common sign, which cancels in ΔK (n ∝ 1/(pᵀ g0)). For a
@@ -312,7 +265,7 @@ fn sign_rule(p1: &[C64]) -> Vec<f64> {
 }
 
 /// One shift on the closed loop A + B K: returns the gain increment (K itself unchanged).
-/// The eigenvectors are computed on the balanced loop (see `balanced_eigen_lr`).
+/// The eigenvectors come from [`linalg::eigen_lr`], which works on the balanced loop.
 pub fn shift_pair(
     a: &DMatrix<f64>,
     b: &DMatrix<f64>,
@@ -325,7 +278,10 @@ pub fn shift_pair(
     if !rep.is_empty() {
         return Err(repeated_error(&values, &rep));
     }
-    let e = balanced_eigen_lr(&acl)?;
+    let e = linalg::eigen_lr(&acl).map_err(|err| match err {
+        LinalgError::Defective { near, .. } => DesignError::RepeatedPoles { poles: near },
+        other => DesignError::Linalg(other),
+    })?;
     let (i1, i2) = select(&e.values, shift.from)?;
     let (l1, l2) = (e.values[i1], e.values[i2]);
     let (g1, g2) = match shift.to {
@@ -378,7 +334,7 @@ pub fn shift_pair(
             linalg::fmt_c(l2)
         )));
     }
-    let after = balanced_eigenvalues(&(acl + b * &delta))?;
+    let after = linalg::eigenvalues(&(acl + b * &delta))?;
     let target_error = [g1, g2]
         .iter()
         .map(|g| {
@@ -389,7 +345,7 @@ pub fn shift_pair(
                 / g.norm().max(1.0)
         })
         .fold(0.0, f64::max);
-    // Report the moved poles as the unbalanced spectrum's values (the pole table shown).
+    // Report the moved poles as `linalg::eigenvalues` gives them (the pole table shown).
     let m1 = nearest(&values, l1, |_| true).unwrap_or(0);
     let m2 = nearest(&values, l2, |j| j != m1).unwrap_or(0);
     Ok(ShiftStep {

@@ -1,7 +1,8 @@
-//! Eigenvalues only of small real square matrices without heap allocation: Parlett-Reinsch
-//! balancing, reduction to upper Hessenberg form by stabilized elementary similarity
-//! transformations (EISPACK `elmhes`), and the Francis double-shift QR iteration (EISPACK
-//! `hqr`) with LAPACK `dlahqr`'s deflation test. Units: the matrix's (1/time for a state matrix).
+//! Eigenvalues only of real square matrices of any order, without heap allocation (the one
+//! eigenvalue-only path of `linalg`): Parlett-Reinsch balancing, reduction to upper
+//! Hessenberg form by Householder or stabilized elementary similarity transformations
+//! (EISPACK `orthes`, `elmhes`), and the Francis double-shift QR iteration (EISPACK `hqr`)
+//! with LAPACK `dlahqr`'s deflation test. Units: the matrix's (1/time for a state matrix).
 //!
 //! References: Wilkinson & Reinsch, Handbook for Automatic Computation II (1971), II/11
 //! (`balance`), II/13 (`elmhes`), II/14 (`hqr`); EISPACK `rg` (the same chain); Ahues &
@@ -16,13 +17,21 @@
 //! orthes' 24, 17.7 against 12.0 µs; over the 1000-point locus ω = 1..8 both need ~30
 //! iterations and `elmhes` is 7 % faster (benches/model.rs, benches/locus.rs, measured
 //! 2026-12-16). The tests compare both against faer's Householder-based solver on random and
-//! structured matrices (hqr/tests.rs): relative error ≤ 3e-15 ‖A‖.
+//! structured matrices (hqr/tests.rs): relative error ≤ 3e-15 ‖A‖ up to order 160.
+//!
+//! Against faer 0.24's `evd_real` without eigenvectors (Householder Hessenberg, then its
+//! small-matrix double-shift QR below order 75), given the same balanced matrix and a reused
+//! `MemBuffer`, on Example 3's GRG loops (callgrind instructions per call, 2026-12-17):
+//! 12x12 125k against 209k, 20x20 302k against 607k, 36x36 1.09M against 1.99M; random
+//! 60x60 5.1M against 9.3M, 100x100 19.9M against 26.0M. The eigenvalues agree to 3e-13
+//! relative, both at round-off backward error (σ_min(Â − λI) ≤ 6e-16 ‖Â‖_F). So this chain
+//! serves every order, and faer only computes eigenvectors.
 //!
 //! All kernels work on a column-major n×n slice: `a[i + j n]` is A(i, j).
 
 use nalgebra::DMatrix;
 
-use super::{C64, LinalgError, SMALL, check_square, clean, eigen_order_by, snap_to_spectrum};
+use super::{C64, Keyed, LinalgError, check_square, tidy};
 
 /// Scratch for [`eigenvalues_in`]: a copy of the matrix and the balancing factors, sized
 /// for matrices up to order `n` (it grows when given a larger matrix).
@@ -37,8 +46,8 @@ pub struct EigenWorkspace {
     /// Real and imaginary parts of the eigenvalues as the iteration finds them, n each.
     wr: Vec<f64>,
     wi: Vec<f64>,
-    /// The eigenvalues with their magnitudes, for sorting, n.
-    keyed: Vec<(C64, f64)>,
+    /// The eigenvalues with their magnitudes and indices, for sorting, n.
+    keyed: Vec<Keyed>,
 }
 
 impl EigenWorkspace {
@@ -91,11 +100,11 @@ impl EigenWorkspace {
     }
 }
 
-/// Sorted eigenvalues of the real square matrix `a` into `out`, exactly as
-/// [`super::eigenvalues`] returns them (the same solver, rounding-off and order), with all
-/// scratch in `ws`. Makes no heap allocation once `ws` has order ≥ n and `out` capacity ≥ n,
-/// for n ≤ 48; larger orders, and the rare matrix on which the QR iteration does not
-/// converge in 30 n steps, go to faer, which allocates.
+/// Sorted eigenvalues of the real square matrix `a` (its units) into `out`, exactly as
+/// [`super::eigenvalues`] returns them (the same solver, clean-up and order), with all
+/// scratch in `ws`: balancing, Hessenberg reduction, Francis QR, then the module's one
+/// clean-up rule. Makes no heap allocation once `ws` has order ≥ n and `out` capacity ≥ n.
+/// [`LinalgError::NoConvergence`] when the QR iteration needs more than 30 n steps.
 pub fn eigenvalues_in(
     ws: &mut EigenWorkspace,
     a: &DMatrix<f64>,
@@ -107,24 +116,11 @@ pub fn eigenvalues_in(
     if n == 0 {
         return Ok(());
     }
-    if n > SMALL || !ws.solve(n, a.as_slice(), out) {
+    if !ws.solve(n, a.as_slice(), out) {
         out.clear();
-        let vals = super::to_faer(a)
-            .eigenvalues()
-            .map_err(|_| LinalgError::NoConvergence)?;
-        out.extend(vals);
+        return Err(LinalgError::NoConvergence);
     }
-    for z in out.iter_mut() {
-        *z = clean(*z);
-    }
-    snap_to_spectrum(out);
-    // Sorted with each magnitude computed once (the order of `eigen_order` exactly).
-    ws.keyed.clear();
-    ws.keyed.extend(out.iter().map(|z| (*z, z.norm())));
-    ws.keyed
-        .sort_by(|(a, ma), (b, mb)| eigen_order_by(a, *ma, b, *mb));
-    out.clear();
-    out.extend(ws.keyed.iter().map(|(z, _)| *z));
+    tidy(out, &mut ws.keyed);
     Ok(())
 }
 

@@ -6,9 +6,12 @@
 //! with positive imaginary part first; ties broken by real part. Right eigenvectors have
 //! unit 2-norm and their largest-magnitude component real and positive.
 //!
-//! Eigenvalues alone of matrices up to order 48 (the arm's 12..36 states) come from the
-//! allocation-free balancing + Hessenberg + Francis QR chain behind [`eigenvalues_in`]
-//! (module `hqr`), with faer behind that.
+//! Eigenvalues alone, of any order, come from the allocation-free balancing + Hessenberg +
+//! Francis QR chain behind [`eigenvalues_in`] (module `hqr`): on the arm's closed loops it
+//! takes about half the instructions of faer's `evd_real` with a reused work buffer, at
+//! the same accuracy (module `hqr`'s doc has the figures). Eigenvectors (right, left) and
+//! the generalized problem come from faer, on the balanced matrix too. Every path ends in
+//! one clean-up rule (`tidy`): round-off parts snapped to 0, then the order above.
 
 mod hqr;
 
@@ -124,23 +127,17 @@ pub fn scaled(a: &DMatrix<f64>, d: &[f64]) -> DMatrix<f64> {
     DMatrix::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)] * d[j] / d[i])
 }
 
-/// Largest order for which eigenvalues go through module `hqr`; larger ones go to faer as
-/// before (its blocked multishift QR is made for them). The arm has 4N + 4 ≤ 36 states at
-/// N ≤ 8 modes per link.
-const SMALL: usize = 48;
-
 thread_local! {
     /// The workspace behind [`eigenvalues`], one per thread.
     static WORKSPACE: RefCell<EigenWorkspace> = RefCell::new(EigenWorkspace::new(0));
 }
 
-/// Sorted eigenvalues of a real square matrix.
+/// Sorted eigenvalues of a real square matrix (in the matrix's units, 1/time for a state
+/// matrix).
 ///
-/// Orders ≤ 48 (the arm's 12..36 states): balanced (exact in floating point: an SI arm's A
-/// has entries from 1 to 1e10), then Hessenberg + Francis QR in a per-thread workspace, see
-/// [`eigenvalues_in`] (benches/model.rs `closed_eigen*`, benches/locus.rs); faer takes
-/// larger orders and any case where the QR iteration does not converge. Allocates only
-/// the returned vector.
+/// Balanced (exact in floating point: an SI arm's A has entries from 1 to 1e10), then
+/// Hessenberg + Francis QR in a per-thread workspace, see [`eigenvalues_in`]
+/// (benches/model.rs `closed_eigen*`, benches/locus.rs). Allocates only the returned vector.
 pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, LinalgError> {
     let mut out = Vec::with_capacity(a.nrows());
     WORKSPACE.with(|ws| match ws.try_borrow_mut() {
@@ -150,34 +147,37 @@ pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<C64>, LinalgError> {
     Ok(out)
 }
 
-/// Parts below 1e-12 of the spectral radius are round-off (the solvers' accuracy is
-/// ε‖A‖ at best; a defective double eigenvalue at 0 splits by more): set them to 0, so an
-/// undamped mode reads Re = 0 and the rigid-body poles sit exactly at the origin.
-fn snap_to_spectrum(vals: &mut [C64]) {
+/// An eigenvalue with its magnitude and its index before sorting (scratch of [`tidy`]).
+pub(crate) type Keyed = (C64, f64, usize);
+
+/// The one clean-up rule of every eigenvalue this module returns. Real and imaginary parts
+/// at most 1e-12 of the spectral radius are round-off (the solvers' accuracy is ε‖A‖ at
+/// best; a defective double eigenvalue at 0 splits by more) and are set to 0, so an
+/// undamped mode reads Re = 0, a real pole Im = 0 and the rigid-body poles sit exactly at
+/// the origin; −0.0 becomes 0.0. Then `vals` is sorted by [`eigen_order`] (stable; each
+/// magnitude computed once). `keyed` is scratch: on return `keyed[k].2` is the index,
+/// before sorting, of `vals[k]` (to carry eigenvectors along).
+pub(crate) fn tidy(vals: &mut [C64], keyed: &mut Vec<Keyed>) {
     let radius = vals.iter().fold(0.0f64, |m, z| m.max(z.norm()));
     let tol = 1e-12 * radius;
-    for z in vals.iter_mut() {
-        let re = if z.re.abs() <= tol { 0.0 } else { z.re };
-        let im = if z.im.abs() <= tol { 0.0 } else { z.im };
-        *z = C64::new(re + 0.0, im + 0.0);
+    let snap = |x: f64| if x.abs() <= tol { 0.0 } else { x + 0.0 };
+    keyed.clear();
+    keyed.extend(vals.iter().enumerate().map(|(k, z)| {
+        let z = C64::new(snap(z.re), snap(z.im));
+        (z, z.norm(), k)
+    }));
+    keyed.sort_by(|(a, ma, _), (b, mb, _)| eigen_order_by(a, *ma, b, *mb));
+    for (v, (z, _, _)) in vals.iter_mut().zip(keyed.iter()) {
+        *v = *z;
     }
 }
 
-/// Snap round-off imaginary parts of real eigenvalues to zero and turn -0.0 into 0.0.
-fn clean(z: C64) -> C64 {
-    let im = if z.im.abs() <= 1e-13 * z.norm().max(1e-300) {
-        0.0
-    } else {
-        z.im
-    };
-    C64::new(z.re + 0.0, im + 0.0)
-}
-
-/// Normalize a vector to unit 2-norm with its largest component real and positive.
-fn normalize(v: &mut [C64]) {
+/// Normalize a vector to unit 2-norm with its largest component real and positive; returns
+/// the factor c of v ← c v (1 for a zero vector).
+fn normalize(v: &mut [C64]) -> C64 {
     let norm = v.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
     if norm == 0.0 {
-        return;
+        return C64::new(1.0, 0.0);
     }
     let mut big = C64::new(0.0, 0.0);
     for z in v.iter() {
@@ -193,50 +193,99 @@ fn normalize(v: &mut [C64]) {
     for z in v.iter_mut() {
         *z = *z * phase / norm;
     }
+    phase / norm
 }
 
-/// Sorted eigenvalues and unit right eigenvectors of a real square matrix (balanced, then
-/// faer `eigen`).
-pub fn eigen(a: &DMatrix<f64>) -> Result<Eigen, LinalgError> {
+/// The decomposition behind [`eigen`] and [`eigen_lr`], of the balanced D⁻¹ A D.
+struct Balanced {
+    /// Eigenvalues, tidied and sorted.
+    values: Vec<C64>,
+    /// Unit eigenvectors V_b of D⁻¹ A D, one column per eigenvalue, in that order.
+    vectors: DMatrix<C64>,
+    /// diag(D).
+    scale: Vec<f64>,
+}
+
+/// [`Balanced`] through faer. Balancing first is exact and matters: an SI arm's A + B K
+/// spans ten decades, and faer's unbalanced solve of Fig. 5.1's loop put its slowest pole
+/// 1e-6 (relative) off the balanced one.
+fn balanced_eigen(a: &DMatrix<f64>) -> Result<Balanced, LinalgError> {
     check_square(a)?;
     let n = a.nrows();
     if n == 0 {
-        return Ok(Eigen {
+        return Ok(Balanced {
             values: Vec::new(),
-            right: DMatrix::zeros(0, 0),
+            vectors: DMatrix::zeros(0, 0),
+            scale: Vec::new(),
         });
     }
-    // Balanced first, as in `eigenvalues` (D⁻¹ A D is exact): an SI arm's A + B K spans ten
-    // decades, and faer's unbalanced solve of Fig. 5.1's loop put its slowest pole 1e-6
-    // (relative) off the balanced one. Eigenvectors of A are D times those of D⁻¹ A D.
     let d = balance(a);
-    let fa = to_faer(&scaled(a, &d));
-    let evd = fa.eigen().map_err(|_| LinalgError::NoConvergence)?;
-    let s = evd.S();
-    let u = evd.U();
-    let mut order: Vec<usize> = (0..n).collect();
-    let vals: Vec<C64> = (0..n).map(|j| clean(s[j])).collect();
-    order.sort_by(|&i, &j| eigen_order(&vals[i], &vals[j]));
-    let mut right = DMatrix::<C64>::zeros(n, n);
-    let mut values = Vec::with_capacity(n);
-    for (k, &j) in order.iter().enumerate() {
-        values.push(vals[j]);
-        let mut col: Vec<C64> = (0..n).map(|i| u[(i, j)] * d[i]).collect();
-        normalize(&mut col);
-        for i in 0..n {
-            right[(i, k)] = col[i];
+    let evd = to_faer(&scaled(a, &d))
+        .eigen()
+        .map_err(|_| LinalgError::NoConvergence)?;
+    let (s, u) = (evd.S(), evd.U());
+    let mut values: Vec<C64> = (0..n).map(|j| s[j]).collect();
+    let mut keyed = Vec::with_capacity(n);
+    tidy(&mut values, &mut keyed);
+    let mut vb = DMatrix::<C64>::zeros(n, n);
+    for (col, &(_, _, j)) in vb.as_mut_slice().chunks_exact_mut(n).zip(&keyed) {
+        for (i, z) in col.iter_mut().enumerate() {
+            *z = u[(i, j)];
         }
+        normalize(col);
     }
+    Ok(Balanced {
+        values,
+        vectors: vb,
+        scale: d,
+    })
+}
+
+/// Right eigenvectors of A from those of D⁻¹ A D: v_j = c_j D v_bj, normalized as the module
+/// doc says; returns them and the factors c_j.
+fn unbalanced_right(vb: &DMatrix<C64>, d: &[f64]) -> (DMatrix<C64>, Vec<C64>) {
+    let n = vb.nrows();
+    let mut right = vb.clone();
+    let factors = right
+        .as_mut_slice()
+        .chunks_exact_mut(n.max(1))
+        .map(|col| {
+            for (z, di) in col.iter_mut().zip(d) {
+                *z *= *di;
+            }
+            normalize(col)
+        })
+        .collect();
+    (right, factors)
+}
+
+/// Sorted eigenvalues (the matrix's units) and unit right eigenvectors of a real square
+/// matrix, computed by faer on the balanced matrix and scaled back.
+pub fn eigen(a: &DMatrix<f64>) -> Result<Eigen, LinalgError> {
+    let Balanced {
+        values,
+        vectors,
+        scale,
+    } = balanced_eigen(a)?;
+    let (right, _) = unbalanced_right(&vectors, &scale);
     Ok(Eigen { values, right })
 }
 
-/// Eigen-decomposition with left eigenvectors, computed as the rows of V⁻¹ (so that
-/// WᴴV = I exactly to round-off). Fails with [`LinalgError::Defective`] when V is singular
-/// to working precision (repeated eigenvalues without a full set of eigenvectors).
+/// Eigen-decomposition with left eigenvectors: the rows of V_b⁻¹ for the unit eigenvectors
+/// V_b of the balanced D⁻¹ A D, mapped back (w_j = D⁻¹ w_bj / c̄_j for v_j = c_j D v_bj), so
+/// that WᴴV = I to round-off without inverting the badly scaled V. The right vectors and
+/// values are [`eigen`]'s. Fails with [`LinalgError::Defective`] when V_b is singular to
+/// working precision (condition ≥ 1e12: repeated eigenvalues without a full set of
+/// eigenvectors). Simon-Mitter's shifts, built on these vectors, keep Example 3's other
+/// poles in place to 8e-13 relative (to 2.2e-12 with W = V⁻ᴴ of the unbalanced V).
 pub fn eigen_lr(a: &DMatrix<f64>) -> Result<EigenLR, LinalgError> {
-    let Eigen { values, right } = eigen(a)?;
+    let Balanced {
+        values,
+        vectors: vb,
+        scale: d,
+    } = balanced_eigen(a)?;
     let n = values.len();
-    let svd = right.clone().svd(false, false);
+    let svd = vb.clone().svd(false, false);
     let smax = svd.singular_values.max();
     let smin = svd.singular_values.min();
     let condition = if smin > 0.0 {
@@ -262,11 +311,18 @@ pub fn eigen_lr(a: &DMatrix<f64>) -> Result<EigenLR, LinalgError> {
         };
         return Err(LinalgError::Defective { condition, near });
     }
-    let inv = right
+    let mut left = vb
         .clone()
         .try_inverse()
-        .ok_or_else(|| LinalgError::Singular("eigenvector matrix".into()))?;
-    let left = inv.adjoint();
+        .ok_or_else(|| LinalgError::Singular("eigenvector matrix".into()))?
+        .adjoint();
+    let (right, factors) = unbalanced_right(&vb, &d);
+    for (col, c) in left.as_mut_slice().chunks_exact_mut(n.max(1)).zip(&factors) {
+        let cw = c.conj().inv();
+        for (z, di) in col.iter_mut().zip(&d) {
+            *z *= cw / *di;
+        }
+    }
     Ok(EigenLR {
         values,
         right,
@@ -285,8 +341,9 @@ pub fn fmt_c(z: C64) -> String {
     }
 }
 
-/// Finite generalized eigenvalues λ of A x = λ B x (QZ through faer), sorted; eigenvalues
-/// with |β| ≤ 1e-13·|α| (infinite) are dropped.
+/// Finite generalized eigenvalues λ of A x = λ B x (QZ through faer; units of A over those
+/// of B), tidied and sorted as the module doc says; eigenvalues with |β| ≤ 1e-13·|α|
+/// (infinite) are dropped.
 pub fn generalized_eigenvalues(
     a: &DMatrix<f64>,
     b: &DMatrix<f64>,
@@ -315,10 +372,10 @@ pub fn generalized_eigenvalues(
     for j in 0..n {
         let (alpha, beta): (C64, C64) = (sa[j], sb[j]);
         if beta.norm() > 1e-13 * alpha.norm() && beta.norm() > 0.0 {
-            vals.push(clean(alpha / beta));
+            vals.push(alpha / beta);
         }
     }
-    vals.sort_by(eigen_order);
+    tidy(&mut vals, &mut Vec::with_capacity(n));
     Ok(vals)
 }
 

@@ -20,18 +20,10 @@ impl Lcg {
     }
 }
 
-/// `eigenvalues_in`, after checking that the QR iteration itself converged (no faer
-/// fallback, which would make a comparison with faer vacuous).
+/// `eigenvalues_in` (the only eigenvalue-only path: an error if the QR iteration fails).
 fn eig(a: &DMatrix<f64>) -> Vec<C64> {
-    let n = a.nrows();
-    let mut ws = EigenWorkspace::new(n);
+    let mut ws = EigenWorkspace::new(a.nrows());
     let mut out = Vec::new();
-    if n > 0 {
-        assert!(
-            ws.solve(n, a.as_slice(), &mut out),
-            "QR iteration failed at n = {n}"
-        );
-    }
     eigenvalues_in(&mut ws, a, &mut out).expect("eigenvalues");
     out
 }
@@ -68,56 +60,81 @@ fn conjugated(lambda: &DMatrix<f64>) -> DMatrix<f64> {
     &t * lambda * ti
 }
 
-/// 200 random matrices of orders 1..40 against faer (Householder Hessenberg + multishift
-/// QR). Tolerance 1e-10 ‖A‖_F: both solvers are backward stable, so each eigenvalue is off
-/// by about κ(λ) n ε ‖A‖ (κ the eigenvalue's condition number, ≲ 1e3 for the separated
+/// Compares `eig` with faer (Householder Hessenberg + multishift QR) on `a`: returns the
+/// worst |λ - λ_faer| / ‖A‖_F and the numbers of eigenvalues compared and in all.
+/// Tolerance 1e-10 ‖A‖_F: both solvers are backward stable, so each eigenvalue is off by
+/// about κ(λ) n ε ‖A‖ (κ the eigenvalue's condition number, ≲ 1e3 for the separated
 /// eigenvalues of random matrices, n ε ≤ 1e-14); eigenvalues closer than 1e-3 ‖A‖_F to
-/// another (possibly ill-conditioned) are not compared, and at most 2 % may be skipped.
+/// another (possibly ill-conditioned) are not compared.
+fn against_faer(a: &DMatrix<f64>) -> (f64, usize, usize) {
+    let n = a.nrows();
+    let norm = a.norm();
+    let got = eig(a);
+    let want: Vec<C64> = to_faer(a).eigenvalues().expect("faer");
+    let (mut worst, mut compared) = (0.0f64, 0usize);
+    for (i, w) in want.iter().enumerate() {
+        let gap = want
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| *j != i)
+            .map(|(_, v)| (v - w).norm())
+            .fold(f64::INFINITY, f64::min);
+        if gap < 1e-3 * norm {
+            continue;
+        }
+        compared += 1;
+        let d = got
+            .iter()
+            .map(|g| (g - w).norm())
+            .fold(f64::INFINITY, f64::min);
+        worst = worst.max(d / norm);
+        assert!(
+            d <= 1e-10 * norm,
+            "n = {n}: {w} off by {d:.2e}, ‖A‖ = {norm:.2}"
+        );
+    }
+    // Exactly conjugate pairs, as the 2×2 blocks give them.
+    for z in &got {
+        assert!(
+            got.contains(&z.conj()),
+            "n = {n}: {z} has no exact conjugate"
+        );
+    }
+    (worst, compared, want.len())
+}
+
+/// 200 random matrices of orders 1..40 against faer (see `against_faer`); at most 2 % of
+/// the eigenvalues may be skipped as too close to another.
 #[test]
 fn random_matrices_match_faer() {
     let mut rng = Lcg(0x5eed);
     let (mut worst, mut compared, mut total) = (0.0f64, 0usize, 0usize);
     for k in 0..200 {
-        let n = 1 + k % 40;
-        let a = rng.matrix(n);
-        let norm = a.norm();
-        let got = eig(&a);
-        let want: Vec<C64> = to_faer(&a).eigenvalues().expect("faer");
-        for (i, w) in want.iter().enumerate() {
-            total += 1;
-            let gap = want
-                .iter()
-                .enumerate()
-                .filter(|(j, _)| *j != i)
-                .map(|(_, v)| (v - w).norm())
-                .fold(f64::INFINITY, f64::min);
-            if gap < 1e-3 * norm {
-                continue;
-            }
-            compared += 1;
-            let d = got
-                .iter()
-                .map(|g| (g - w).norm())
-                .fold(f64::INFINITY, f64::min);
-            worst = worst.max(d / norm);
-            assert!(
-                d <= 1e-10 * norm,
-                "n = {n}: {w} off by {d:.2e}, ‖A‖ = {norm:.2}"
-            );
-        }
-        // Exactly conjugate pairs, as the 2×2 blocks give them.
-        for z in &got {
-            assert!(
-                got.contains(&z.conj()),
-                "n = {n}: {z} has no exact conjugate"
-            );
-        }
+        let (w, c, t) = against_faer(&rng.matrix(1 + k % 40));
+        worst = worst.max(w);
+        compared += c;
+        total += t;
     }
     assert!(
         compared * 50 >= total * 49,
         "{compared} of {total} compared"
     );
     println!("max |λ - λ_faer| / ‖A‖_F = {worst:.2e} over {compared} eigenvalues");
+}
+
+/// Orders above the arm's 36 states go through the same chain (no other solver behind it):
+/// random matrices of orders 49..160 against faer, as above.
+#[test]
+fn large_orders_match_faer() {
+    let mut rng = Lcg(0xb16);
+    for n in [49, 64, 100, 160] {
+        let (worst, compared, total) = against_faer(&rng.matrix(n));
+        assert!(
+            compared * 50 >= total * 49,
+            "n = {n}: {compared} of {total}"
+        );
+        println!("n = {n}: max |λ - λ_faer| / ‖A‖_F = {worst:.2e}");
+    }
 }
 
 /// The public entry points agree bit for bit, and a workspace serves any order.
