@@ -10,6 +10,7 @@
 
 pub mod arm;
 pub mod beam_modes;
+pub(crate) mod brent;
 pub mod mass;
 pub mod modes;
 pub mod rigid;

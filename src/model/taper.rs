@@ -15,6 +15,7 @@
 //!   zero / first pole ratio is the wanted one, then the size that puts the first pole
 //!   where asked, then H for the wanted I_y (Table 4.10).
 
+use crate::model::brent::brent;
 use crate::model::tmm::{Beam, BeamError, Boundary, Element, RootKind};
 use serde::{Deserialize, Serialize};
 
@@ -388,6 +389,8 @@ pub fn design_for_zero_ratio(spec: &DesignSpec) -> Result<TaperDesign, BeamError
             r_max: spec.r_max,
         });
     }
+    // z1/p1 − target has a sign change on [r_min, r_max] (checked above, end values
+    // reused); found to 1e-13 in R (abs_tol), by Brent's method.
     let mut failure = None;
     let g = |r: f64| match ratio_at(r) {
         Ok((_, _, q)) => q - target,
@@ -396,15 +399,23 @@ pub fn design_for_zero_ratio(spec: &DesignSpec) -> Result<TaperDesign, BeamError
             f64::NAN
         }
     };
-    let mut conv = roots::SimpleConvergency {
-        eps: 1e-13,
-        max_iter: 200,
-    };
-    let found = roots::find_root_brent(spec.r_min, spec.r_max, g, &mut conv);
+    let found = brent(
+        g,
+        [spec.r_min, spec.r_max],
+        [f_lo - target, f_hi - target],
+        1e-13,
+        200,
+    );
     if let Some(e) = failure {
         return Err(e);
     }
-    let r = found.map_err(|e| BeamError::Missing(format!("taper ratio search failed: {e}")))?;
+    if !found.converged {
+        return Err(BeamError::Missing(format!(
+            "taper ratio search did not converge (last R = {})",
+            found.x
+        )));
+    }
+    let r = found.x;
     let (_, p_ref, _) = ratio_at(r)?;
     let b = spec.first_pole / p_ref;
     let mut taper = shape(r);

@@ -12,10 +12,12 @@
 //!    split the range and halve the grid until the counts agree (or prove that the extra
 //!    roots lie off the real axis, with a lower rectangle); give up with
 //!    [`SearchFailure`] rather than return an unproved list.
-//! 4. Refine each bracket with Brent's method (Brent 1973, "zeroin") to ~1e-15 relative.
+//! 4. Refine each bracket with Brent's method ([`crate::model::brent`], Brent 1973
+//!    "zeroin") to full precision, 4ε relative.
 //!
 //! Nothing depends on a user-chosen subdivision count.
 
+use crate::model::brent::brent;
 use nalgebra::Complex;
 
 /// Grid spacing in phase units.
@@ -198,74 +200,6 @@ fn clear_endpoint<F: PhaseFunction>(c: &mut Counter<'_, F>, x: f64, outward: f64
     (x, fx)
 }
 
-/// Brent's method on a bracket [a, b] with f(a)·f(b) < 0, to a relative tolerance.
-fn brent<F: PhaseFunction>(c: &mut Counter<'_, F>, a: f64, b: f64, fa: f64, fb: f64) -> f64 {
-    let (mut a, mut b, mut fa, mut fb) = (a, b, fa, fb);
-    if fa == 0.0 {
-        return a;
-    }
-    if fb == 0.0 {
-        return b;
-    }
-    let (mut cc, mut fc) = (a, fa);
-    let mut d = b - a;
-    let mut e = d;
-    for _ in 0..200 {
-        if (fb > 0.0) == (fc > 0.0) {
-            cc = a;
-            fc = fa;
-            d = b - a;
-            e = d;
-        }
-        if fc.abs() < fb.abs() {
-            a = b;
-            b = cc;
-            cc = a;
-            fa = fb;
-            fb = fc;
-            fc = fa;
-        }
-        let tol = 2.0 * f64::EPSILON * b.abs() + 1e-300;
-        let m = 0.5 * (cc - b);
-        if m.abs() <= tol || fb == 0.0 {
-            return b;
-        }
-        if e.abs() >= tol && fa.abs() > fb.abs() {
-            let s = fb / fa;
-            let (mut p, mut q);
-            if a == cc {
-                p = 2.0 * m * s;
-                q = 1.0 - s;
-            } else {
-                let qq = fa / fc;
-                let r = fb / fc;
-                p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0));
-                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
-            }
-            if p > 0.0 {
-                q = -q;
-            } else {
-                p = -p;
-            }
-            if 2.0 * p < (3.0 * m * q - (tol * q).abs()).min((e * q).abs()) {
-                e = d;
-                d = p / q;
-            } else {
-                d = m;
-                e = m;
-            }
-        } else {
-            d = m;
-            e = m;
-        }
-        a = b;
-        fa = fb;
-        b += if d.abs() > tol { d } else { tol * m.signum() };
-        fb = c.re(b);
-    }
-    b
-}
-
 /// Finds every root of `f` in [lo, hi] (phase units, 0 < lo < hi), with a proof of count.
 pub(crate) fn find<F: PhaseFunction>(f: &F, lo: f64, hi: f64) -> Result<Found, SearchFailure> {
     let mut c = Counter { f, evals: 0 };
@@ -321,7 +255,8 @@ pub(crate) fn find<F: PhaseFunction>(f: &F, lo: f64, hi: f64) -> Result<Found, S
             if x0 == x1 {
                 x0
             } else {
-                brent(&mut c, x0, x1, f0, f1)
+                // Full relative precision (the floor only matters at 0, never searched).
+                brent(|x| c.re(x), [x0, x1], [f0, f1], f64::MIN_POSITIVE, 200).x
             }
         })
         .filter(|&x| x >= lo && x <= hi)
