@@ -27,6 +27,7 @@ mod kernel;
 mod search;
 mod shapes;
 
+pub use element::Element;
 pub use shapes::{ModeShape, ShapePoint};
 
 use element::{Chain, Scaled};
@@ -97,17 +98,6 @@ pub enum BeamError {
     /// A linear-algebra failure.
     #[error(transparent)]
     Linalg(#[from] crate::linalg::LinalgError),
-}
-
-/// One uniform Euler-Bernoulli element: length, mass per length μ, bending stiffness EI.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Element {
-    /// Length l.
-    pub length: f64,
-    /// Mass per unit length μ.
-    pub mass_per_length: f64,
-    /// Bending stiffness E·I.
-    pub ei: f64,
 }
 
 /// Boundary conditions at base and tip (thesis Figure 3.4).

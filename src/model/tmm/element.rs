@@ -21,10 +21,25 @@
 //!   (Cauchy-Binet), so no product of growing terms is ever subtracted;
 //! - vectors are rescaled by exact powers of two, and the result is multiplied by the
 //!   smooth factor e^(−γ(φ)) (γ = the total growth rate), so values stay O(1) and continuous.
+//!
+//! The physical [`Element`] and the kernel's per-element factors ([`Similarity`]) are
+//! defined here too: `kernel` and `shapes` build on this module, which imports neither.
 
-use super::kernel::Similarity;
 use nalgebra::Complex;
+use serde::{Deserialize, Serialize};
 use std::ops::{Add, Mul, Neg, Sub};
+
+/// One uniform Euler-Bernoulli element: length, mass per length μ, bending stiffness EI
+/// (any consistent units).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Element {
+    /// Length l.
+    pub length: f64,
+    /// Mass per unit length μ.
+    pub mass_per_length: f64,
+    /// Bending stiffness E·I.
+    pub ei: f64,
+}
 
 /// A real or complex number as the kernel needs it.
 pub(crate) trait Scalar:
@@ -110,6 +125,79 @@ impl Chain {
             tip_inertia: 0.0,
         }
     }
+}
+
+/// Frequency-independent factors of one element for the determinant kernel (for one piece;
+/// n pieces scale by n^i): B = Λ B̂ Λ⁻¹ and C(B) = G Ĉ G⁻¹ (see [`super::kernel`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Similarity {
+    /// ρ⁴ of the whole element: the piece has x = ω²R⁴ ρ⁴ / n⁴.
+    rho4: f64,
+    /// Λ = diag(1, 1/ξ, e/ξ², e/ξ³) of the whole element.
+    d: [f64; 4],
+    /// Λ⁻¹ (G = diag(Λ_i Λ_j) and G⁻¹ are formed from these when needed: 9 numbers per
+    /// element keep long chains cache-friendly).
+    d_inv: [f64; 4],
+}
+
+impl Similarity {
+    /// The factors of one scaled element.
+    pub(crate) fn new(el: &Scaled) -> Similarity {
+        let (xi, e) = (el.xi, el.e);
+        Similarity {
+            rho4: el.rho.powi(4),
+            d: [1.0, 1.0 / xi, e / (xi * xi), e / (xi * xi * xi)],
+            d_inv: [1.0, xi, xi * xi / e, xi * xi * xi / e],
+        }
+    }
+
+    /// Λ and Λ⁻¹ of one of `n` equal pieces: Λ_i(n) = Λ_i · n^i.
+    pub(crate) fn d_pieces(&self, n: usize) -> ([f64; 4], [f64; 4]) {
+        if n == 1 {
+            return (self.d, self.d_inv);
+        }
+        let p = powers(n);
+        (
+            std::array::from_fn(|i| self.d[i] * p[i]),
+            std::array::from_fn(|i| self.d_inv[i] / p[i]),
+        )
+    }
+
+    /// G = diag(Λ_i Λ_j) over [`PAIRS`] and G⁻¹ of one of `n` equal pieces:
+    /// G_(i,j)(n) = G_(i,j) · n^(i+j).
+    pub(crate) fn g_pieces(&self, n: usize) -> ([f64; 6], [f64; 6]) {
+        let (d, d_inv) = (&self.d, &self.d_inv);
+        let g = PAIRS.map(|(i, j)| d[i] * d[j]);
+        let g_inv = PAIRS.map(|(i, j)| d_inv[i] * d_inv[j]);
+        if n == 1 {
+            return (g, g_inv);
+        }
+        let p = powers(n);
+        (
+            std::array::from_fn(|k| g[k] * p[PAIRS[k].0 + PAIRS[k].1]),
+            std::array::from_fn(|k| g_inv[k] / p[PAIRS[k].0 + PAIRS[k].1]),
+        )
+    }
+
+    /// x = β⁴ of one of `n` pieces at w4 = ω²R⁴.
+    pub(crate) fn x<T: Scalar>(&self, w4: T, n: usize) -> T {
+        if n == 1 {
+            w4 * self.rho4
+        } else {
+            let nf = n as f64;
+            w4 * (self.rho4 / (nf * nf * nf * nf))
+        }
+    }
+}
+
+/// 1, n, …, n⁵.
+fn powers(n: usize) -> [f64; 6] {
+    let nf = n as f64;
+    let mut p = [1.0; 6];
+    for k in 1..6 {
+        p[k] = p[k - 1] * nf;
+    }
+    p
 }
 
 /// Inverse factorials 1/n!, n = 0..=27.

@@ -12,80 +12,9 @@
 //! equal elements with equal piece counts share one Ĉ (uniform beams: one per evaluation).
 //! Values agree with the plain products of [`super::element`] to round-off.
 
-use super::element::series;
-use super::element::{Chain, PAIRS, Scalar, Scaled, apply, pair_index, pieces, renormalize};
-
-/// Frequency-independent factors of one element (for one piece; n pieces scale by n^i).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Similarity {
-    /// ρ⁴ of the whole element: the piece has x = ω²R⁴ ρ⁴ / n⁴.
-    rho4: f64,
-    /// Λ = diag(1, 1/ξ, e/ξ², e/ξ³) of the whole element.
-    d: [f64; 4],
-    /// Λ⁻¹ (G = diag(Λ_i Λ_j) and G⁻¹ are formed from these when needed: 9 numbers per
-    /// element keep long chains cache-friendly).
-    d_inv: [f64; 4],
-}
-
-impl Similarity {
-    /// The factors of one scaled element.
-    pub(crate) fn new(el: &Scaled) -> Similarity {
-        let (xi, e) = (el.xi, el.e);
-        Similarity {
-            rho4: el.rho.powi(4),
-            d: [1.0, 1.0 / xi, e / (xi * xi), e / (xi * xi * xi)],
-            d_inv: [1.0, xi, xi * xi / e, xi * xi * xi / e],
-        }
-    }
-
-    /// Λ and Λ⁻¹ of one of `n` equal pieces: Λ_i(n) = Λ_i · n^i.
-    fn d_pieces(&self, n: usize) -> ([f64; 4], [f64; 4]) {
-        if n == 1 {
-            return (self.d, self.d_inv);
-        }
-        let p = powers(n);
-        (
-            std::array::from_fn(|i| self.d[i] * p[i]),
-            std::array::from_fn(|i| self.d_inv[i] / p[i]),
-        )
-    }
-
-    /// G = diag(Λ_i Λ_j) over [`PAIRS`] and G⁻¹ of one of `n` equal pieces:
-    /// G_(i,j)(n) = G_(i,j) · n^(i+j).
-    fn g_pieces(&self, n: usize) -> ([f64; 6], [f64; 6]) {
-        let (d, d_inv) = (&self.d, &self.d_inv);
-        let g = PAIRS.map(|(i, j)| d[i] * d[j]);
-        let g_inv = PAIRS.map(|(i, j)| d_inv[i] * d_inv[j]);
-        if n == 1 {
-            return (g, g_inv);
-        }
-        let p = powers(n);
-        (
-            std::array::from_fn(|k| g[k] * p[PAIRS[k].0 + PAIRS[k].1]),
-            std::array::from_fn(|k| g_inv[k] / p[PAIRS[k].0 + PAIRS[k].1]),
-        )
-    }
-
-    /// x = β⁴ of one of `n` pieces at w4 = ω²R⁴.
-    fn x<T: Scalar>(&self, w4: T, n: usize) -> T {
-        if n == 1 {
-            w4 * self.rho4
-        } else {
-            let nf = n as f64;
-            w4 * (self.rho4 / (nf * nf * nf * nf))
-        }
-    }
-}
-
-/// 1, n, …, n⁵.
-fn powers(n: usize) -> [f64; 6] {
-    let nf = n as f64;
-    let mut p = [1.0; 6];
-    for k in 1..6 {
-        p[k] = p[k - 1] * nf;
-    }
-    p
-}
+use super::element::{
+    Chain, Scalar, Scaled, Similarity, apply, pair_index, pieces, renormalize, series,
+};
 
 /// B̂ (module doc) at x = β⁴.
 pub(crate) fn hat_matrix<T: Scalar>(x: T) -> [[T; 4]; 4] {

@@ -12,8 +12,7 @@
 //! or, when the tip does not move (|w(L)| < 1e-6, e.g. pinned tip), such that the largest
 //! displacement (the first, base side, among equals) is positive.
 
-use super::Element;
-use super::element::{self, Chain};
+use super::element::{self, Chain, Element};
 use serde::Serialize;
 
 /// The state at one station of a mode shape.
