@@ -29,11 +29,17 @@ pub type C64 = Complex<f64>;
 pub enum LinalgError {
     /// The matrix has a NaN or infinite entry.
     #[error("matrix has a non-finite entry at ({row}, {col})")]
-    NonFinite { row: usize, col: usize },
+    NonFinite {
+        /// Row index, 0-based.
+        row: usize,
+        /// Column index, 0-based.
+        col: usize,
+    },
     /// The matrix is not square, or two matrices disagree in size.
     #[error("dimension mismatch: {0}")]
     Dimension(String),
-    /// faer's QR iteration did not converge.
+    /// The QR iteration (module `hqr` for eigenvalues, faer's for eigenvectors and QZ) did
+    /// not converge.
     #[error("eigenvalue iteration did not converge")]
     NoConvergence,
     /// Left eigenvectors need a full set of right eigenvectors.
@@ -41,7 +47,12 @@ pub enum LinalgError {
         "the eigenvector matrix is singular (condition {condition:.3e}): repeated or defective \
          eigenvalues near {near}"
     )]
-    Defective { condition: f64, near: String },
+    Defective {
+        /// 2-norm condition number of the unit eigenvector matrix (of the balanced matrix).
+        condition: f64,
+        /// The closest pair of eigenvalues, formatted.
+        near: String,
+    },
     /// A linear system had a singular matrix.
     #[error("singular matrix: {0}")]
     Singular(String),
@@ -90,16 +101,11 @@ fn to_faer(a: &DMatrix<f64>) -> faer::Mat<f64> {
     faer::Mat::<f64>::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)])
 }
 
-/// The deterministic order of eigenvalues: magnitude ascending (relative tie tolerance
-/// 1e-9, far below any physical separation and far above round-off in conjugate pairs),
-/// then imaginary part descending, then real part ascending.
-pub fn eigen_order(a: &C64, b: &C64) -> std::cmp::Ordering {
-    eigen_order_by(a, a.norm(), b, b.norm())
-}
-
-/// [`eigen_order`] with the magnitudes |a| = ma and |b| = mb given (computed once per value
-/// by the caller: the same comparisons, without a `hypot` per comparison).
-pub(crate) fn eigen_order_by(a: &C64, ma: f64, b: &C64, mb: f64) -> std::cmp::Ordering {
+/// The deterministic order of eigenvalues a, b with magnitudes |a| = ma, |b| = mb (given,
+/// so that each is computed once): magnitude ascending (relative tie tolerance 1e-9, far
+/// below any physical separation and far above round-off in conjugate pairs), then
+/// imaginary part descending, then real part ascending.
+fn eigen_order_by(a: &C64, ma: f64, b: &C64, mb: f64) -> std::cmp::Ordering {
     let scale = ma.max(mb).max(1e-300);
     if (ma - mb).abs() > 1e-9 * scale {
         return ma.total_cmp(&mb);
@@ -154,7 +160,7 @@ pub(crate) type Keyed = (C64, f64, usize);
 /// at most 1e-12 of the spectral radius are round-off (the solvers' accuracy is ε‖A‖ at
 /// best; a defective double eigenvalue at 0 splits by more) and are set to 0, so an
 /// undamped mode reads Re = 0, a real pole Im = 0 and the rigid-body poles sit exactly at
-/// the origin; −0.0 becomes 0.0. Then `vals` is sorted by [`eigen_order`] (stable; each
+/// the origin; −0.0 becomes 0.0. Then `vals` is sorted by [`eigen_order_by`] (stable; each
 /// magnitude computed once). `keyed` is scratch: on return `keyed[k].2` is the index,
 /// before sorting, of `vals[k]` (to carry eigenvectors along).
 pub(crate) fn tidy(vals: &mut [C64], keyed: &mut Vec<Keyed>) {

@@ -1,4 +1,4 @@
-//! Tapered and stepped links for the transfer-matrix model (Girvin 1992, sections 4.3-4.4,
+//! Linearly tapered links for the transfer-matrix model (Girvin 1992, sections 4.3-4.4,
 //! Appendix C), in any consistent units (the thesis: in, lb, s, with the weight density
 //! 9.55e-2 lb/in³ used as a mass density, notes/errata.md).
 //!
@@ -7,7 +7,6 @@
 //!   Table 4.3: equal elements, end elements at the end widths, interior ones at their
 //!   midpoint widths) or Method 2 ([`Discretization::HalfEnd`], Table 4.4: end elements of
 //!   length L/(2(NE−1)) at the end widths, interior ones L/(NE−1) at midpoint widths).
-//! - Stepped beams from uniform segments.
 //! - Mass moment of inertia about the base axis, eq. 4.3 / C.9 with the missing factor L:
 //!   I_y = ρ H L/48 (A³ + A²B + AB² + B³ + 4AL² + 12BL²) = ∫ ρHw (x² + w²/12) dx.
 //! - The constant-I_y family (given A, the cubic in B), the height for a wanted I_y, and
@@ -70,11 +69,6 @@ impl LinearTaper {
         Ok(())
     }
 
-    /// Taper ratio R = A/B.
-    pub fn ratio(&self) -> f64 {
-        self.base_width / self.tip_width
-    }
-
     /// Width at distance x from the base.
     pub fn width_at(&self, x: f64) -> f64 {
         self.base_width + (self.tip_width - self.base_width) * x / self.length
@@ -135,11 +129,6 @@ impl LinearTaper {
         boundary: Boundary,
     ) -> Result<Beam, BeamError> {
         Beam::new(self.elements(n, method)?, boundary)
-    }
-
-    /// Mass ρ H L (A + B)/2.
-    pub fn mass(&self) -> f64 {
-        self.density * self.height * self.length * 0.5 * (self.base_width + self.tip_width)
     }
 
     /// Mass moment of inertia about the base axis (corrected eq. 4.3 / C.9).
@@ -239,46 +228,6 @@ pub fn height_for_inertia(
     let per_height = base_inertia(length, base_width, tip_width, 1.0, density);
     positive("base inertia per unit height", per_height)?;
     Ok(iy / per_height)
-}
-
-/// One uniform segment of a stepped beam, cut into `elements` equal elements.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Segment {
-    /// Segment length.
-    pub length: f64,
-    /// Mass per unit length.
-    pub mass_per_length: f64,
-    /// Bending stiffness EI.
-    pub ei: f64,
-    /// Number of equal elements (>= 1).
-    pub elements: usize,
-}
-
-/// The element chain of a stepped beam, base first.
-pub fn stepped(segments: &[Segment]) -> Result<Vec<Element>, BeamError> {
-    if segments.is_empty() {
-        return Err(BeamError::NoElements);
-    }
-    let mut out = Vec::new();
-    for s in segments {
-        positive("segment length", s.length)?;
-        positive("segment mass_per_length", s.mass_per_length)?;
-        positive("segment ei", s.ei)?;
-        if s.elements == 0 {
-            return Err(BeamError::InvalidParameter {
-                field: "segment elements",
-                value: 0.0,
-                reason: "must be >= 1",
-            });
-        }
-        let el = Element {
-            length: s.length / s.elements as f64,
-            mass_per_length: s.mass_per_length,
-            ei: s.ei,
-        };
-        out.extend(std::iter::repeat_n(el, s.elements));
-    }
-    Ok(out)
 }
 
 /// First root of a kind (rad/s), searching outward from the rigid-body range.

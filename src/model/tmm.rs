@@ -45,16 +45,29 @@ pub enum BeamError {
     /// An element property is not finite and positive.
     #[error("element {index}: {field} must be finite and > 0 (got {value})")]
     InvalidElement {
+        /// Element index, 0-based from the base.
         index: usize,
+        /// The property's name.
         field: &'static str,
+        /// The value given.
         value: f64,
     },
     /// A hub or tip property is not finite and non-negative.
     #[error("{field} must be finite and >= 0 (got {value})")]
-    InvalidPointElement { field: &'static str, value: f64 },
+    InvalidPointElement {
+        /// The property's name.
+        field: &'static str,
+        /// The value given.
+        value: f64,
+    },
     /// A search range is not 0 <= from < to, finite.
     #[error("search range must satisfy 0 <= from < to, both finite (got from = {from}, to = {to})")]
-    InvalidRange { from: f64, to: f64 },
+    InvalidRange {
+        /// Lower end given (rad/s).
+        from: f64,
+        /// Upper end given (rad/s).
+        to: f64,
+    },
     /// The root search could not prove that it bracketed every root.
     #[error(
         "could not certify the {kind} between {from:.6} and {to:.6} rad/s: the argument \
@@ -62,17 +75,25 @@ pub enum BeamError {
          or near-double root?); try a slightly different range"
     )]
     Uncertified {
+        /// What was searched for.
         kind: RootKind,
+        /// Lower end of the interval where the counts disagree (rad/s).
         from: f64,
+        /// Its upper end (rad/s).
         to: f64,
+        /// Roots counted by the argument principle (−1 if the count failed).
         counted: i64,
+        /// Sign changes found on the finest grid.
         bracketed: usize,
     },
     /// A taper or design parameter is out of its domain.
     #[error("{field}: {reason} (got {value})")]
     InvalidParameter {
+        /// The parameter's name.
         field: &'static str,
+        /// The value given.
         value: f64,
+        /// The domain it violates.
         reason: &'static str,
     },
     /// No taper ratio in the allowed range gives the wanted first-zero/first-pole ratio.
@@ -81,20 +102,29 @@ pub enum BeamError {
          give {min:.6} to {max:.6}"
     )]
     RatioOutOfReach {
+        /// The wanted first-zero/first-pole ratio.
         target: f64,
+        /// Smallest ratio the allowed taper ratios give.
         min: f64,
+        /// Largest ratio they give.
         max: f64,
+        /// Smallest taper ratio allowed.
         r_min: f64,
+        /// Largest taper ratio allowed.
         r_max: f64,
     },
-    /// A beam has no first pole or zero where one was needed.
+    /// A beam has no first pole or zero where one was needed, or the taper-ratio search
+    /// of the normalized-zero design did not converge.
     #[error("{0}")]
     Missing(String),
     /// The assumed-modes model needs a uniform link.
     #[error(
         "the assumed-modes model needs a uniform link (element {index} differs from element 0)"
     )]
-    NotUniform { index: usize },
+    NotUniform {
+        /// The first element that differs, 0-based.
+        index: usize,
+    },
     /// A linear-algebra failure.
     #[error(transparent)]
     Linalg(#[from] crate::linalg::LinalgError),
@@ -321,14 +351,6 @@ impl Beam {
         self.length
     }
 
-    /// Total mass Σ μ_i l_i (without the tip mass).
-    pub fn mass(&self) -> f64 {
-        self.elements
-            .iter()
-            .map(|e| e.mass_per_length * e.length)
-            .sum()
-    }
-
     /// R = Σ l_i (μ_i/EI_i)^¼ [s^½]: the total wave phase at ω (or s) is R·√ω.
     pub fn phase_coefficient(&self) -> f64 {
         self.phase_coefficient
@@ -425,11 +447,6 @@ impl Beam {
     /// Non-collocated zeros s (rad/s, each a ±s pair) in [from, to].
     pub fn zeros(&self, from: f64, to: f64) -> Result<RootSet, BeamError> {
         self.roots(RootKind::Zeros, from, to)
-    }
-
-    /// Collocated zeros ω (rad/s, each a ±iω pair) in [from, to].
-    pub fn collocated_zeros(&self, from: f64, to: f64) -> Result<RootSet, BeamError> {
-        self.roots(RootKind::CollocatedZeros, from, to)
     }
 
     /// The overall transfer matrix (physical units, state (−w, ψ, M, V), eq. 3.15) at a real
