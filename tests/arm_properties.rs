@@ -5,11 +5,11 @@
 //! linear mass matrix (eq. 2.40, typos read as in notes/errata.md) typed out; and finite
 //! differences of the potential. Tolerances are stated at each assertion with their source.
 
+use flexarm::model::arm::modes::{Mode, THESIS_ROOTS, exact_root, gauss_legendre};
+use flexarm::model::arm::twolink::TwoLink;
 use flexarm::model::arm::{
     ArmParams, Formulation, KineticEnergy, LinkParams, ModeRoots, PayloadParams,
 };
-use flexarm::model::arm::modes::{Mode, THESIS_ROOTS, exact_root, gauss_legendre};
-use flexarm::model::arm::twolink::TwoLink;
 use nalgebra::{Complex, DMatrix, DVector};
 use std::f64::consts::PI;
 

@@ -20,8 +20,8 @@
 use crate::error::ModelError;
 use nalgebra::{DMatrix, DVector};
 
-pub use crate::model::arm::modal::TwoLink;
 pub use crate::model::arm::mass::{MassScalar, MassSink};
+pub use crate::model::arm::modal::TwoLink;
 
 /// A linear time-invariant model x' = A x + B u with its operating point.
 #[derive(Debug, Clone)]
