@@ -158,9 +158,10 @@ impl AssumedModes {
             output: cy,
         } = self.matrices()?;
         let n = m.nrows();
-        let chol = m.clone().cholesky().ok_or_else(|| {
-            BeamError::Missing("the assumed-modes mass matrix is not positive definite".into())
-        })?;
+        let chol = m
+            .clone()
+            .cholesky()
+            .ok_or(BeamError::ModalMassNotPositive)?;
         let mk = chol.solve(&k);
         let mut e0 = DMatrix::zeros(n, 1);
         e0[(0, 0)] = 1.0;

@@ -241,10 +241,11 @@ pub fn first_root(beam: &Beam, kind: RootKind) -> Result<f64, BeamError> {
         }
         phi *= 2.0;
     }
-    Err(BeamError::Missing(format!(
-        "no {kind} below phase {phi} (frequency {})",
-        (phi / r).powi(2)
-    )))
+    Err(BeamError::NoFirstRoot {
+        kind,
+        phase: phi,
+        frequency: (phi / r).powi(2),
+    })
 }
 
 /// First zero and first pole (rad/s) of a pinned-free taper, and their ratio z1/p1.
@@ -359,10 +360,7 @@ pub fn design_for_zero_ratio(spec: &DesignSpec) -> Result<TaperDesign, BeamError
         return Err(e);
     }
     if !found.converged {
-        return Err(BeamError::Missing(format!(
-            "taper ratio search did not converge (last R = {})",
-            found.x
-        )));
+        return Err(BeamError::RatioSearchFailed { last: found.x });
     }
     let r = found.x;
     let (_, p_ref, _) = ratio_at(r)?;

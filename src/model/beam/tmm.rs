@@ -113,10 +113,25 @@ pub enum BeamError {
         /// Largest taper ratio allowed.
         r_max: f64,
     },
-    /// A beam has no first pole or zero where one was needed, or the taper-ratio search
-    /// of the normalized-zero design did not converge.
-    #[error("{0}")]
-    Missing(String),
+    /// A beam has no first pole or zero below the largest phase searched.
+    #[error("no {kind} below phase {phase} (frequency {frequency} rad/s)")]
+    NoFirstRoot {
+        /// Poles or zeros.
+        kind: RootKind,
+        /// The largest total wave phase R√ω searched.
+        phase: f64,
+        /// The frequency at that phase [rad/s].
+        frequency: f64,
+    },
+    /// The taper-ratio search of the normalized-zero design did not converge.
+    #[error("taper ratio search did not converge (last R = {last})")]
+    RatioSearchFailed {
+        /// The last ratio A/B tried.
+        last: f64,
+    },
+    /// The beam's assumed-modes mass matrix is not positive definite.
+    #[error("the assumed-modes mass matrix is not positive definite")]
+    ModalMassNotPositive,
     /// The assumed-modes model needs a uniform link.
     #[error(
         "the assumed-modes model needs a uniform link (element {index} differs from element 0)"
