@@ -125,6 +125,80 @@ pub fn check(input: &Input, format: Format) -> Result<String, CliError> {
                 .collect(),
         );
     }
+    let row = |t: &mut Table, q: &str, v: Cell| {
+        t.rows
+            .push(vec![Cell::Text(q.into()), v, Cell::Text(String::new())])
+    };
+    if let Some(b) = s.beam() {
+        let beam = &b.beam;
+        row(
+            &mut t,
+            "boundary",
+            Cell::Text(beam.boundary().name().into()),
+        );
+        row(&mut t, "elements", Cell::Int(beam.elements().len() as i64));
+        row(&mut t, "length", Cell::Num(beam.length()));
+        let (hub, tip_mass, tip_inertia) = beam.point_elements();
+        row(&mut t, "hub_inertia", Cell::Num(hub));
+        row(&mut t, "tip_mass", Cell::Num(tip_mass));
+        row(&mut t, "tip_inertia", Cell::Num(tip_inertia));
+        for (name, r) in [("poles", b.poles), ("zeros", b.zeros)] {
+            let text = r.map_or("default (about ten roots)".to_string(), |r| {
+                format!(
+                    "[{}, {}] rad/s",
+                    crate::table::fmt_num(r.from),
+                    crate::table::fmt_num(r.to)
+                )
+            });
+            row(&mut t, &format!("search {name}"), Cell::Text(text));
+        }
+        json["elements"] = serde_json::json!(beam.elements().len());
+        json["boundary"] = serde_json::json!(beam.boundary().name());
+    }
+    if s.arm().is_some() {
+        row(
+            &mut t,
+            "control method",
+            Cell::Text(s.control.method().name().into()),
+        );
+        json["control"] = serde_json::json!({"method": s.control.method().name()});
+    }
+    if let Some(plan) = &s.simulation {
+        row(
+            &mut t,
+            "simulation",
+            Cell::Text(
+                format!(
+                    "{:?} model, {}, t_end = {}, dt = {}, input {}",
+                    plan.model,
+                    plan.integrator.name(),
+                    crate::table::fmt_num(plan.t_end),
+                    crate::table::fmt_num(plan.dt),
+                    input_name(&plan.input)
+                )
+                .to_lowercase(),
+            ),
+        );
+        json["simulation"] = serde_json::json!({
+            "model": format!("{:?}", plan.model).to_lowercase(),
+            "integrator": plan.integrator.name(),
+            "t_end": plan.t_end,
+            "dt": plan.dt,
+            "input": input_name(&plan.input),
+        });
+    }
     t.layout = JsonLayout::Value(json);
     Ok(render(&t, format))
+}
+
+/// The kind of a resolved input, as named in files ("none" without one).
+fn input_name(i: &crate::sim::Input) -> &'static str {
+    use crate::sim::Input;
+    match i {
+        Input::None => "none",
+        Input::Impulse { .. } => "impulse",
+        Input::Step { .. } => "step",
+        Input::DoubleParabola(_) => "double-parabola",
+        Input::Initial(_) => "initial",
+    }
 }
