@@ -410,6 +410,15 @@ impl App {
         }
     }
 
+    /// Why the model results could not be computed (empty when they were).
+    pub fn results_error(&self) -> String {
+        self.results
+            .as_ref()
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default()
+    }
+
     /// The pole table the Poles pane shows.
     pub fn pole_table(&self) -> Option<&Table> {
         match self.show_loop {

@@ -12,12 +12,7 @@ use ratatui::widgets::{Cell, Paragraph, Row, Table, TableState};
 /// Draw the gain matrix.
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     let Some(t) = &app.gains_table else {
-        let msg = app
-            .results
-            .as_ref()
-            .err()
-            .map(|e| e.to_string())
-            .unwrap_or_default();
+        let msg = app.results_error();
         f.render_widget(
             Paragraph::new(msg).block(block(app, "3 Gains".into(), focused)),
             area,

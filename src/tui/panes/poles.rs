@@ -11,12 +11,7 @@ use ratatui::widgets::{Cell, Row, Table, TableState};
 /// Draw the pole table, or why there is none.
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     let Some(t) = app.pole_table() else {
-        let msg = app
-            .results
-            .as_ref()
-            .err()
-            .map(|e| e.to_string())
-            .unwrap_or_default();
+        let msg = app.results_error();
         notice(app, f, area, "2 Poles", focused, msg);
         return;
     };
