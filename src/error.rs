@@ -138,6 +138,9 @@ pub enum Problem {
     /// A beam chain the transfer-matrix code refuses (e.g. an EI that overflows).
     #[error(transparent)]
     Beam(#[from] crate::model::beam::tmm::BeamError),
+    /// A request that needs more work than a `[limits]` bound allows.
+    #[error(transparent)]
+    OverLimit(#[from] crate::limits::OverLimit),
     /// A `--set` or workbench edit that cannot be applied to the document.
     #[error("{0}")]
     Override(#[from] OverrideError),

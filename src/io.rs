@@ -24,29 +24,97 @@ impl PartialEq for WriteError {
 
 /// Write `text` to `path` atomically: a temporary file beside it, synced, then renamed.
 pub fn write_atomic(path: &Path, text: &str) -> Result<(), WriteError> {
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().to_string())
-        .unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
-    let write = || -> std::io::Result<()> {
-        use std::io::Write;
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(text.as_bytes())?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    };
-    write().map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        WriteError {
+    use std::io::Write;
+    let mut w = AtomicWriter::create(path)?;
+    w.write_all(text.as_bytes()).map_err(|e| w.error(e))?;
+    w.commit()
+}
+
+/// A file written as a stream and replaced atomically: bytes go to a temporary file beside
+/// the target; [`AtomicWriter::commit`] syncs it and renames it over the target. Dropped
+/// without a commit (an error, an interrupt), the temporary file is removed and the old
+/// target stays as it was.
+#[derive(Debug)]
+pub struct AtomicWriter {
+    target: PathBuf,
+    tmp: PathBuf,
+    file: Option<std::io::BufWriter<std::fs::File>>,
+}
+
+impl AtomicWriter {
+    /// Start writing `path` (the temporary file is created now).
+    pub fn create(path: &Path) -> Result<AtomicWriter, WriteError> {
+        let dir = path
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().to_string())
+            .unwrap_or_default();
+        let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
+        let file = std::fs::File::create(&tmp).map_err(|e| WriteError {
             path: path.to_path_buf(),
             source: Arc::new(e),
+        })?;
+        Ok(AtomicWriter {
+            target: path.to_path_buf(),
+            tmp,
+            file: Some(std::io::BufWriter::with_capacity(1 << 16, file)),
+        })
+    }
+
+    /// The target path.
+    pub fn target(&self) -> &Path {
+        &self.target
+    }
+
+    /// An io error while writing, as a [`WriteError`] naming the target.
+    pub fn error(&self, e: std::io::Error) -> WriteError {
+        WriteError {
+            path: self.target.clone(),
+            source: Arc::new(e),
         }
-    })
+    }
+
+    /// Flush, sync and rename over the target.
+    pub fn commit(mut self) -> Result<(), WriteError> {
+        let Some(buf) = self.file.take() else {
+            return Ok(());
+        };
+        let done = buf
+            .into_inner()
+            .map_err(|e| e.into_error())
+            .and_then(|f| f.sync_all())
+            .and_then(|()| std::fs::rename(&self.tmp, &self.target));
+        done.map_err(|e| {
+            let _ = std::fs::remove_file(&self.tmp);
+            self.error(e)
+        })
+    }
+}
+
+impl std::io::Write for AtomicWriter {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        match &mut self.file {
+            Some(f) => f.write(buf),
+            None => Err(std::io::Error::other("already committed")),
+        }
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        match &mut self.file {
+            Some(f) => f.flush(),
+            None => Ok(()),
+        }
+    }
+}
+
+impl Drop for AtomicWriter {
+    fn drop(&mut self) {
+        if self.file.take().is_some() {
+            let _ = std::fs::remove_file(&self.tmp);
+        }
+    }
 }
 
 /// Write `text` to standard output; a closed pipe (`| head`) is not an error, any other

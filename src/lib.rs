@@ -14,6 +14,7 @@
 //! - [`analysis`]: an arm's model, linearization, controller and poles in one value.
 //! - [`study`]: root loci against any scenario key, formulation comparison.
 //! - [`io`]: atomic file writes.
+//! - [`limits`]: bounds on the work of one request (`[limits]`), checked before it starts.
 //! - [`beam`]: a scenario's `[beam]` as a transfer-matrix chain; root and shape tables.
 //! - [`sim`]: nonlinear and linear time simulation (RK4, Dopri5/Dop853, exact), inputs,
 //!   outputs (tip, deflection, energy, nonlinear share).
@@ -28,6 +29,7 @@ pub mod cli;
 pub mod design;
 pub mod error;
 pub mod io;
+pub mod limits;
 pub mod linalg;
 pub mod model;
 pub mod plot;

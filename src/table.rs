@@ -143,6 +143,27 @@ pub fn fmt_num(x: f64) -> String {
     }
 }
 
+/// Format a number exactly, for CSV and other machine-read text: the shortest decimal
+/// that reads back to the same f64, in plain notation for 1e-5 <= |x| < 1e16 and with an
+/// exponent outside (`1e-300`, `6.02e23`; never hundreds of zeros); −0.0 as `0`; NaN and
+/// infinities as `NaN`, `inf`, `-inf`.
+pub fn fmt_exact(x: f64) -> String {
+    if x == 0.0 {
+        return "0".into();
+    }
+    if x.is_nan() {
+        return "NaN".into();
+    }
+    if x.is_infinite() {
+        return if x > 0.0 { "inf".into() } else { "-inf".into() };
+    }
+    if (1e-5..1e16).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 impl Table {
     /// A table with named columns `(name, unit)`.
     pub fn new(title: impl Into<String>, columns: &[(&str, &str)]) -> Table {
@@ -268,7 +289,7 @@ impl Table {
                 .iter()
                 .map(|c| match c {
                     Cell::Empty => String::new(),
-                    Cell::Num(x) => format!("{}", x + 0.0),
+                    Cell::Num(x) => fmt_exact(*x),
                     other => other.display(),
                 })
                 .collect();
@@ -390,6 +411,29 @@ mod tests {
         assert_eq!(fmt_num(-1362.2), "-1362.200");
         assert_eq!(fmt_num(1.5e-9), "1.500000e-9");
         assert_eq!(fmt_num(44.35526663918699), "44.35527");
+    }
+
+    #[test]
+    fn exact_format_round_trips_with_exponents() {
+        assert_eq!(fmt_exact(1e-300), "1e-300");
+        assert_eq!(fmt_exact(-0.0), "0");
+        assert_eq!(fmt_exact(6e98), "6e98");
+        assert_eq!(fmt_exact(44.35526663918699), "44.35526663918699");
+        assert_eq!(fmt_exact(1e-5), "0.00001");
+        assert_eq!(fmt_exact(123456789012345.0), "123456789012345");
+        // Every f64 reads back bit for bit, and no field is longer than 24 characters
+        // (17 digits, sign, point, exponent).
+        let mut x = 1.234_567_890_123_456_7e-320_f64;
+        while x.is_finite() {
+            for v in [x, -x, x * 3.0, 1.0 / x] {
+                let s = fmt_exact(v);
+                assert!(s.len() <= 24, "{s}");
+                if v.is_finite() {
+                    assert_eq!(s.parse::<f64>().unwrap().to_bits(), v.to_bits(), "{s}");
+                }
+            }
+            x *= 7.77;
+        }
     }
 
     #[test]

@@ -12,6 +12,11 @@ use crate::table::Table;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::{Path, PathBuf};
 
+/// Set when the process is asked to stop (SIGINT, SIGTERM, SIGHUP; the binary installs the
+/// handlers). Every long CLI computation polls it as its cancellation flag, so an interrupted
+/// command stops promptly and an `--out` file being written is left as it was.
+pub static INTERRUPTED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
 pub mod beam;
 pub mod check;
 pub mod design;

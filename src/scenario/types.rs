@@ -47,6 +47,9 @@ pub struct Scenario {
     /// The time simulation.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub simulation: Option<SimulationSpec>,
+    /// Bounds on the work of one request (flexarm extension, see [`crate::limits`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub limits: Option<crate::limits::LimitsSpec>,
 }
 
 /// `[arm]`.

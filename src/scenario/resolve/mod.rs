@@ -15,6 +15,7 @@ use super::rules::{Check, conflict, fail};
 use super::types::Scenario;
 use crate::design::ControllerSpec;
 use crate::error::Problem;
+use crate::limits::{Limit, Limits, LimitsSpec, MAX_LIMIT};
 use crate::model::arm::ArmParams;
 use crate::model::beam::chain::BeamChain;
 use crate::sim::SimPlan;
@@ -45,6 +46,8 @@ pub struct Resolved {
     pub control: ControllerSpec,
     /// The simulation, when the scenario has `[simulation]`.
     pub simulation: Option<SimPlan>,
+    /// Bounds on the work of one request (`[limits]`, defaults otherwise).
+    pub limits: Limits,
 }
 
 impl Resolved {
@@ -78,6 +81,7 @@ pub fn resolve(s: &Scenario) -> Check<Resolved> {
     if s.name.trim().is_empty() {
         return fail("name", Problem::Empty);
     }
+    let limits = resolve_limits(s.limits.as_ref())?;
     let system = match (&s.arm, &s.beam) {
         (Some(_), Some(_)) => {
             return conflict("beam", "a scenario holds an [arm] or a [beam], not both");
@@ -139,5 +143,31 @@ pub fn resolve(s: &Scenario) -> Check<Resolved> {
         system,
         control,
         simulation,
+        limits,
     })
+}
+
+/// `[limits]`: each given value a whole number in 1..=2^53 (a float such as 1e9 is taken
+/// if it is whole); the others at their defaults.
+fn resolve_limits(spec: Option<&LimitsSpec>) -> Check<Limits> {
+    let mut limits = Limits::default();
+    let Some(spec) = spec else {
+        return Ok(limits);
+    };
+    for which in Limit::ALL {
+        let Some(v) = spec.get(which) else { continue };
+        let key = format!("limits.{}", which.name());
+        super::rules::positive(&key, v)?;
+        if v.fract() != 0.0 || v > MAX_LIMIT as f64 {
+            return fail(
+                key,
+                Problem::Expected {
+                    expected: format!("a whole number from 1 to {MAX_LIMIT}"),
+                    got: crate::table::fmt_exact(v),
+                },
+            );
+        }
+        *limits.get_mut(which) = v as u64;
+    }
+    Ok(limits)
 }
