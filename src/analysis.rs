@@ -67,35 +67,3 @@ pub fn formulation_label(params: &ArmParams) -> String {
         .unwrap_or("custom formulation")
         .to_string()
 }
-
-/// Central finite difference of the eigenvalue of A + B K nearest `lambda` with respect to
-/// K[input, state]: the independent check shown beside each analytic sensitivity `s`. The
-/// step moves the pole by about 1e-3·|λ| (h = 1e-3·|λ|/|s|, at least 1e-9·max(1, |k|)):
-/// eigenvalues carry round-off of order ε‖A‖κ, which in SI units (‖A‖ ~ ω_max²) swamps a
-/// step of 1e-6·|k|; with this step the check is good to ~1e-3 relative in any units.
-pub fn finite_difference(
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    k: &DMatrix<f64>,
-    lambda: C64,
-    input: usize,
-    state: usize,
-    analytic: C64,
-) -> Result<C64, ModelError> {
-    let floor = 1e-9 * k[(input, state)].abs().max(1.0);
-    let h = if analytic.norm() > 0.0 {
-        (1e-3 * lambda.norm().max(1e-12) / analytic.norm()).max(floor)
-    } else {
-        1e-6 * k[(input, state)].abs().max(1.0)
-    };
-    let near = |delta: f64| -> Result<C64, ModelError> {
-        let mut kk = k.clone();
-        kk[(input, state)] += delta;
-        let vals = linalg::eigenvalues(&(a + b * &kk))?;
-        Ok(vals
-            .into_iter()
-            .min_by(|x, y| (x - lambda).norm().total_cmp(&(y - lambda).norm()))
-            .unwrap_or(lambda))
-    };
-    Ok((near(h)? - near(-h)?) / (2.0 * h))
-}

@@ -74,6 +74,17 @@ pub enum Problem {
         /// The value given.
         value: f64,
     },
+    /// A quantity derived from the given values is not a usable number: it overflows to
+    /// ±inf, is NaN, or underflows to 0 where it must be positive.
+    #[error("{what} = {value}: {why}")]
+    Derived {
+        /// The quantity and how it is computed, e.g. `EI = E·π(D⁴−d⁴)/64`.
+        what: String,
+        /// The value it came out as.
+        value: f64,
+        /// "too large (overflows)", "too small (underflows to 0)" or "not a number".
+        why: &'static str,
+    },
     /// A whole number outside its range.
     #[error("must be {range} (got {value})")]
     OutOfRange {

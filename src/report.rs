@@ -5,12 +5,11 @@
 //! `study`. Columns, names and units are listed in the README ("Tables"). Poles in rad/s
 //! (nondimensional: units of w_d); gains in the scenario's units.
 
-use crate::analysis::{self, ArmAnalysis};
+use crate::analysis::ArmAnalysis;
 use crate::design::bandwidth::Bandwidth;
 use crate::design::failure::FailureCase;
 use crate::design::sensitivity::ClosedLoop;
-use crate::design::{self, Method};
-use crate::error::ModelError;
+use crate::design::{self, DesignError, Method};
 use crate::linalg::{self, C64};
 use crate::study::sweep::{FormulationResult, SweepPoint};
 use crate::table::{Cell, JsonLayout, Table};
@@ -86,16 +85,19 @@ pub struct Loop<'a> {
 }
 
 /// Pole sensitivities ∂λ/∂k for `poles` (0-based) × `gains` ((input, state), 0-based): the
-/// pole, the gain name, the analytic value, and (with `check`) the central finite
-/// difference beside it (empty without). JSON: `{"entries": [{pole, pole_re, pole_im,
-/// gain, re, im, fd_re, fd_im}, …]}`.
+/// pole, the gain name, the analytic value, and (with `check`) the finite-difference check
+/// beside it (empty without): `fd_re`, `fd_im` (Richardson-extrapolated central differences
+/// with a step chosen per entry, [`ClosedLoop::finite_difference`]), `fd_err` (the check's
+/// own estimated relative error), `fd_rel_err` (|fd − analytic| / max(|analytic|, |fd|)) and
+/// `fd_ok` (well conditioned, `fd_err` ≤ 1e-7, and agreeing to 1e-6). JSON: `{"entries":
+/// [{pole, pole_re, pole_im, gain, re, im, fd_re, fd_im, fd_err, fd_rel_err, fd_ok}, …]}`.
 pub fn sensitivity_table(
     of: Of,
     l: &Loop,
     poles: &[usize],
     gains: &[(usize, usize)],
     check: bool,
-) -> Result<Table, ModelError> {
+) -> Result<Table, DesignError> {
     let mut t = Table::new(
         of.title("pole sensitivities d(lambda)/dk"),
         &[
@@ -107,36 +109,45 @@ pub fn sensitivity_table(
             ("im", ""),
             ("fd_re", ""),
             ("fd_im", ""),
+            ("fd_err", ""),
+            ("fd_rel_err", ""),
+            ("fd_ok", ""),
         ],
     )
     .with_layout(JsonLayout::Records { key: "entries" });
     of.meta(&mut t);
-    for e in l.closed.table(poles, gains) {
-        let (i, j) = design::parse_gain_name(&e.gain).unwrap_or((0, 0));
-        let (fr, fi) = if check {
-            let fd = analysis::finite_difference(
-                l.a,
-                l.b,
-                l.k,
-                C64::new(e.pole_re, e.pole_im),
-                i,
-                j,
-                C64::new(e.re, e.im),
-            )?;
-            (Cell::Num(fd.re), Cell::Num(fd.im))
-        } else {
-            (Cell::Empty, Cell::Empty)
-        };
-        t.rows.push(vec![
-            Cell::Int(e.pole as i64),
-            Cell::Num(e.pole_re),
-            Cell::Num(e.pole_im),
-            Cell::Text(e.gain),
-            Cell::Num(e.re),
-            Cell::Num(e.im),
-            fr,
-            fi,
-        ]);
+    for &p in poles {
+        for e in l.closed.table(&[p], gains) {
+            let (i, j) = design::parse_gain_name(&e.gain).unwrap_or((0, 0));
+            let fd = if check {
+                let c = l.closed.finite_difference(l.a, l.b, l.k, p, i, j)?;
+                [
+                    Cell::Num(c.value.re),
+                    Cell::Num(c.value.im),
+                    Cell::Num(c.error),
+                    Cell::Num(c.rel_diff),
+                    Cell::Flag(c.ok()),
+                ]
+            } else {
+                [
+                    Cell::Empty,
+                    Cell::Empty,
+                    Cell::Empty,
+                    Cell::Empty,
+                    Cell::Empty,
+                ]
+            };
+            let mut row = vec![
+                Cell::Int(e.pole as i64),
+                Cell::Num(e.pole_re),
+                Cell::Num(e.pole_im),
+                Cell::Text(e.gain),
+                Cell::Num(e.re),
+                Cell::Num(e.im),
+            ];
+            row.extend(fd);
+            t.rows.push(row);
+        }
     }
     Ok(t)
 }

@@ -6,6 +6,23 @@
 
 use serde_json::{Map, Value};
 
+/// A table holding NaN or an infinite number, which no command prints.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error(
+    "{table}: column {column}, row {row} is {value}, not a finite number: the computation \
+     overflowed or lost all precision; nothing was written"
+)]
+pub struct NonFinite {
+    /// The table's title.
+    pub table: String,
+    /// The column's name.
+    pub column: String,
+    /// The row, 1-based.
+    pub row: usize,
+    /// The value (NaN, inf or -inf).
+    pub value: f64,
+}
+
 /// One cell.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Cell {
@@ -191,6 +208,34 @@ impl Table {
     /// Set a top-level JSON field.
     pub fn set_meta(&mut self, key: &str, value: impl Into<Value>) {
         self.meta.insert(key.to_string(), value.into());
+    }
+
+    /// The first number cell that is NaN or infinite, as (row, column) 0-based with its
+    /// value: no command prints one (the CLI's output guard, the workbench's panes).
+    pub fn first_non_finite(&self) -> Option<(usize, usize, f64)> {
+        self.rows.iter().enumerate().find_map(|(r, row)| {
+            row.iter().enumerate().find_map(|(c, cell)| match cell {
+                Cell::Num(x) if !x.is_finite() => Some((r, c, *x)),
+                _ => None,
+            })
+        })
+    }
+
+    /// Every number cell finite, else [`NonFinite`] naming the table, column and row.
+    pub fn check_finite(&self) -> Result<(), NonFinite> {
+        match self.first_non_finite() {
+            None => Ok(()),
+            Some((r, c, value)) => Err(NonFinite {
+                table: self.title.clone(),
+                column: self
+                    .columns
+                    .get(c)
+                    .map(|c| c.name.clone())
+                    .unwrap_or_default(),
+                row: r + 1,
+                value,
+            }),
+        }
     }
 
     /// Position of the column named `name`.

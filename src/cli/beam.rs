@@ -22,8 +22,12 @@ pub fn beam_command(input: &Input, mode_shapes: bool, format: Format) -> Result<
     if mode_shapes {
         beam::add_mode_shapes(&mut t, &shapes);
     }
+    super::finite_table(&t)?;
+    for (i, sh) in shapes.iter().enumerate() {
+        super::finite_table(&beam::shape_table(sh, i))?;
+    }
     match format {
-        Format::Json => Ok(render(&t, format)),
+        Format::Json => render(&t, format),
         Format::Csv => {
             let mut out = t.to_csv();
             for (i, sh) in shapes.iter().enumerate() {
@@ -168,5 +172,5 @@ pub fn taper_command(a: &TaperArgs) -> Result<String, CliError> {
         }
     };
     t.layout = JsonLayout::Value(value);
-    Ok(render(&t, a.format))
+    render(&t, a.format)
 }

@@ -188,7 +188,7 @@ pub fn check(input: &Input, format: Format) -> Result<String, CliError> {
         });
     }
     t.layout = JsonLayout::Value(json);
-    Ok(render(&t, format))
+    render(&t, format)
 }
 
 /// The kind of a resolved input, as named in files ("none" without one).

@@ -110,7 +110,7 @@ pub fn sensitivity(
         k: &k,
     };
     let t = report::sensitivity_table(of(input), &l, &poles, &gains, true)?;
-    Ok(render(&t, format))
+    render(&t, format)
 }
 
 /// The most points a sweep computes (each one eigen-decomposition; 10⁶ take ~20 s).
@@ -144,10 +144,7 @@ pub fn sweep(
     let values = sweep::linspace(from, to, steps);
     let cancel = AtomicBool::new(false);
     let points = sweep::sweep_key(&input.scenario, param, &values, &mut |_, _| {}, &cancel)?;
-    Ok(render(
-        &report::locus_table(of(input), param, &points),
-        format,
-    ))
+    render(&report::locus_table(of(input), param, &points), format)
 }
 
 /// `flexarm bandwidth`: the thesis's arm bandwidth (sec. 4.3) for grg / rigid-diagonal.
@@ -160,7 +157,7 @@ pub fn bandwidth(input: &Input, threshold: f64, format: Format) -> Result<String
     };
     let cancel = AtomicBool::new(false);
     let b = bandwidth::bandwidth(&a.arm, &a.linear, &s.control, opts, &mut |_, _| {}, &cancel)?;
-    Ok(render(&report::bandwidth_table(of(input), &b), format))
+    render(&report::bandwidth_table(of(input), &b), format)
 }
 
 /// `flexarm failures`: each cross-joint gain cut alone and all together (thesis 6.6).
@@ -168,12 +165,12 @@ pub fn failures(input: &Input, format: Format) -> Result<String, CliError> {
     let a = input.arm()?;
     let k = controller_gains(input, &a)?;
     let cases = failure::failure_analysis(&a.linear.a, &a.linear.b, &k)?;
-    Ok(render(&report::failures_table(of(input), &cases), format))
+    render(&report::failures_table(of(input), &cases), format)
 }
 
 /// `flexarm compare`: the same controller in the 1974 and the consistent formulation.
 pub fn compare(input: &Input, format: Format) -> Result<String, CliError> {
     input.arm()?;
     let results = sweep::compare_formulations(&input.scenario)?;
-    Ok(render(&report::compare_table(of(input), &results), format))
+    render(&report::compare_table(of(input), &results), format)
 }

@@ -273,6 +273,9 @@ pub enum CliError {
     /// A study failed at some point (exit 1; a rule broken by a study value is exit 2).
     #[error(transparent)]
     Study(crate::study::StudyError),
+    /// A computed table holds NaN or an infinite number (exit 1): nothing is printed.
+    #[error(transparent)]
+    NonFinite(#[from] crate::table::NonFinite),
     /// Output could not be written (exit 1).
     #[error(transparent)]
     Write(#[from] crate::io::WriteError),
@@ -300,6 +303,7 @@ impl CliError {
             | CliError::Sim(_)
             | CliError::Beam(_)
             | CliError::Study(_)
+            | CliError::NonFinite(_)
             | CliError::Write(_) => 1,
         }
     }
@@ -443,12 +447,20 @@ pub fn execute(cmd: &Command) -> Result<(String, Option<PathBuf>), CliError> {
 }
 
 /// A table in the chosen format (the same renderings the workbench exports).
-pub fn render(t: &Table, format: Format) -> String {
-    match format {
+/// Fails with [`CliError::NonFinite`] (the output guard) when a number cell is not finite.
+pub fn render(t: &Table, format: Format) -> Result<String, CliError> {
+    finite_table(t)?;
+    Ok(match format {
         Format::Text => t.to_text(),
         Format::Csv => t.to_csv(),
         Format::Json => t.to_json_string(),
-    }
+    })
+}
+
+/// The output guard: every number cell of `t` finite, else [`CliError::NonFinite`] naming
+/// the table, column and row.
+pub fn finite_table(t: &Table) -> Result<(), CliError> {
+    Ok(t.check_finite()?)
 }
 
 /// `flexarm poles`.
@@ -468,7 +480,7 @@ pub fn poles(input: &Input, which: Option<Loop>, format: Format) -> Result<Strin
         which,
         &analysis::formulation_label(&a.params),
     );
-    Ok(render(&t, format))
+    render(&t, format)
 }
 
 /// `flexarm gains`: the 2 × n matrix in the scenario's units.
@@ -479,8 +491,5 @@ pub fn gains(input: &Input, format: Format) -> Result<String, CliError> {
         name: &s.name,
         units: s.units,
     };
-    Ok(render(
-        &report::gains_table(of, s.control.method(), &a),
-        format,
-    ))
+    render(&report::gains_table(of, s.control.method(), &a), format)
 }

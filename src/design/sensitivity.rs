@@ -196,3 +196,204 @@ pub fn what_if(
     }
     Ok(out)
 }
+
+/// The relative accuracy an entry's finite difference must reach for the entry to count as
+/// well conditioned (its estimated error ≤ this × |value|).
+pub const FD_TRUST: f64 = 1e-7;
+
+/// The agreement asked of a well-conditioned entry: |fd − analytic| ≤ this × |analytic|.
+pub const FD_AGREE: f64 = 1e-6;
+
+/// A finite-difference check of one sensitivity ∂λ_p/∂k[input, state] (pole units per gain
+/// unit), computed from eigenvalues alone.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FdCheck {
+    /// The extrapolated central difference (real for a pole that is real and stays real).
+    pub value: C64,
+    /// Its estimated error relative to max(|value|, |analytic|), capped at 1 (no digits):
+    /// the Richardson tableau's change at the kept entry plus the eigenvalue round-off
+    /// 4ε‖A+BK‖κ_p (balanced norm) divided by the step used.
+    pub error: f64,
+    /// |value − analytic| / max(|analytic|, |value|) (0 when both are 0; at most 2).
+    pub rel_diff: f64,
+    /// The first (largest) gain step, in gain units.
+    pub step: f64,
+    /// Well conditioned: `error` ≤ [`FD_TRUST`], so the check can verify the analytic value.
+    pub conditioned: bool,
+}
+
+impl FdCheck {
+    /// Well conditioned and agreeing with the analytic value to [`FD_AGREE`].
+    pub fn ok(&self) -> bool {
+        self.conditioned && self.rel_diff <= FD_AGREE
+    }
+}
+
+/// The closed-loop eigenvalue of a perturbed loop that continues `lambda`: the nearest one
+/// (among the real ones when `real`), with the distance from it to the nearest other
+/// eigenvalue. None when a real pole has no real continuation (it turned complex).
+fn track(vals: &[C64], lambda: C64, real: bool) -> Option<(C64, f64)> {
+    let (idx, mu) = vals
+        .iter()
+        .copied()
+        .enumerate()
+        .filter(|(_, z)| !real || z.im == 0.0)
+        .min_by(|(_, x), (_, y)| (x - lambda).norm().total_cmp(&(y - lambda).norm()))?;
+    let other = vals
+        .iter()
+        .enumerate()
+        .filter(|&(i, _)| i != idx)
+        .map(|(_, z)| (z - mu).norm())
+        .fold(f64::INFINITY, f64::min);
+    Some((mu, other))
+}
+
+impl ClosedLoop {
+    /// Distance from pole `p` (0-based) to the nearest other closed-loop pole (∞ alone).
+    pub fn gap(&self, p: usize) -> f64 {
+        let z = self.eigen.values[p];
+        self.eigen
+            .values
+            .iter()
+            .enumerate()
+            .filter(|&(i, _)| i != p)
+            .map(|(_, w)| (w - z).norm())
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Finite-difference check of ∂λ_pole/∂k[input, state] (0-based) from the eigenvalues of
+    /// A + B (K ± h e_input e_stateᵀ) alone (`a`, `b`, `k` the matrices this loop was built
+    /// from). The step is chosen per entry: at most half the gain (absolute floor 1e-3 of the
+    /// largest gain, or 1 without gains) and at most 1/8 of the gain change at which pole p
+    /// would meet another pole q moving at its own first-order rate,
+    /// |λ_p − λ_q| / |∂λ_p/∂k − ∂λ_q/∂k|, so the Taylor series of λ_p(k) converges fast over
+    /// the step; then shrunk (÷4) until the perturbed pole — tracked to the nearest perturbed
+    /// eigenvalue, a real pole among the real ones — moves by at most 1/8 of its gap and stays
+    /// at least half the gap from every other eigenvalue. Central differences at h, h/2, …,
+    /// h/512 are Richardson-extrapolated (Ridders' tableau, error ∝ h², h⁴, …); the entry with
+    /// the smallest tableau change is kept.
+    pub fn finite_difference(
+        &self,
+        a: &DMatrix<f64>,
+        b: &DMatrix<f64>,
+        k: &DMatrix<f64>,
+        pole: usize,
+        input: usize,
+        state: usize,
+    ) -> Result<FdCheck, DesignError> {
+        let n = self.eigen.values.len();
+        if pole >= n {
+            return Err(DesignError::NoSuchPoleIndex { index: pole });
+        }
+        if input >= k.nrows() || state >= k.ncols() {
+            return Err(DesignError::NoSuchGain { input, state });
+        }
+        let lambda = self.eigen.values[pole];
+        let real = lambda.im == 0.0;
+        let analytic = self.sensitivity(pole, input, state);
+        let gap = self.gap(pole);
+        let radius = self
+            .eigen
+            .values
+            .iter()
+            .fold(0.0f64, |m, z| m.max(z.norm()));
+        let gap = if gap.is_finite() {
+            gap
+        } else {
+            radius.max(1.0)
+        };
+        // Gain change at which pole p would meet pole q, both moving at first-order rates.
+        let mut h_meet = f64::INFINITY;
+        for q in (0..n).filter(|&q| q != pole) {
+            let ds = (analytic - self.sensitivity(q, input, state)).norm();
+            if ds > 0.0 {
+                h_meet = h_meet.min((self.eigen.values[q] - lambda).norm() / ds);
+            }
+        }
+        let kmax = k.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let floor = if kmax > 0.0 { 1e-3 * kmax } else { 1.0 };
+        let mut h = (0.5 * k[(input, state)].abs().max(floor)).min(h_meet / 8.0);
+        let a_cl = a + b * k;
+        let near = |delta: f64| -> Result<Option<(C64, f64)>, DesignError> {
+            let mut m = a_cl.clone();
+            for r in 0..m.nrows() {
+                m[(r, state)] += b[(r, input)] * delta;
+            }
+            Ok(track(&linalg::eigenvalues(&m)?, lambda, real))
+        };
+        // Shrink until the pole's shift is well inside its gap and tracking is unambiguous.
+        let mut accepted = false;
+        for _ in 0..60 {
+            let ok = |t: Option<(C64, f64)>| {
+                t.is_some_and(|(mu, other)| (mu - lambda).norm() <= gap / 8.0 && other >= gap / 2.0)
+            };
+            if ok(near(h)?) && ok(near(-h)?) {
+                accepted = true;
+                break;
+            }
+            h /= 4.0;
+        }
+        // Ridders: central differences at h / 2^i, extrapolated in h².
+        const LEVELS: usize = 10;
+        let mut tab = [[C64::new(0.0, 0.0); LEVELS]; LEVELS];
+        let mut best = C64::new(0.0, 0.0);
+        let mut best_err = f64::INFINITY;
+        let mut best_h = h;
+        let mut hi = h;
+        for i in 0..LEVELS {
+            let (Some((p, _)), Some((m, _))) = (near(hi)?, near(-hi)?) else {
+                break;
+            };
+            tab[i][0] = (p - m) / (2.0 * hi);
+            if i == 0 {
+                best = tab[0][0];
+                best_h = hi;
+            }
+            let mut f = 1.0;
+            for j in 1..=i {
+                f *= 4.0;
+                tab[i][j] = (tab[i][j - 1] * f - tab[i - 1][j - 1]) / (f - 1.0);
+                let e = (tab[i][j] - tab[i][j - 1])
+                    .norm()
+                    .max((tab[i][j] - tab[i - 1][j - 1]).norm());
+                if e <= best_err {
+                    best_err = e;
+                    best = tab[i][j];
+                    best_h = hi;
+                }
+            }
+            if i > 0 && (tab[i][i] - tab[i - 1][i - 1]).norm() >= 2.0 * best_err {
+                break;
+            }
+            hi /= 2.0;
+        }
+        if real {
+            best.im = 0.0;
+        }
+        // Round-off of an eigenvalue (ε ‖A+BK‖ κ_p, balanced norm) over the step used.
+        let d = linalg::balance(&a_cl);
+        let norm = linalg::scaled(&a_cl, &d).norm();
+        let kappa = self.condition.get(pole).copied().unwrap_or(f64::INFINITY);
+        let noise = 4.0 * f64::EPSILON * norm * kappa / best_h;
+        let denom = analytic.norm().max(best.norm());
+        let error = if accepted && denom > 0.0 {
+            ((best_err + noise) / denom).min(1.0)
+        } else {
+            1.0
+        };
+        // NaN (an infinite tableau change) reads as "no digits".
+        let error = if error.is_nan() { 1.0 } else { error };
+        let rel_diff = if denom > 0.0 {
+            (best - analytic).norm() / denom
+        } else {
+            0.0
+        };
+        Ok(FdCheck {
+            value: best + C64::new(0.0, 0.0),
+            error,
+            rel_diff,
+            step: h,
+            conditioned: error <= FD_TRUST,
+        })
+    }
+}

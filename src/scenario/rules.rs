@@ -106,3 +106,25 @@ pub fn conflict<T>(key: &str, advice: impl Into<String>) -> Check<T> {
         },
     )
 }
+
+/// A quantity derived at `key` from the given values: finite, and > 0 when `positive`;
+/// otherwise the [`Problem::Derived`] naming `what` (the quantity and its formula).
+pub fn derived(key: &str, what: &str, v: f64, positive: bool) -> Check<f64> {
+    let why = if v.is_nan() {
+        "not a number: the inputs are too extreme to compute it"
+    } else if v.is_infinite() {
+        "too large: it overflows a 64-bit float; use smaller values or other units"
+    } else if positive && v <= 0.0 {
+        "too small: it underflows to 0 in a 64-bit float; use larger values or other units"
+    } else {
+        return Ok(v);
+    };
+    fail(
+        key,
+        Problem::Derived {
+            what: what.to_string(),
+            value: v,
+            why,
+        },
+    )
+}

@@ -47,6 +47,9 @@ pub enum TuiError {
     /// A file could not be written.
     #[error(transparent)]
     Write(#[from] WriteError),
+    /// A table to export holds NaN or an infinite number.
+    #[error(transparent)]
+    NonFinite(#[from] crate::table::NonFinite),
     /// A command with the wrong arguments.
     #[error("usage: {command} {usage}")]
     Usage {

@@ -5,7 +5,6 @@
 
 use super::error::TuiError;
 use crate::design::sensitivity::ClosedLoop;
-use crate::error::ModelError;
 use crate::linalg::C64;
 use crate::report;
 use crate::scenario::Scenario;
@@ -51,7 +50,7 @@ impl SensData {
     /// The sensitivity table of one pole (0-based) against every nonzero gain, with the
     /// finite-difference check when `check` (the same table as `flexarm sensitivity
     /// --poles N`).
-    pub fn table(&self, pole: usize, check: bool) -> Result<Table, ModelError> {
+    pub fn table(&self, pole: usize, check: bool) -> Result<Table, crate::design::DesignError> {
         let (a, b, k) = &self.abk;
         let l = report::Loop {
             closed: &self.closed,

@@ -3,9 +3,13 @@
 //! with its overrides applied.
 
 use crate::error::Problem;
+use crate::model::arm::modes::LinkModes;
 use crate::model::arm::{ArmParams, Formulation, LinkParams, PayloadParams};
-use crate::scenario::rules::{Check, conflict, fail, finite, missing, non_negative, positive};
+use crate::scenario::rules::{
+    Check, conflict, derived, fail, finite, missing, non_negative, positive,
+};
 use crate::scenario::types::{ArmSpec, FormulationSpec, LinkSpec, Preset};
+use crate::units::derived_groups;
 use crate::units::{Dim, UnitSystem};
 
 /// Check `[arm]` and build its parameters.
@@ -53,7 +57,7 @@ pub fn resolve_arm(arm: &ArmSpec, units: UnitSystem) -> Check<ArmParams> {
         resolve_link("arm.links[0]", &arm.links[0], units)?,
         resolve_link("arm.links[1]", &arm.links[1], units)?,
     ];
-    Ok(ArmParams {
+    let params = ArmParams {
         links,
         modes_per_link: arm.modes_per_link,
         joint_mass: joint_mass * f(Dim::Mass),
@@ -64,7 +68,9 @@ pub fn resolve_arm(arm: &ArmSpec, units: UnitSystem) -> Check<ArmParams> {
         theta2: theta2.to_radians(),
         formulation: formulation(&arm.formulation),
         modal_damping,
-    })
+    };
+    check_derived(&params)?;
+    Ok(params)
 }
 
 /// The preset with the three switches applied over it.
@@ -127,11 +133,27 @@ fn resolve_link(key: &str, l: &LinkSpec, units: UnitSystem) -> Check<LinkParams>
         }
         None => 0.0,
     };
+    let length = derived(
+        &k("length"),
+        "the length in internal units",
+        length * u(Dim::Length),
+        true,
+    )?;
     let (ei, mu) = if direct {
         match (l.ei, l.mass_per_length) {
             (Some(ei), Some(mu)) => (
-                positive(&k("ei"), ei)? * u(Dim::Stiffness),
-                positive(&k("mass_per_length"), mu)? * u(Dim::MassPerLength),
+                derived(
+                    &k("ei"),
+                    "EI in internal units",
+                    positive(&k("ei"), ei)? * u(Dim::Stiffness),
+                    true,
+                )?,
+                derived(
+                    &k("mass_per_length"),
+                    "mass_per_length in internal units",
+                    positive(&k("mass_per_length"), mu)? * u(Dim::MassPerLength),
+                    true,
+                )?,
             ),
             (None, _) => return missing(&k("ei"), "needed with mass_per_length"),
             (_, None) => return missing(&k("mass_per_length"), "needed with ei"),
@@ -155,22 +177,123 @@ fn resolve_link(key: &str, l: &LinkSpec, units: UnitSystem) -> Check<LinkParams>
         let (o, i) = (o * u(Dim::Length), inner * u(Dim::Length));
         let (e, rho) = (e * u(Dim::Stress), rho * u(Dim::Density));
         let pi = std::f64::consts::PI;
+        // The section's key: the outer diameter, or the inner one when the difference of
+        // powers cancels to 0 because the two are too close.
+        let (q4, q2) = (o.powi(4) - i.powi(4), o * o - i * i);
+        let sect = |q: f64| {
+            if q == 0.0 && i > 0.0 && o.is_finite() && o > 0.0 {
+                k("inner_diameter")
+            } else {
+                k("outer_diameter")
+            }
+        };
+        let ei_key = if q4.is_finite() && q4 > 0.0 {
+            k("youngs_modulus")
+        } else {
+            sect(q4)
+        };
+        let mu_key = if q2.is_finite() && q2 > 0.0 {
+            k("density")
+        } else {
+            sect(q2)
+        };
         (
-            e * pi * (o.powi(4) - i.powi(4)) / 64.0,
-            rho * pi * (o * o - i * i) / 4.0,
+            derived(&ei_key, "EI = E·π(D⁴−d⁴)/64", e * pi * q4 / 64.0, true)?,
+            derived(&mu_key, "μ = ρ·π(D²−d²)/4", rho * pi * q2 / 4.0, true)?,
         )
     };
     let section_radius2 = match outer {
         Some(o) => {
             let (re, ri) = (0.5 * o * u(Dim::Length), 0.5 * inner * u(Dim::Length));
-            (re * re + ri * ri) / 4.0
+            derived(
+                &k("outer_diameter"),
+                "the section term (r_e² + r_i²)/4",
+                (re * re + ri * ri) / 4.0,
+                false,
+            )?
         }
         None => 0.0,
     };
-    Ok(LinkParams {
-        length: length * u(Dim::Length),
+    let link = LinkParams {
+        length,
         ei,
         mass_per_length: mu,
         section_radius2,
-    })
+    };
+    derived(&k("length"), "the link mass m = μ·l", link.mass(), true)?;
+    derived(
+        &k("length"),
+        "the root inertia m((r_e² + r_i²)/4 + l²/3)",
+        link.root_inertia(),
+        true,
+    )?;
+    Ok(link)
+}
+
+/// Every derived quantity of a resolved arm the model uses is a finite number (and > 0
+/// where it must be): per link the assumed modes' λ_r = X_r/l, tip values and slopes, ∫φ
+/// and ∫xφ, modal stiffnesses EI l λ⁴; the payload's tip inertia; the nondimensional groups
+/// of Table 4.2 and the scales (EI1, l, μ, w_d). Located at the key that makes each one.
+fn check_derived(p: &ArmParams) -> Check {
+    for (li, l) in p.links.iter().enumerate() {
+        let key = format!("arm.links[{li}].length");
+        let m = LinkModes::new(
+            l.length,
+            l.ei,
+            l.mass_per_length,
+            p.modes_per_link,
+            p.formulation.mode_roots,
+        );
+        for (r, mode) in m.modes.iter().enumerate() {
+            let n = r + 1;
+            derived(&key, &format!("mode {n}'s λ = X/l"), mode.lambda, true)?;
+            derived(&key, &format!("mode {n}'s tip value φ(l)"), m.tip[r], false)?;
+            derived(
+                &key,
+                &format!("mode {n}'s tip slope φ'(l)"),
+                m.slope[r],
+                false,
+            )?;
+            derived(&key, &format!("mode {n}'s μ∫φ dx"), m.nq[r], false)?;
+            derived(&key, &format!("mode {n}'s μ∫xφ dx"), m.nw[r], false)?;
+            let kw_key = format!("arm.links[{li}].ei");
+            derived(
+                &kw_key,
+                &format!("mode {n}'s modal stiffness EI·l·λ⁴"),
+                m.kw[r],
+                true,
+            )?;
+        }
+    }
+    derived(
+        "arm.payload",
+        "the payload's tip inertia m_p(l_p/2)² + J",
+        p.payload.tip_inertia(),
+        false,
+    )?;
+    for (name, v) in derived_groups(p) {
+        let positive = matches!(
+            name,
+            "EI1" | "l" | "mu" | "w_d [rad/s]" | "T_d = 2 pi/w_d [s]"
+        );
+        let key = group_key(name);
+        derived(key, &format!("the derived group {name}"), v, positive)?;
+    }
+    Ok(())
+}
+
+/// The key a Table 4.2 group is made from (the section for the shared scales).
+fn group_key(name: &str) -> &'static str {
+    match name {
+        "EI2/EI1" => "arm.links[1]",
+        "l1/l" | "mu1/mu" => "arm.links[0]",
+        "l2/l" | "mu2/mu" => "arm.links[1]",
+        "lp/l" => "arm.payload.length",
+        "mp/(mu l)" => "arm.payload.mass",
+        "mj/(mu l)" => "arm.joint_mass",
+        "Jp/(mu l^3)" => "arm.payload.inertia",
+        "Jm/(mu l^3)" => "arm.motor_inertia",
+        "g mu l^3/EI1" => "arm.gravity",
+        _ => "arm.links",
+    }
 }

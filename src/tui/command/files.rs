@@ -23,6 +23,7 @@ pub fn export(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
     let t = app.table(pane).ok_or_else(|| TuiError::EmptyTable {
         name: table.to_string(),
     })?;
+    t.check_finite()?;
     let text = if path.ends_with(".json") {
         t.to_json_string()
     } else if path.ends_with(".txt") {

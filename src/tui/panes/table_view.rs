@@ -7,7 +7,7 @@ use crate::tui::app::App;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Rect};
 use ratatui::style::{Modifier, Style};
-use ratatui::widgets::{Cell, Row, TableState};
+use ratatui::widgets::{Cell, Paragraph, Row, TableState, Wrap};
 
 /// How to show a table: title, column widths in characters, selected row.
 pub struct View<'a> {
@@ -26,6 +26,16 @@ pub fn render_table(app: &App, f: &mut Frame, area: Rect, focused: bool, t: &Tab
         widths,
         selected,
     } = view;
+    // The output guard: a table with NaN or inf shows why instead of the numbers.
+    if let Err(e) = t.check_finite() {
+        f.render_widget(
+            Paragraph::new(e.to_string())
+                .wrap(Wrap { trim: true })
+                .block(block(app, title, focused)),
+            area,
+        );
+        return;
+    }
     let header = Row::new(
         t.columns
             .iter()
