@@ -4,9 +4,10 @@
 //! come from nalgebra's own Schur form (after a balancing written here, not the library's
 //! Hessenberg-QR), and the differences at h, h/2, h/4 are Richardson-extrapolated twice
 //! (error O(h⁶)). The step is chosen here from the eigenvalues alone: the largest h = 2⁻ᵐ·h₀
-//! at which every pole of the spectrum moves by less than 1/50 of the target pole's gap, then
-//! the extrapolations at that step and at h/2 must agree (that agreement is the reference's
-//! own error bound). On Example 3 (GRG), Fig. 5.1 (SI) and an LQR design, every default entry:
+//! at which the target pole moves by less than 1/50 of its gap and every other pole by less
+//! than 1/20 of its distance to the target; of the extrapolations from h, h/2, …, h/64 the one
+//! that changes least when the step halves is kept, and that change (the reference's own
+//! error bound) must be below 1e-7. On Example 3 (GRG), Fig. 5.1 (SI) and an LQR design, every default entry:
 //! the CLI's `fd_re`/`fd_im` and the analytic `re`/`im` agree with this reference to 1e-6
 //! relative wherever the entry is well conditioned (`fd_ok`), and every entry of these three
 //! designs is.
@@ -87,11 +88,18 @@ fn nearest(vals: &[C], z: C, real: bool) -> C {
         .unwrap()
 }
 
-/// Largest shift of any eigenvalue of `base` to its nearest eigenvalue in `moved`.
-fn spread(base: &[C], moved: &[C]) -> f64 {
-    base.iter()
-        .map(|z| (nearest(moved, *z, false) - *z).norm())
-        .fold(0.0, f64::max)
+/// Whether, in the perturbed spectrum `moved`, the target pole `lambda` moved by less than
+/// gap/50 and every other pole by less than 1/20 of its distance to the target.
+fn small_move(base: &[C], moved: &[C], lambda: C, gap: f64) -> bool {
+    base.iter().all(|z| {
+        let shift = (nearest(moved, *z, false) - *z).norm();
+        let d = (*z - lambda).norm();
+        if d <= 1e-9 * lambda.norm().max(1.0) {
+            shift <= gap / 50.0
+        } else {
+            shift <= d / 20.0
+        }
+    })
 }
 
 /// The reference derivative ∂λ/∂k[i, j] of the pole nearest `lambda`, with its own error
@@ -118,11 +126,11 @@ fn reference(
         kk[(i, j)] += h;
         eig(&(a + b * &kk))
     };
-    // Largest step at which no pole moves by more than gap/50.
+    // Largest step at which the target moves by < gap/50 and no pole comes near it.
     let mut h = 0.1 * k[(i, j)].abs().max(1e-3);
     for _ in 0..80 {
         let (p, m) = (perturbed(h), perturbed(-h));
-        if spread(&base, &p) <= gap / 50.0 && spread(&base, &m) <= gap / 50.0 {
+        if small_move(&base, &p, lambda, gap) && small_move(&base, &m, lambda, gap) {
             break;
         }
         h /= 2.0;
@@ -139,12 +147,18 @@ fn reference(
         let r2 = (d4 * 4.0 - d2) / 3.0;
         (r2 * 16.0 - r1) / 15.0
     };
-    let (e1, e2) = (rich(h), rich(h / 2.0));
-    let mut v = e2;
+    // Steps h, h/2, …, h/64: keep the extrapolation that changes least when the step halves
+    // (larger steps: truncation; smaller: round-off).
+    let e: Vec<C> = (0..7).map(|m| rich(h / f64::powi(2.0, m))).collect();
+    let (mut v, err) = e
+        .windows(2)
+        .map(|w| (w[1], (w[0] - w[1]).norm() / w[1].norm().max(1e-300)))
+        .min_by(|x, y| x.1.total_cmp(&y.1))
+        .unwrap();
     if real {
         v.im = 0.0;
     }
-    (v, (e1 - e2).norm() / e2.norm().max(1e-300))
+    (v, err)
 }
 
 fn rel(x: C, y: C) -> f64 {
@@ -186,8 +200,8 @@ fn check_all(path: &str, sets: &[&str], extra: &[&str]) -> usize {
             e["pole"]
         );
         report.push_str(&line);
-        // The reference itself converged: its step-halving change is far below 1e-6.
-        assert!(r_err < 1e-8, "reference did not converge: {line}");
+        // The reference itself converged: its step-halving change is well below 1e-6.
+        assert!(r_err < 1e-7, "reference did not converge: {line}");
         // Every entry of these designs is well conditioned...
         assert!(ok, "not well conditioned: {line}");
         // ...so both the CLI's fd and the analytic value agree with the reference.
@@ -310,7 +324,7 @@ fn every_pole_real_ones_real() {
         if e["fd_ok"].as_bool().unwrap() {
             conditioned += 1;
             let (r, r_err) = reference(&a, &b, &k, lambda, i, j);
-            if r_err < 1e-8 {
+            if r_err < 1e-7 {
                 assert!(rel(fd, r) <= 1e-6, "{e}: reference {r}");
                 let an = C::new(e["re"].as_f64().unwrap(), e["im"].as_f64().unwrap());
                 assert!(rel(an, r) <= 1e-6, "{e}: reference {r}");

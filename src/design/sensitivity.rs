@@ -201,6 +201,10 @@ pub fn what_if(
 /// well conditioned (its estimated error ≤ this × |value|).
 pub const FD_TRUST: f64 = 1e-7;
 
+/// The separation a pole needs for its entries to count as well conditioned: its eigenvalue
+/// round-off ε‖A+BK‖κ_p at most this × the distance to the nearest other pole.
+pub const FD_SEPARATION: f64 = 1e-8;
+
 /// The agreement asked of a well-conditioned entry: |fd − analytic| ≤ this × |analytic|.
 pub const FD_AGREE: f64 = 1e-6;
 
@@ -211,14 +215,16 @@ pub struct FdCheck {
     /// The extrapolated central difference (real for a pole that is real and stays real).
     pub value: C64,
     /// Its estimated error relative to max(|value|, |analytic|), capped at 1 (no digits):
-    /// the Richardson tableau's change at the kept entry plus the eigenvalue round-off
-    /// 4ε‖A+BK‖κ_p (balanced norm) divided by the step used.
+    /// the Richardson tableau's change at the kept entry (which grows with round-off once
+    /// the step is too small, where the tableau stops).
     pub error: f64,
     /// |value − analytic| / max(|analytic|, |value|) (0 when both are 0; at most 2).
     pub rel_diff: f64,
     /// The first (largest) gain step, in gain units.
     pub step: f64,
-    /// Well conditioned: `error` ≤ [`FD_TRUST`], so the check can verify the analytic value.
+    /// Well conditioned: the pole is separated (round-off ε‖A+BK‖κ_p ≤ [`FD_SEPARATION`] ×
+    /// its gap, balanced matrix and vectors) and `error` ≤ [`FD_TRUST`], so the check can
+    /// verify the analytic value to [`FD_AGREE`].
     pub conditioned: bool,
 }
 
@@ -338,7 +344,6 @@ impl ClosedLoop {
         let mut tab = [[C64::new(0.0, 0.0); LEVELS]; LEVELS];
         let mut best = C64::new(0.0, 0.0);
         let mut best_err = f64::INFINITY;
-        let mut best_h = h;
         let mut hi = h;
         for i in 0..LEVELS {
             let (Some((p, _)), Some((m, _))) = (near(hi)?, near(-hi)?) else {
@@ -347,7 +352,6 @@ impl ClosedLoop {
             tab[i][0] = (p - m) / (2.0 * hi);
             if i == 0 {
                 best = tab[0][0];
-                best_h = hi;
             }
             let mut f = 1.0;
             for j in 1..=i {
@@ -359,7 +363,6 @@ impl ClosedLoop {
                 if e <= best_err {
                     best_err = e;
                     best = tab[i][j];
-                    best_h = hi;
                 }
             }
             if i > 0 && (tab[i][i] - tab[i - 1][i - 1]).norm() >= 2.0 * best_err {
@@ -370,14 +373,18 @@ impl ClosedLoop {
         if real {
             best.im = 0.0;
         }
-        // Round-off of an eigenvalue (ε ‖A+BK‖ κ_p, balanced norm) over the step used.
+        // Round-off of the eigenvalue: ε ‖D⁻¹(A+BK)D‖ κ_p of the balanced matrix the
+        // eigenvalues are computed from (κ_p with the balanced vectors D w, D⁻¹ v).
         let d = linalg::balance(&a_cl);
         let norm = linalg::scaled(&a_cl, &d).norm();
-        let kappa = self.condition.get(pole).copied().unwrap_or(f64::INFINITY);
-        let noise = 4.0 * f64::EPSILON * norm * kappa / best_h;
+        let (v, w) = (self.eigen.right.column(pole), self.eigen.left.column(pole));
+        let vb: f64 = v.iter().zip(&d).map(|(x, s)| (x / *s).norm_sqr()).sum();
+        let wb: f64 = w.iter().zip(&d).map(|(x, s)| (x * *s).norm_sqr()).sum();
+        let roundoff = f64::EPSILON * norm * (vb * wb).sqrt() / w.dotc(&v).norm();
+        let separated = roundoff <= FD_SEPARATION * gap;
         let denom = analytic.norm().max(best.norm());
         let error = if accepted && denom > 0.0 {
-            ((best_err + noise) / denom).min(1.0)
+            (best_err / denom).min(1.0)
         } else {
             1.0
         };
@@ -393,7 +400,7 @@ impl ClosedLoop {
             error,
             rel_diff,
             step: h,
-            conditioned: error <= FD_TRUST,
+            conditioned: separated && error <= FD_TRUST,
         })
     }
 }
