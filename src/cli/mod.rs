@@ -21,6 +21,7 @@ pub mod beam;
 pub mod check;
 pub mod design;
 pub mod sim;
+pub mod stream;
 
 /// flexarm: a terminal workbench for modelling and controlling flexible robot arms.
 #[derive(Debug, Parser)]
@@ -221,6 +222,9 @@ pub enum FlagProblem {
     /// A bad `--set` argument.
     #[error(transparent)]
     Override(#[from] crate::error::OverrideError),
+    /// A count over one of the scenario's `[limits]`.
+    #[error(transparent)]
+    OverLimit(#[from] crate::limits::OverLimit),
 }
 
 /// Why a command failed; [`CliError::exit_code`] says 2 (the input is wrong) or 1 (the
@@ -375,7 +379,9 @@ pub fn finite_flag(flag: &'static str, value: f64) -> Result<f64, CliError> {
     }
 }
 
-/// Run a non-interactive command; returns (output text, --out path).
+/// Run a non-interactive command; returns (output text, --out path). Commands that stream
+/// (`simulate` as CSV, `sweep`) write their output themselves as they compute it and
+/// return empty text without a path.
 pub fn execute(cmd: &Command) -> Result<(String, Option<PathBuf>), CliError> {
     let out = |c: &Common| c.out.clone();
     match cmd {
@@ -406,10 +412,15 @@ pub fn execute(cmd: &Command) -> Result<(String, Option<PathBuf>), CliError> {
             let from = finite_flag("--from", *from)?;
             let to = finite_flag("--to", *to)?;
             let input = load_common(c)?;
-            Ok((
-                design::sweep(&input, param, from, to, *steps, c.format)?,
-                out(c),
-            ))
+            let range = design::SweepRange {
+                param,
+                from,
+                to,
+                steps: *steps,
+            };
+            // Streamed like simulate's CSV.
+            design::sweep_command(&input, &range, c.format, c.out.as_deref())?;
+            Ok((String::new(), None))
         }
         Command::Bandwidth {
             common: c,
@@ -431,7 +442,8 @@ pub fn execute(cmd: &Command) -> Result<(String, Option<PathBuf>), CliError> {
             out(c),
         )),
         Command::Taper(a) => Ok((beam::taper_command(a)?, None)),
-        Command::Simulate(a) => Ok((sim::simulate_command(a)?, a.out.clone())),
+        // Streamed: written while computed (to stdout or --out), nothing left to return.
+        Command::Simulate(a) => sim::execute(a),
         Command::Completions { shell } => {
             use clap::CommandFactory;
             let mut buf = Vec::new();

@@ -117,8 +117,9 @@ impl Document {
         Ok(Loaded { scenario, resolved })
     }
 
-    /// Locate a problem at `key`: at the override that set it, or in the text.
-    fn place(&self, key: String, problem: Problem) -> ScenarioError {
+    /// Locate a problem at `key`: at the override that set it, or in the text (for
+    /// checks made after loading, such as a command's own limits).
+    pub fn place(&self, key: String, problem: Problem) -> ScenarioError {
         let overlaps = |o: &&Override| {
             key == o.key
                 || key.starts_with(&format!("{}.", o.key))

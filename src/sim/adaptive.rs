@@ -7,8 +7,9 @@
 //! the error. Time in the scenario's time unit.
 
 use super::SimError;
-use super::dopri5::{self, Dopri5Error, Dopri5Options, Dopri5Work};
-use super::trajectory::{SimStats, Trajectory};
+use super::dopri5::{self, Dopri5Error, Dopri5Failure, Dopri5Options, Dopri5Work};
+use super::plan::Grid;
+use super::trajectory::{Emit, SimStats};
 use ode_solvers::dop_shared::IntegrationError;
 use ode_solvers::{DVector, Dop853, OutputType, System};
 use std::cell::{Cell, RefCell};
@@ -115,14 +116,19 @@ impl System<f64, DVector<f64>> for SysRef<'_, '_, '_> {
     }
 }
 
-/// Integrate x' = f(t, x) from 0 to `t_end` with Dop853, output every `dt`.
+/// Integrate x' = f(t, x) from 0 to `t_end` with Dop853, output at the grid's times, each
+/// state handed to `emit` as it is reached; at most `max_steps` accepted plus rejected
+/// steps in all (`limits.steps`).
 ///
 /// (Dopri5 is one run of [`super::dopri5`] with dense output: [`integrate_dopri5`].)
 /// Dop853 (ode_solvers) is run
 /// output interval by output interval (sparse output, the step size carried over), so every
 /// output is a true step point: an earlier session measured its dense output ~3e-7 off
 /// whatever the tolerance (the energy of a conservative arm drifted by 3e-7 at dense points,
-/// 1e-13 at step points); that was not re-checked for Dop853 since.
+/// 1e-13 at step points); that was not re-checked for Dop853 since. Each interval may use
+/// what is left of the budget; ode_solvers' own stiffness test (every 1000 steps) and a
+/// step size that would need more steps to t_end than are left over 1000 accepted steps
+/// stop the run early.
 #[allow(
     clippy::too_many_arguments,
     reason = "the integrator's inputs are independent numbers; a struct would only rename them"
@@ -130,13 +136,13 @@ impl System<f64, DVector<f64>> for SysRef<'_, '_, '_> {
 pub fn integrate_dop853(
     f: &Rhs<'_>,
     x0: &[f64],
-    t_end: f64,
-    dt: f64,
-    rtol: f64,
-    atol: f64,
+    grid: &Grid,
+    tol: Tolerances,
+    emit: &mut Emit<'_>,
     progress: &mut dyn FnMut(f64),
     cancel: &AtomicBool,
-) -> Result<Trajectory, SimError> {
+) -> Result<SimStats, SimError> {
+    let t_end = grid.t_end;
     let mut sys = Sys {
         f,
         error: RefCell::new(None),
@@ -147,15 +153,24 @@ pub fn integrate_dop853(
         last_reported: 0.0,
         stopped_at: None,
     };
-    let segments = (t_end / dt).round().max(1.0) as usize;
-    let mut traj = Trajectory::with_capacity(x0.len(), segments + 1);
-    traj.push(0.0, x0);
+    emit(0.0, x0)?;
     let mut y = DVector::from_column_slice(x0);
     let mut h = 0.0;
     let mut stats = SimStats::default();
-    for k in 0..segments {
-        let (t0, t1) = (k as f64 * dt, ((k + 1) as f64 * dt).min(t_end.max(dt)));
+    let mut over_budget: u64 = 0;
+    for k in 0..grid.n {
+        let (t0, t1) = (grid.time(k), grid.time(k + 1).min(t_end.max(grid.dt)));
         let span = t1 - t0;
+        let used = stats.steps.saturating_add(stats.rejected);
+        let left = tol.max_steps.saturating_sub(used);
+        if left == 0 {
+            return Err(SimError::TooManySteps {
+                integrator: "dop853",
+                t: t0,
+                allowed: tol.max_steps,
+            });
+        }
+        let nmax = u32::try_from(left).unwrap_or(u32::MAX);
         let (result, x_out, y_out) = {
             let mut s = Dop853::from_param(
                 SysRef(&mut sys),
@@ -163,15 +178,15 @@ pub fn integrate_dop853(
                 t1,
                 span,
                 y.clone(),
-                rtol,
-                atol,
+                tol.rtol,
+                tol.atol,
                 0.9,
                 0.0,
                 0.333,
                 6.0,
                 span,
                 h,
-                1_000_000,
+                nmax,
                 1000,
                 OutputType::Sparse,
             );
@@ -187,7 +202,23 @@ pub fn integrate_dop853(
             }
             return Err(SimError::Diverged { t });
         }
-        let st = result.map_err(Dop853Failure::from)?;
+        let st = match result {
+            Ok(st) => st,
+            Err(IntegrationError::MaxNumStepReached { x, .. }) => {
+                return Err(SimError::TooManySteps {
+                    integrator: "dop853",
+                    t: x,
+                    allowed: tol.max_steps,
+                });
+            }
+            Err(IntegrationError::StiffnessDetected { x }) => {
+                return Err(SimError::Stiff {
+                    integrator: "dop853",
+                    t: x,
+                });
+            }
+            Err(e) => return Err(Dop853Failure::from(e).into()),
+        };
         stats.steps += st.accepted_steps as u64;
         stats.rejected += st.rejected_steps as u64;
         let n = x_out.len();
@@ -198,20 +229,55 @@ pub fn integrate_dop853(
         if n >= 2 {
             h = x_out[n - 1] - x_out[n - 2];
         }
-        traj.push(t1, y.as_slice());
+        emit(t1, y.as_slice())?;
         if cancel.load(Ordering::Relaxed) {
             return Err(SimError::Cancelled { t: t1 });
+        }
+        // The budget, checked at interval ends: steps still needed at the current step size
+        // against what is left.
+        let left = tol
+            .max_steps
+            .saturating_sub(stats.steps.saturating_add(stats.rejected));
+        let needed = if h > 0.0 { (t_end - t1) / h } else { 0.0 };
+        if needed > left as f64 {
+            over_budget = over_budget.saturating_add(st.accepted_steps as u64);
+            if over_budget >= 1000 {
+                return Err(SimError::OutOfBudget {
+                    integrator: "dop853",
+                    t: t1,
+                    h,
+                    needed,
+                    allowed: tol.max_steps,
+                    stiff: false,
+                });
+            }
+        } else {
+            over_budget = 0;
         }
     }
     (sys.progress)(1.0);
     stats.rhs_evals = sys.evals.get();
-    traj.stats = stats;
-    Ok(traj)
+    Ok(stats)
+}
+
+/// Tolerances and step budget of an adaptive run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tolerances {
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance (state units).
+    pub atol: f64,
+    /// Most accepted plus rejected steps (`limits.steps`).
+    pub max_steps: u64,
 }
 
 /// Dormand-Prince 5(4) from 0 to `t_end`, one run, states interpolated at every multiple of
-/// `dt` (and at `t_end`) by the 4th-order dense output; step control as Hairer's DOPRI5
-/// (safety 0.9, PI β = 0.04, step ratio in [0.2, 10]). Allocates only the trajectory.
+/// `dt` (and at `t_end`) by the 4th-order dense output and handed to `emit` as they are
+/// reached; step control as Hairer's DOPRI5 (safety 0.9, PI β = 0.04, step ratio in
+/// [0.2, 10]); at most `max_steps` steps (`limits.steps`), and an early stop when the step
+/// size would need more than the steps left for 1000 accepted steps in a row (stiffness
+/// makes that happen within a few thousand steps, not after the whole budget). Allocates
+/// nothing per step.
 #[allow(
     clippy::too_many_arguments,
     reason = "the integrator's inputs are independent numbers; a struct would only rename them"
@@ -221,23 +287,23 @@ pub fn integrate_dopri5(
     x0: &[f64],
     t_end: f64,
     dt: f64,
-    rtol: f64,
-    atol: f64,
+    tol: Tolerances,
+    emit: &mut Emit<'_>,
     progress: &mut dyn FnMut(f64),
     cancel: &AtomicBool,
-) -> Result<Trajectory, SimError> {
-    let points = (t_end / dt).round().max(1.0) as usize + 2;
-    let mut traj = Trajectory::with_capacity(x0.len(), points);
+) -> Result<SimStats, SimError> {
     let mut work = Dopri5Work::new(x0.len());
     let opts = Dopri5Options {
-        rtol,
-        atol,
-        max_steps: 10_000_000,
+        rtol: tol.rtol,
+        atol: tol.atol,
+        max_steps: tol.max_steps,
+        budget_window: 1000,
         ..Dopri5Options::default()
     };
     let mut rhs = |t: f64, x: &[f64], dx: &mut [f64]| f(t, x, dx);
     let mut last_reported = 0.0;
     let mut diverged = false;
+    let emitted: RefCell<Option<SimError>> = RefCell::new(None);
     let result = dopri5::integrate(
         &mut rhs,
         0.0,
@@ -246,7 +312,14 @@ pub fn integrate_dopri5(
         dt,
         &opts,
         &mut work,
-        &mut |t, x| traj.push(t, x),
+        &mut |t, x| {
+            let mut e = emitted.borrow_mut();
+            if e.is_none()
+                && let Err(err) = emit(t, x)
+            {
+                *e = Some(err);
+            }
+        },
         &mut |t, x| {
             let frac = (t / t_end).clamp(0.0, 1.0);
             if frac - last_reported >= 0.01 {
@@ -254,22 +327,43 @@ pub fn integrate_dopri5(
                 last_reported = frac;
             }
             diverged = x.iter().any(|v| !v.is_finite());
-            !diverged && !cancel.load(Ordering::Relaxed)
+            !diverged && !cancel.load(Ordering::Relaxed) && emitted.borrow().is_none()
         },
     );
+    if let Some(e) = emitted.into_inner() {
+        return Err(e);
+    }
     match result {
         Ok(st) => {
             progress(1.0);
-            traj.stats = SimStats {
+            Ok(SimStats {
                 rhs_evals: st.rhs_evals,
                 steps: st.accepted,
                 rejected: st.rejected,
-            };
-            Ok(traj)
+            })
         }
         Err(Dopri5Error::Rhs(e)) => Err(e),
         Err(Dopri5Error::Stopped { t }) if diverged => Err(SimError::Diverged { t }),
         Err(Dopri5Error::Stopped { t }) => Err(SimError::Cancelled { t }),
+        Err(Dopri5Error::Failed(Dopri5Failure::MaxSteps { t })) => Err(SimError::TooManySteps {
+            integrator: "dopri5",
+            t,
+            allowed: tol.max_steps,
+        }),
+        Err(Dopri5Error::Failed(Dopri5Failure::OutOfBudget {
+            t,
+            h,
+            needed,
+            stiff,
+            ..
+        })) => Err(SimError::OutOfBudget {
+            integrator: "dopri5",
+            t,
+            h,
+            needed,
+            allowed: tol.max_steps,
+            stiff,
+        }),
         Err(Dopri5Error::Failed(e)) => Err(e.into()),
     }
 }
@@ -277,7 +371,6 @@ pub fn integrate_dopri5(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::dopri5::Dopri5Failure;
 
     /// The integrators' own failures arrive typed, with the words they had as strings.
     #[test]
@@ -287,7 +380,13 @@ mod tests {
             Ok(())
         };
         let never = AtomicBool::new(false);
-        let e = integrate_dopri5(&f, &[1.0], 1.0, 0.1, 0.0, 0.0, &mut |_| {}, &never).unwrap_err();
+        let tol = Tolerances {
+            rtol: 0.0,
+            atol: 0.0,
+            max_steps: 1000,
+        };
+        let e = integrate_dopri5(&f, &[1.0], 1.0, 0.1, tol, &mut |_, _| Ok(()), &mut |_| {}, &never)
+            .unwrap_err();
         assert_eq!(
             e,
             SimError::Dopri5(Dopri5Failure::BadInput {

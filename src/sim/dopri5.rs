@@ -4,8 +4,13 @@
 //! `dopri5.f`): FSAL tableau, error norm sqrt(mean((err_i / sk_i)²)) with
 //! sk_i = atol + rtol·max(|y0_i|, |y1_i|), step-size control with a safety factor, bounds on the
 //! step ratio and Lund (PI) stabilization, `hinit` for the first step and `contd5` for dense
-//! output. The coefficients are those of DOPRI5, as also listed in ode_solvers 0.6.2
-//! (`src/butcher_tableau.rs`, Apache-2.0). No stiffness detection. Forward in time only.
+//! output, and DOPRI5's stiffness detection (h·λ estimated from the last two stages every
+//! [`Dopri5Options::stiffness_interval`] steps, HNW I §IV.2). The coefficients are those of
+//! DOPRI5, as also listed in ode_solvers 0.6.2 (`src/butcher_tableau.rs`, Apache-2.0).
+//! The step budget is guarded early: when the steps still needed at the current step size
+//! exceed what is left of `max_steps` for [`Dopri5Options::budget_window`] accepted steps in
+//! a row, the run stops at once (saying whether the problem looked stiff) instead of
+//! spending the whole budget first. Forward in time only.
 //!
 //! All buffers live in a [`Dopri5Work`] allocated once; [`integrate`] does not allocate.
 //! Time and state in the caller's units.
@@ -74,6 +79,13 @@ pub struct Dopri5Options {
     pub fac_min: f64,
     /// Largest ratio new step / old step [FAC2], 10.
     pub fac_max: f64,
+    /// Test for stiffness every this many accepted steps (and at every step while the
+    /// test fires) [NSTIFF], 1000; 0: never.
+    pub stiffness_interval: u64,
+    /// Stop with [`Dopri5Failure::OutOfBudget`] after this many accepted steps in a row
+    /// whose step size would need more than the steps left of `max_steps` to reach t_end;
+    /// 0: never (the run then goes on until `max_steps`).
+    pub budget_window: u64,
 }
 
 impl Default for Dopri5Options {
@@ -89,6 +101,8 @@ impl Default for Dopri5Options {
             beta: 0.04,
             fac_min: 0.2,
             fac_max: 10.0,
+            stiffness_interval: 1000,
+            budget_window: 0,
         }
     }
 }
@@ -146,6 +160,9 @@ pub struct Dopri5Stats {
     pub rejected: u64,
     /// Step proposed after the last accepted step (to continue a run with `h0`).
     pub h_next: f64,
+    /// Time at which the stiffness test last fired 15 times in a row (DOPRI5's "the
+    /// problem seems to become stiff"), if it did.
+    pub stiff_at: Option<f64>,
 }
 
 /// Why [`integrate`] did not reach t_end.
@@ -179,6 +196,25 @@ pub enum Dopri5Failure {
     MaxSteps {
         /// Time reached.
         t: f64,
+    },
+    /// For `budget_window` accepted steps in a row the step size h would have needed more
+    /// steps to reach t_end than are left of `max_steps`.
+    #[error(
+        "dopri5: at t = {t} the step size is {h:e}; reaching t_end needs about {needed:e} \
+         more steps than the {left} left of the allowed number{}",
+        if *stiff { " (the problem seems to be stiff)" } else { "" }
+    )]
+    OutOfBudget {
+        /// Time reached.
+        t: f64,
+        /// The current step size.
+        h: f64,
+        /// (t_end − t) / h.
+        needed: f64,
+        /// Steps left of `max_steps`.
+        left: u64,
+        /// Whether the stiffness test had fired (h·λ at the stability bound).
+        stiff: bool,
     },
     /// The arguments cannot be used (dimension mismatch, t_end < t0, dt_out ≤ 0, tolerances).
     #[error("dopri5: {reason}")]
@@ -240,6 +276,8 @@ pub fn integrate<E>(
     let mut n_step: u64 = 0;
     let mut k_out: u64 = 1;
     let mut t = t0;
+    let mut stiff = Stiffness::default();
+    let mut over_budget: u64 = 0;
     loop {
         if n_step >= opts.max_steps {
             return Err(Dopri5Failure::MaxSteps { t }.into());
@@ -271,6 +309,12 @@ pub fn integrate<E>(
         }
         facold = err.max(1e-4);
         stats.accepted += 1;
+        if opts.stiffness_interval > 0
+            && (stats.accepted % opts.stiffness_interval == 0 || stiff.flagged > 0)
+            && stiff.test(h, work)
+        {
+            stats.stiff_at = Some(t_new);
+        }
         let t_next_out = t0 + k_out as f64 * dt_out;
         let needs_dense = t_next_out < t_end - out_eps && t_next_out <= t_new;
         if needs_dense {
@@ -308,6 +352,61 @@ pub fn integrate<E>(
         reject = false;
         stats.h_next = h_new;
         h = h_new;
+        if opts.budget_window > 0 {
+            let needed = (t_end - t) / h;
+            let left = opts.max_steps.saturating_sub(n_step);
+            if needed > left as f64 {
+                over_budget += 1;
+                if over_budget >= opts.budget_window {
+                    return Err(Dopri5Failure::OutOfBudget {
+                        t,
+                        h,
+                        needed,
+                        left,
+                        stiff: stats.stiff_at.is_some(),
+                    }
+                    .into());
+                }
+            } else {
+                over_budget = 0;
+            }
+        }
+    }
+}
+
+/// DOPRI5's stiffness test state: counts of consecutive firing and quiet tests.
+#[derive(Debug, Default)]
+struct Stiffness {
+    flagged: u32,
+    quiet: u32,
+}
+
+impl Stiffness {
+    /// One test after an accepted step of size h (before y/y1 and k1/k7 are swapped):
+    /// h·λ ≈ h·‖k7 − k6‖ / ‖y1 − ysti‖ above 3.25 fires; 15 firings in a row say stiff
+    /// (returned true), 6 quiet tests in a row reset the count (dopri5.f, "stiffness
+    /// detection").
+    fn test(&mut self, h: f64, w: &Dopri5Work) -> bool {
+        let (mut num, mut den) = (0.0, 0.0);
+        for i in 0..w.y.len() {
+            num += (w.k[6][i] - w.k[5][i]).powi(2);
+            den += (w.y1[i] - w.ysti[i]).powi(2);
+        }
+        let hlamb = if den > 0.0 { h * (num / den).sqrt() } else { 0.0 };
+        if hlamb > 3.25 {
+            self.quiet = 0;
+            self.flagged += 1;
+            if self.flagged >= 15 {
+                self.flagged = 0;
+                return true;
+            }
+        } else {
+            self.quiet += 1;
+            if self.quiet >= 6 {
+                self.flagged = 0;
+            }
+        }
+        false
     }
 }
 

@@ -14,9 +14,10 @@
 //! - [`outputs`]: the output columns (tip position, end-point deflection, energy, the
 //!   nonlinear share of the joint forces), settling time and overshoot.
 //! - [`plan`]: the resolved [`SimPlan`] (model, integrator, times, input) and options.
-//! - [`trajectory`]: the integrated states and work counts the integrators return.
+//! - [`trajectory`]: how the integrators hand over states (one at a time), work counts.
 //! - [`run`](mod@run): [`simulate`] a scenario (or a [`SimPlan`]) with progress and
-//!   cancellation.
+//!   cancellation, into memory (bounded by `limits.rows`) or streamed row by row to a
+//!   sink in constant memory ([`Prepared::stream`]), keeping every N-th output.
 //!
 //! Dependencies go one way: trajectory and plan at the bottom; rk4, adaptive, linear and
 //! outputs above them; run on top.
@@ -41,8 +42,8 @@ pub mod trajectory;
 pub use eom::Eom;
 pub use inputs::{DoubleParabola, Input, InputKind, Joint};
 pub use outputs::{Column, SimResult, overshoot, settling_time};
-pub use plan::{Integrator, Model, SimOptions, SimPlan};
-pub use run::{run, simulate};
+pub use plan::{Grid, Integrator, Model, SimOptions, SimPlan};
+pub use run::{Prepared, RowSink, run, run_within, simulate, simulate_within};
 pub use trajectory::SimStats;
 
 use crate::error::ModelError;
@@ -93,9 +94,87 @@ pub enum SimError {
         t: f64,
     },
     /// The state became non-finite.
-    #[error("the state diverged (non-finite values) at t = {t}; reduce dt or use dopri5")]
+    #[error(
+        "the state diverged (non-finite values) at t = {t}: reduce dt or use dopri5, or check \
+         that the input (simulation.input) is of a size the arm can take"
+    )]
     Diverged {
         /// Time of the failure.
+        t: f64,
+    },
+    /// An output value (energy, a torque, a tip coordinate, ...) is not finite although the
+    /// state is: it overflows f64.
+    #[error(
+        "the output {column} is not finite at t = {t}: the state is too large for its value \
+         to be represented (is simulation.input, e.g. its magnitude, far beyond what the arm \
+         can take?)"
+    )]
+    NotFinite {
+        /// The column's name.
+        column: String,
+        /// The output time.
+        t: f64,
+    },
+    /// An adaptive integrator used up `limits.steps` before t_end.
+    #[error(
+        "{integrator} took more than limits.steps = {allowed} steps and stopped at t = {t}; \
+         raise it with --set limits.steps=N, loosen simulation.rtol, or use integrator = \
+         \"rk4\" (its steps are known before it starts)"
+    )]
+    TooManySteps {
+        /// "dopri5" or "dop853".
+        integrator: &'static str,
+        /// Time reached.
+        t: f64,
+        /// The limit.
+        allowed: u64,
+    },
+    /// An adaptive integrator's step size stayed so small that t_end would need more steps
+    /// than `limits.steps` leaves (found within a few thousand steps).
+    #[error(
+        "{integrator} at t = {t}: the step size has stayed at about {h:e}, so reaching t_end \
+         needs about {needed:.3e} more steps than limits.steps = {allowed} allows{}; use \
+         integrator = \"rk4\" with a stable dt (its cost is known before it starts), \
+         model = \"linear\" with integrator = \"exact\", fewer modes, or a larger \
+         --set limits.steps=N",
+        if *stiff { " (the problem is stiff: the step is held by stability, not accuracy)" } else { "" }
+    )]
+    OutOfBudget {
+        /// "dopri5" or "dop853".
+        integrator: &'static str,
+        /// Time reached.
+        t: f64,
+        /// The step size.
+        h: f64,
+        /// Steps still needed at that step size.
+        needed: f64,
+        /// The limit.
+        allowed: u64,
+        /// Whether the stiffness test had fired.
+        stiff: bool,
+    },
+    /// An adaptive integrator's stiffness test fired (ode_solvers' Dop853).
+    #[error(
+        "{integrator}: the problem seems to become stiff at t = {t} (the step is held by \
+         stability, not accuracy, and would take very many steps): use integrator = \"rk4\" \
+         with a stable dt, model = \"linear\" with integrator = \"exact\", or fewer modes"
+    )]
+    Stiff {
+        /// "dopri5" or "dop853".
+        integrator: &'static str,
+        /// Time reached.
+        t: f64,
+    },
+    /// A count of the run is over its limit (`limits.rows` for results kept in memory).
+    #[error(transparent)]
+    OverLimit(#[from] crate::limits::OverLimit),
+    /// Writing the rows failed (a full disk, a closed device).
+    #[error(transparent)]
+    Write(#[from] crate::io::WriteError),
+    /// The reader of the rows went away (a closed pipe): the run stops, nothing is wrong.
+    #[error("the output was closed at t = {t}")]
+    Closed {
+        /// Time of the last row offered.
         t: f64,
     },
     /// Our Dormand-Prince 5(4) gave up (step too small, too many steps, bad arguments).

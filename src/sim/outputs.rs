@@ -19,10 +19,11 @@
 //! per time unit; lengths, torques and energies in the scenario's units (SI for `si`,
 //! ft / lbf ft / ft lbf for `english`, nondimensional as given).
 
+use super::SimError;
 use super::control::Control;
 use super::eom::Eom;
 use super::plan::{Integrator, Model, SimPlan};
-use super::trajectory::{SimStats, Trajectory};
+use super::trajectory::SimStats;
 use crate::analysis::ArmAnalysis;
 use crate::model::arm::twolink::TwoLink;
 use crate::units::UnitSystem;
@@ -155,15 +156,8 @@ fn out_units(units: UnitSystem) -> OutUnits {
     }
 }
 
-/// Build the output table from the integrated states (absolute or deviations).
-pub(crate) fn table(
-    eom: &Eom,
-    analysis: &ArmAnalysis,
-    plan: &SimPlan,
-    control: &Control,
-    traj: &Trajectory,
-) -> SimResult {
-    let dof = eom.dof();
+/// The output columns of a run (`t`, the states, then the derived columns).
+pub(crate) fn columns(analysis: &ArmAnalysis, plan: &SimPlan, dof: usize) -> Vec<Column> {
     let names = analysis.params.state_names();
     let u = out_units(plan.units);
     let rate = |s: &str| {
@@ -205,75 +199,97 @@ pub(crate) fn table(
             unit: unit.into(),
         });
     }
-    let lin = &analysis.linear;
-    let rows = traj
-        .times
-        .iter()
-        .zip(traj.rows())
-        .map(|(t, s)| {
-            let x: Vec<f64> = match plan.model {
-                Model::Nonlinear => s.to_vec(),
-                Model::Linear => s
-                    .iter()
-                    .enumerate()
-                    .map(|(i, v)| if i < dof { v + control.op[i] } else { *v })
-                    .collect(),
-            };
-            let tau = control.torque(&eom.arm, *t, &x);
-            let (xi, v) = x.split_at(dof);
-            let energy = match plan.model {
-                Model::Nonlinear => eom.energy(xi, v),
-                Model::Linear => {
-                    let d = DVector::from_column_slice(&s[..dof]);
-                    let w = DVector::from_column_slice(&s[dof..]);
-                    0.5 * w.dot(&(&lin.mass * &w)) + 0.5 * d.dot(&(&lin.stiffness * &d))
-                }
-            };
-            let h = eom.velocity_terms(xi, v);
-            let (tx, ty, dev) = tip(&eom.arm, xi);
-            let mut row = Vec::with_capacity(columns.len());
-            row.push(*t);
-            for (i, val) in x.iter().enumerate() {
-                row.push(if i % dof < 2 {
-                    val.to_degrees()
-                } else {
-                    val * u.length.1
-                });
-            }
-            let hn = h[0].hypot(h[1]);
-            let tn = tau[0].hypot(tau[1]);
-            let share = if hn + tn > 0.0 { hn / (hn + tn) } else { 0.0 };
-            row.extend([
-                tau[0] * u.torque.1,
-                tau[1] * u.torque.1,
-                tx * u.length.1,
-                ty * u.length.1,
-                dev * u.length.1,
-                energy * u.energy.1,
-                h[0] * u.torque.1,
-                h[1] * u.torque.1,
-                share,
-            ]);
-            row
-        })
-        .collect();
+    columns
+}
+
+/// The run's short description ("nonlinear, rk4 dt = …").
+pub(crate) fn label(plan: &SimPlan) -> String {
     let label = match plan.integrator {
         Integrator::Rk4 => format!("rk4 dt = {}", plan.dt),
         Integrator::Exact => format!("exact, output every {}", plan.dt),
         i => format!("{} rtol = {:e}", i.name(), plan.rtol),
     };
-    SimResult {
-        columns,
-        rows,
-        stats: SimStats::default(),
-        label: format!(
-            "{}, {}",
-            if plan.model == Model::Nonlinear {
-                "nonlinear"
-            } else {
-                "linear"
-            },
-            label
+    format!(
+        "{}, {}",
+        if plan.model == Model::Nonlinear {
+            "nonlinear"
+        } else {
+            "linear"
+        },
+        label
+    )
+}
+
+/// One output row from the integrated state `s` (absolute, or deviations for the linear
+/// model) at time t, into `row` (cleared first); a value that is not finite is an error
+/// naming its column, so no run ever reports NaN or inf.
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the row's inputs: model, plan, torque law, names, the state and the buffers"
+)]
+pub(crate) fn row_into(
+    eom: &Eom,
+    analysis: &ArmAnalysis,
+    plan: &SimPlan,
+    control: &Control,
+    columns: &[Column],
+    t: f64,
+    s: &[f64],
+    x: &mut Vec<f64>,
+    row: &mut Vec<f64>,
+) -> Result<(), SimError> {
+    let dof = eom.dof();
+    let u = out_units(plan.units);
+    let lin = &analysis.linear;
+    x.clear();
+    match plan.model {
+        Model::Nonlinear => x.extend_from_slice(s),
+        Model::Linear => x.extend(
+            s.iter()
+                .enumerate()
+                .map(|(i, v)| if i < dof { v + control.op[i] } else { *v }),
         ),
     }
+    let tau = control.torque(&eom.arm, t, x);
+    let (xi, v) = x.split_at(dof);
+    let energy = match plan.model {
+        Model::Nonlinear => eom.energy(xi, v),
+        Model::Linear => {
+            let d = DVector::from_column_slice(&s[..dof]);
+            let w = DVector::from_column_slice(&s[dof..]);
+            0.5 * w.dot(&(&lin.mass * &w)) + 0.5 * d.dot(&(&lin.stiffness * &d))
+        }
+    };
+    let h = eom.velocity_terms(xi, v);
+    let (tx, ty, dev) = tip(&eom.arm, xi);
+    row.clear();
+    row.push(t);
+    for (i, val) in x.iter().enumerate() {
+        row.push(if i % dof < 2 {
+            val.to_degrees()
+        } else {
+            val * u.length.1
+        });
+    }
+    let hn = h[0].hypot(h[1]);
+    let tn = tau[0].hypot(tau[1]);
+    let share = if hn + tn > 0.0 { hn / (hn + tn) } else { 0.0 };
+    row.extend([
+        tau[0] * u.torque.1,
+        tau[1] * u.torque.1,
+        tx * u.length.1,
+        ty * u.length.1,
+        dev * u.length.1,
+        energy * u.energy.1,
+        h[0] * u.torque.1,
+        h[1] * u.torque.1,
+        share,
+    ]);
+    if let Some(j) = row.iter().position(|v| !v.is_finite()) {
+        return Err(SimError::NotFinite {
+            column: columns.get(j).map(|c| c.name.clone()).unwrap_or_default(),
+            t,
+        });
+    }
+    Ok(())
 }

@@ -106,3 +106,101 @@ impl SimPlan {
         Ok(p)
     }
 }
+
+/// The output times of a run: `n` intervals of `dt` from 0, outputs at k·dt (k = 0..n) and
+/// the last at exactly `t_end` when t_end is not a whole multiple of dt (the last interval
+/// is then shorter). A ratio t_end/dt within rounding of a whole number counts as that
+/// number, so `t_end = 3, dt = 0.001` is 3000 intervals, not 3001. Time in the scenario's
+/// time unit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Grid {
+    /// Number of output intervals (RK4 and exact steps; outputs are n + 1 with t = 0).
+    pub n: u64,
+    /// Output interval.
+    pub dt: f64,
+    /// End time.
+    pub t_end: f64,
+    /// Whether t_end is n·dt up to rounding (then the last output is at n·dt).
+    whole: bool,
+}
+
+impl Grid {
+    /// How many output intervals t_end/dt needs, as a real number to compare with
+    /// `limits.steps` before anything is allocated: the whole number nearest the ratio when
+    /// it is within rounding of it, else the ratio rounded up; at least 1; infinite when the
+    /// ratio overflows (t_end = 1e308, dt = 1e-9).
+    pub fn intervals(t_end: f64, dt: f64) -> f64 {
+        let r = t_end / dt;
+        if !r.is_finite() {
+            return f64::INFINITY;
+        }
+        let n = r.round();
+        if n >= 1.0 && (r - n).abs() <= 64.0 * f64::EPSILON * n {
+            n
+        } else {
+            r.ceil().max(1.0)
+        }
+    }
+
+    /// The grid of `n` intervals (as allowed by [`crate::limits::Limits::allow`] on
+    /// [`Grid::intervals`]).
+    pub fn new(t_end: f64, dt: f64, n: u64) -> Grid {
+        let n = n.max(1);
+        let whole = ((n as f64) * dt - t_end).abs() <= 64.0 * f64::EPSILON * t_end.abs().max(dt);
+        Grid { n, dt, t_end, whole }
+    }
+
+    /// Output time k (0 ≤ k ≤ n): k·dt, and t_end for k = n when t_end is not a whole
+    /// multiple of dt.
+    pub fn time(&self, k: u64) -> f64 {
+        if k >= self.n && !self.whole {
+            self.t_end
+        } else {
+            k as f64 * self.dt
+        }
+    }
+
+    /// How often (in steps) a fixed-step loop polls the cancel flag and reports progress:
+    /// every 1 % of the run, at least every 1024 steps.
+    pub fn poll_interval(&self) -> u64 {
+        (self.n / 100).clamp(1, 1024)
+    }
+
+    /// Length of interval k (from output k to k + 1): dt, or the shorter last interval.
+    pub fn step(&self, k: u64) -> f64 {
+        if k + 1 >= self.n && !self.whole {
+            self.t_end - k as f64 * self.dt
+        } else {
+            self.dt
+        }
+    }
+}
+
+impl SimPlan {
+    /// The output grid, its interval count checked against `limits.steps` (the fixed-step
+    /// integrators take that many steps; every integrator writes that many outputs).
+    pub fn grid(&self, limits: &crate::limits::Limits) -> Result<Grid, crate::limits::OverLimit> {
+        let n = limits.allow(
+            crate::limits::Limit::Steps,
+            Grid::intervals(self.t_end, self.dt),
+        )?;
+        Ok(Grid::new(self.t_end, self.dt, n))
+    }
+
+    /// The scenario key a run that costs too much is refused at: `simulation.t_end` when
+    /// t_end is further above its default (10) than dt is below its default (0.001), in
+    /// ratio, else `simulation.dt` (so `t_end = 1e9` is refused at t_end, `dt = 1e-9` at dt).
+    pub fn cost_key(t_end: f64, dt: f64) -> &'static str {
+        if t_end / 10.0 >= 0.001 / dt {
+            "simulation.t_end"
+        } else {
+            "simulation.dt"
+        }
+    }
+
+    /// Output rows a run keeps when every `every`-th output is kept, plus the last:
+    /// ⌈n / every⌉ + 1 of the n + 1 outputs, as a real number (for `limits.rows`).
+    pub fn kept_rows(&self, every: u64) -> f64 {
+        (Grid::intervals(self.t_end, self.dt) / every.max(1) as f64).ceil() + 1.0
+    }
+}

@@ -1,7 +1,11 @@
-//! The integrated states of a run before the output columns are formed, its work counts,
-//! and the progress-reporting rule shared by the integrators. The lowest layer of `sim`:
-//! the integrators ([`super::rk4`], [`super::adaptive`], [`super::linear`]) fill a
-//! [`Trajectory`], [`super::outputs`] reads it. Time in the scenario's time unit.
+//! How the integrators hand over their states, their work counts, and the
+//! progress-reporting rule they share. The lowest layer of `sim`: the integrators
+//! ([`super::rk4`], [`super::adaptive`], [`super::linear`]) call an [`Emit`] at every output
+//! time, in order, with no buffering (so a run of any length holds one state at a time);
+//! [`super::run`](mod@super::run) turns the states it keeps into output rows. Time in the
+//! scenario's time unit.
+
+use super::SimError;
 
 /// Work counts of a run.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -14,48 +18,9 @@ pub struct SimStats {
     pub rejected: u64,
 }
 
-/// Integrated states at the output times, before the output columns are formed: one flat
-/// buffer, reserved once, so that recording a step does not allocate.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Trajectory {
-    /// Output times.
-    pub times: Vec<f64>,
-    /// States at those times, `width` values each (absolute, or deviations for the linear
-    /// model).
-    pub states: Vec<f64>,
-    /// Number of states.
-    pub width: usize,
-    /// Work counts.
-    pub stats: SimStats,
-}
-
-impl Trajectory {
-    /// An empty trajectory of `width` states with room for `points` outputs.
-    pub fn with_capacity(width: usize, points: usize) -> Trajectory {
-        Trajectory {
-            times: Vec::with_capacity(points),
-            states: Vec::with_capacity(points * width),
-            width,
-            stats: SimStats::default(),
-        }
-    }
-
-    /// Record the state x at time t.
-    pub fn push(&mut self, t: f64, x: &[f64]) {
-        self.times.push(t);
-        self.states.extend_from_slice(x);
-    }
-
-    /// The states, one slice per output time.
-    pub fn rows(&self) -> impl Iterator<Item = &[f64]> {
-        self.states.chunks_exact(self.width.max(1))
-    }
-
-    /// The last recorded state.
-    pub fn last(&self) -> Option<&[f64]> {
-        self.rows().last()
-    }
-}
+/// Receives the state x at output time t (absolute, or deviations for the linear model),
+/// in time order; an error stops the integration and is returned by it.
+pub type Emit<'a> = dyn FnMut(f64, &[f64]) -> Result<(), SimError> + 'a;
 
 /// Report progress when it advanced by at least 1 % (and at the end).
 pub(crate) fn report(progress: &mut dyn FnMut(f64), last: &mut f64, frac: f64) {

@@ -40,29 +40,45 @@ pub fn analysis(r: &Resolved) -> Result<ArmAnalysis, StudyError> {
     Ok(ArmAnalysis::new(arm, &r.control)?)
 }
 
-/// Root locus through any evaluation: `eval(value)` returns the sorted spectrum. Calls
-/// `progress(done, total)` after each point; stops with [`StudyError::Cancelled`] when
-/// `cancel` is set.
-fn sweep_with(
-    values: &[f64],
+/// Root locus through any evaluation: `eval(value)` returns the sorted spectrum; point i
+/// of `count` is at `value(i)` and is handed to `each` as soon as it is computed (nothing
+/// is kept). Calls `progress(done, total)` after each point; stops with
+/// [`StudyError::Cancelled`] when `cancel` is set.
+fn sweep_with<E: From<StudyError>>(
+    count: usize,
+    value: &dyn Fn(usize) -> f64,
     eval: &mut dyn FnMut(f64) -> Result<Vec<C64>, StudyError>,
+    each: &mut dyn FnMut(usize, SweepPoint) -> Result<(), E>,
     progress: &mut dyn FnMut(usize, usize),
     cancel: &AtomicBool,
-) -> Result<Vec<SweepPoint>, StudyError> {
-    let mut out = Vec::with_capacity(values.len());
-    for (i, &v) in values.iter().enumerate() {
+) -> Result<(), E> {
+    for i in 0..count {
         if cancel.load(Ordering::Relaxed) {
-            return Err(StudyError::Cancelled);
+            return Err(StudyError::Cancelled.into());
         }
+        let v = value(i);
         let poles = eval(v)?;
-        out.push(SweepPoint {
-            value: v,
-            poles: dominant_rows(&poles),
-            max_re: max_re(&poles),
-        });
-        progress(i + 1, values.len());
+        each(
+            i,
+            SweepPoint {
+                value: v,
+                poles: dominant_rows(&poles),
+                max_re: max_re(&poles),
+            },
+        )?;
+        progress(i + 1, count);
     }
-    Ok(out)
+    Ok(())
+}
+
+/// The `i`-th of `count` values from `from` to `to` inclusive, as [`linspace`] gives them
+/// (for sweeps that stream their points without holding the values).
+pub fn linspace_at(from: f64, to: f64, count: usize, i: usize) -> f64 {
+    if count <= 1 {
+        from
+    } else {
+        from + (to - from) * i as f64 / (count - 1) as f64
+    }
 }
 
 /// The scenario with `key` set to `value` (a scalar on a list key sets every element),
@@ -154,12 +170,40 @@ pub fn sweep_key(
     progress: &mut dyn FnMut(usize, usize),
     cancel: &AtomicBool,
 ) -> Result<Vec<SweepPoint>, StudyError> {
-    let resolved = s.resolved()?;
+    let mut out = Vec::with_capacity(values.len());
+    sweep_key_each(
+        s,
+        key,
+        values.len(),
+        &|i| values[i],
+        &mut |_, p| {
+            out.push(p);
+            Ok::<(), StudyError>(())
+        },
+        progress,
+        cancel,
+    )?;
+    Ok(out)
+}
+
+/// [`sweep_key`] point by point: point i of `count` is at `value(i)` and is handed to
+/// `each` as soon as it is computed, so a sweep of any length runs in constant memory
+/// (the caller bounds `count` by `limits.sweep_points`).
+pub fn sweep_key_each<E: From<StudyError>>(
+    s: &Scenario,
+    key: &str,
+    count: usize,
+    value: &dyn Fn(usize) -> f64,
+    each: &mut dyn FnMut(usize, SweepPoint) -> Result<(), E>,
+    progress: &mut dyn FnMut(usize, usize),
+    cancel: &AtomicBool,
+) -> Result<(), E> {
+    let resolved = s.resolved().map_err(StudyError::from)?;
     if knob(key).is_some() && resolved.control.rigid().is_some() {
-        return sweep_control(&resolved, key, values, progress, cancel);
+        return sweep_control_each(&resolved, key, count, value, each, progress, cancel);
     }
     let mut eval = |v: f64| scenario_poles(&with_value(s, key, v)?.resolved);
-    sweep_with(values, &mut eval, progress, cancel)
+    sweep_with(count, value, &mut eval, each, progress, cancel)
 }
 
 /// Root locus against a numeric setting of a GRG or rigid-diagonal design: the model, its
@@ -174,6 +218,32 @@ pub fn sweep_control(
     progress: &mut dyn FnMut(usize, usize),
     cancel: &AtomicBool,
 ) -> Result<Vec<SweepPoint>, StudyError> {
+    let mut out = Vec::with_capacity(values.len());
+    sweep_control_each(
+        r,
+        key,
+        values.len(),
+        &|i| values[i],
+        &mut |_, p| {
+            out.push(p);
+            Ok::<(), StudyError>(())
+        },
+        progress,
+        cancel,
+    )?;
+    Ok(out)
+}
+
+/// [`sweep_control`] point by point (see [`sweep_key_each`]).
+fn sweep_control_each<E: From<StudyError>>(
+    r: &Resolved,
+    key: &str,
+    count: usize,
+    value: &dyn Fn(usize) -> f64,
+    each: &mut dyn FnMut(usize, SweepPoint) -> Result<(), E>,
+    progress: &mut dyn FnMut(usize, usize),
+    cancel: &AtomicBool,
+) -> Result<(), E> {
     let k_knob = knob(key).ok_or(StudyError::NoRigidDesign)?;
     let base = analysis(r)?;
     let lin = &base.linear;
@@ -184,29 +254,33 @@ pub fn sweep_control(
     let mut k = DMatrix::zeros(2, n);
     let mut closed = lin.a.clone();
     let mut poles = Vec::with_capacity(n);
-    let mut out = Vec::with_capacity(values.len());
-    for (i, &v) in values.iter().enumerate() {
+    for i in 0..count {
         if cancel.load(Ordering::Relaxed) {
-            return Err(StudyError::Cancelled);
+            return Err(StudyError::Cancelled.into());
         }
+        let v = value(i);
         set_knob(&mut spec, key, k_knob, v)?;
-        let spectrum: &[C64] = if design::controller_into(&spec, &base.arm, &mut k)? {
+        let designed = design::controller_into(&spec, &base.arm, &mut k).map_err(StudyError::from)?;
+        let spectrum: &[C64] = if designed {
             // A + (B K), in the order `&a + &b * k` of the general path.
             lin.b.mul_to(&k, &mut bk);
             closed.zip_zip_apply(&lin.a, &bk, |c, a, p| *c = a + p);
-            eigenvalues_in(&mut ws, &closed, &mut poles)?;
+            eigenvalues_in(&mut ws, &closed, &mut poles).map_err(StudyError::from)?;
             &poles
         } else {
             &base.open
         };
-        out.push(SweepPoint {
-            value: v,
-            poles: dominant_rows(spectrum),
-            max_re: max_re(spectrum),
-        });
-        progress(i + 1, values.len());
+        each(
+            i,
+            SweepPoint {
+                value: v,
+                poles: dominant_rows(spectrum),
+                max_re: max_re(spectrum),
+            },
+        )?;
+        progress(i + 1, count);
     }
-    Ok(out)
+    Ok(())
 }
 
 /// The scenario's loop in one formulation.
@@ -299,7 +373,19 @@ mod tests {
             let r = s.resolved().unwrap();
             let fast = sweep_control(&r, key, &values, &mut |_, _| {}, &never).unwrap();
             let mut eval = |v: f64| scenario_poles(&with_value(&s, key, v)?.resolved);
-            let slow = sweep_with(&values, &mut eval, &mut |_, _| {}, &never).unwrap();
+            let mut slow = Vec::new();
+            sweep_with(
+                values.len(),
+                &|i| values[i],
+                &mut eval,
+                &mut |_, p| {
+                    slow.push(p);
+                    Ok::<(), StudyError>(())
+                },
+                &mut |_, _| {},
+                &never,
+            )
+            .unwrap();
             assert_eq!(fast, slow, "{key}");
         }
     }

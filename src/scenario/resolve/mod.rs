@@ -135,7 +135,7 @@ pub fn resolve(s: &Scenario) -> Check<Resolved> {
                 "a [simulation] section needs an [arm]: beams are not simulated",
             );
         }
-        (Some(sim), System::Arm(p)) => Some(sim::resolve_sim(sim, p, s.units)?),
+        (Some(sim), System::Arm(p)) => Some(sim::resolve_sim(sim, p, s.units, &limits)?),
     };
     Ok(Resolved {
         name: s.name.clone(),

@@ -6,18 +6,30 @@
 //! atol 1e-12, no input (the arm rests at the operating point).
 
 use crate::error::Problem;
+use crate::limits::{Limit, Limits};
 use crate::model::arm::ArmParams;
 use crate::scenario::rules::{
     Check, all_finite, conflict, fail, finite, length, missing, positive,
 };
 use crate::scenario::types::{InputSpec, SimulationSpec};
-use crate::sim::{DoubleParabola, Input, InputKind, Joint, SimPlan};
+use crate::sim::{DoubleParabola, Grid, Input, InputKind, Joint, SimPlan};
 use crate::units::{Dim, UnitSystem};
 
-/// Check `[simulation]` against the arm and build the plan.
-pub fn resolve_sim(s: &SimulationSpec, arm: &ArmParams, units: UnitSystem) -> Check<SimPlan> {
+/// Check `[simulation]` against the arm and build the plan. The run's cost is known here:
+/// its output intervals t_end/dt (RK4's and the exponential's steps, every integrator's
+/// outputs) must be within `limits.steps`, else the plan is refused at the key that is
+/// further from its default ([`SimPlan::cost_key`]).
+pub fn resolve_sim(
+    s: &SimulationSpec,
+    arm: &ArmParams,
+    units: UnitSystem,
+    limits: &Limits,
+) -> Check<SimPlan> {
     let t_end = positive("simulation.t_end", s.t_end)?;
     let dt = positive("simulation.dt", s.dt)?;
+    if let Err(e) = limits.allow(Limit::Steps, Grid::intervals(t_end, dt)) {
+        return fail(SimPlan::cost_key(t_end, dt), Problem::OverLimit(e));
+    }
     let rtol = positive("simulation.rtol", s.rtol.unwrap_or(1e-8))?;
     let atol = positive("simulation.atol", s.atol.unwrap_or(1e-12))?;
     let model = s.model.unwrap_or_default();
