@@ -319,6 +319,11 @@ impl ClosedLoop {
         let kmax = k.iter().fold(0.0f64, |m, x| m.max(x.abs()));
         let floor = if kmax > 0.0 { 1e-3 * kmax } else { 1.0 };
         let mut h = (0.5 * k[(input, state)].abs().max(floor)).min(h_meet / 8.0);
+        if !(h > 0.0 && h.is_finite()) {
+            // Two coinciding poles (h_meet = 0): no step resolves them; the entry will not
+            // count as well conditioned (its gap is 0), the step only has to be usable.
+            h = floor;
+        }
         let a_cl = a + b * k;
         let near = |delta: f64| -> Result<Option<(C64, f64)>, DesignError> {
             let mut m = a_cl.clone();
