@@ -468,7 +468,7 @@ mod tests {
         assert_eq!(fmt_exact(123456789012345.0), "123456789012345");
         // Every f64 reads back bit for bit, and no field is longer than 24 characters
         // (17 digits, sign, point, exponent).
-        let mut x = 1.234_567_890_123_456_7e-320_f64;
+        let mut x = 1e-320_f64;
         while x.is_finite() {
             for v in [x, -x, x * 3.0, 1.0 / x] {
                 let s = fmt_exact(v);
