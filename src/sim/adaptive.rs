@@ -212,9 +212,12 @@ pub fn integrate_dop853(
                 });
             }
             Err(IntegrationError::StiffnessDetected { x }) => {
+                let h = if h > 0.0 { h } else { span };
                 return Err(SimError::Stiff {
                     integrator: "dop853",
                     t: x,
+                    h,
+                    needed: (t_end - x) / h,
                 });
             }
             Err(e) => return Err(Dop853Failure::from(e).into()),
@@ -260,6 +263,11 @@ pub fn integrate_dop853(
     Ok(stats)
 }
 
+/// Dopri5 stops at a positive stiffness test when t_end is more than this many steps away
+/// (a stiff run that is nearly done is finished): 1e5 steps of the 12-state arm take
+/// seconds, what lies beyond is what made stiff runs take minutes before failing.
+pub const STIFF_PATIENCE: u64 = 1_000_000;
+
 /// Tolerances and step budget of an adaptive run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Tolerances {
@@ -274,10 +282,10 @@ pub struct Tolerances {
 /// Dormand-Prince 5(4) from 0 to `t_end`, one run, states interpolated at every multiple of
 /// `dt` (and at `t_end`) by the 4th-order dense output and handed to `emit` as they are
 /// reached; step control as Hairer's DOPRI5 (safety 0.9, PI β = 0.04, step ratio in
-/// [0.2, 10]); at most `max_steps` steps (`limits.steps`), and an early stop when the step
-/// size would need more than the steps left for 1000 accepted steps in a row (stiffness
-/// makes that happen within a few thousand steps, not after the whole budget). Allocates
-/// nothing per step.
+/// [0.2, 10]); at most `max_steps` steps (`limits.steps`), an early stop when the step
+/// size would need more than the steps left for 1000 accepted steps in a row, and one when
+/// DOPRI5's stiffness test fires with more than [`STIFF_PATIENCE`] steps to go (both within
+/// a few thousand steps, not after the whole budget). Allocates nothing per step.
 #[allow(
     clippy::too_many_arguments,
     reason = "the integrator's inputs are independent numbers; a struct would only rename them"
@@ -297,6 +305,7 @@ pub fn integrate_dopri5(
         rtol: tol.rtol,
         atol: tol.atol,
         max_steps: tol.max_steps,
+        stiff_patience: STIFF_PATIENCE,
         budget_window: 1000,
         ..Dopri5Options::default()
     };
@@ -350,6 +359,14 @@ pub fn integrate_dopri5(
             t,
             allowed: tol.max_steps,
         }),
+        Err(Dopri5Error::Failed(Dopri5Failure::Stiff { t, h, needed })) => {
+            Err(SimError::Stiff {
+                integrator: "dopri5",
+                t,
+                h,
+                needed,
+            })
+        }
         Err(Dopri5Error::Failed(Dopri5Failure::OutOfBudget {
             t,
             h,

@@ -82,6 +82,11 @@ pub struct Dopri5Options {
     /// Test for stiffness every this many accepted steps (and at every step while the
     /// test fires) [NSTIFF], 1000; 0: never.
     pub stiffness_interval: u64,
+    /// When the stiffness test fires and t_end is still more than this many steps away at
+    /// the current step size, stop with [`Dopri5Failure::Stiff`] (a stiff problem that is
+    /// nearly done is finished); 0: never stop for stiffness (it is only reported in
+    /// [`Dopri5Stats::stiff_at`]).
+    pub stiff_patience: u64,
     /// Stop with [`Dopri5Failure::OutOfBudget`] after this many accepted steps in a row
     /// whose step size would need more than the steps left of `max_steps` to reach t_end;
     /// 0: never (the run then goes on until `max_steps`).
@@ -102,6 +107,7 @@ impl Default for Dopri5Options {
             fac_min: 0.2,
             fac_max: 10.0,
             stiffness_interval: 1000,
+            stiff_patience: 0,
             budget_window: 0,
         }
     }
@@ -196,6 +202,20 @@ pub enum Dopri5Failure {
     MaxSteps {
         /// Time reached.
         t: f64,
+    },
+    /// The stiffness test fired (h·λ at the stability bound for 15 tests in a row) with
+    /// more than `stiff_patience` steps still to go at the step size h.
+    #[error(
+        "dopri5: the problem seems to become stiff at t = {t} (step {h:e}, about {needed:e} \
+         steps still to go)"
+    )]
+    Stiff {
+        /// Time reached.
+        t: f64,
+        /// The step size.
+        h: f64,
+        /// (t_end − t) / h.
+        needed: f64,
     },
     /// For `budget_window` accepted steps in a row the step size h would have needed more
     /// steps to reach t_end than are left of `max_steps`.
@@ -314,6 +334,10 @@ pub fn integrate<E>(
             && stiff.test(h, work)
         {
             stats.stiff_at = Some(t_new);
+            let needed = (t_end - t_new) / h;
+            if opts.stiff_patience > 0 && needed > opts.stiff_patience as f64 {
+                return Err(Dopri5Failure::Stiff { t: t_new, h, needed }.into());
+            }
         }
         let t_next_out = t0 + k_out as f64 * dt_out;
         let needs_dense = t_next_out < t_end - out_eps && t_next_out <= t_new;

@@ -153,17 +153,22 @@ pub enum SimError {
         /// Whether the stiffness test had fired.
         stiff: bool,
     },
-    /// An adaptive integrator's stiffness test fired (ode_solvers' Dop853).
+    /// An adaptive integrator's stiffness test fired with much of the run still to go.
     #[error(
-        "{integrator}: the problem seems to become stiff at t = {t} (the step is held by \
-         stability, not accuracy, and would take very many steps): use integrator = \"rk4\" \
-         with a stable dt, model = \"linear\" with integrator = \"exact\", or fewer modes"
+        "{integrator}: the problem seems to become stiff at t = {t}: the step ({h:.3e}) is \
+         held by stability, not accuracy, and about {needed:.3e} more steps would be needed; \
+         use integrator = \"rk4\" with a stable dt (its cost is known before it starts), \
+         model = \"linear\" with integrator = \"exact\", or fewer modes"
     )]
     Stiff {
         /// "dopri5" or "dop853".
         integrator: &'static str,
         /// Time reached.
         t: f64,
+        /// The step size then.
+        h: f64,
+        /// Steps still needed at that size, (t_end − t) / h.
+        needed: f64,
     },
     /// A count of the run is over its limit (`limits.rows` for results kept in memory).
     #[error(transparent)]
