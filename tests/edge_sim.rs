@@ -31,6 +31,10 @@ fn args(path: &str, format: Format, every: u64, sets: &[&str]) -> SimArgs {
 }
 
 /// The CSV of a run, streamed in-process into memory.
+#[allow(
+    clippy::result_large_err,
+    reason = "the CLI's own error type, matched by the tests"
+)]
 fn csv(a: &SimArgs) -> Result<String, CliError> {
     let input = load(a)?;
     let mut buf = Vec::new();
@@ -166,7 +170,10 @@ fn rows_kept_in_memory_are_bounded() {
     assert!(load(&args(&file, Format::Csv, 1, &[])).is_ok());
     let (code, _, err) = flexarm(&["simulate", &file, "--format", "json"]);
     assert_eq!(code, 2, "{err}");
-    assert!(err.contains(": simulation.dt: needs 1500001 output rows"), "{err}");
+    assert!(
+        err.contains(": simulation.dt: needs 1500001 output rows"),
+        "{err}"
+    );
 }
 
 /// 1e8 steps is exactly the default limit: one more step must be asked for.
@@ -304,7 +311,10 @@ fn write_errors_fail_and_closed_pipes_do_not() {
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(1), "{err}");
         assert!(err.contains("No space left on device"), "{err}");
-        let full = std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
         let out = Command::new(bin)
             .args([
                 "sweep",
@@ -347,7 +357,12 @@ fn write_errors_fail_and_closed_pipes_do_not() {
     drop(stdout);
     let status = child.wait().unwrap();
     let mut err = String::new();
-    child.stderr.take().unwrap().read_to_string(&mut err).unwrap();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut err)
+        .unwrap();
     assert_eq!(status.code(), Some(0), "{err}");
     assert!(first.starts_with(b"t,theta1,"));
 }
@@ -367,7 +382,14 @@ fn out_file_stays_intact_on_failure() {
     assert_eq!(std::fs::read_to_string(&target).unwrap(), "old contents\n");
     let left: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
     assert_eq!(left.len(), 1, "{left:?}");
-    let (code, _, err) = flexarm(&["simulate", "scenarios/fig5_1.toml", "--every", "1000", "--out", t]);
+    let (code, _, err) = flexarm(&[
+        "simulate",
+        "scenarios/fig5_1.toml",
+        "--every",
+        "1000",
+        "--out",
+        t,
+    ]);
     assert_eq!(code, 0, "{err}");
     let text = std::fs::read_to_string(&target).unwrap();
     assert_eq!(text.lines().count(), 1 + 4, "{text}");
@@ -413,8 +435,9 @@ fn sweep_points_are_bounded_by_the_limit() {
     assert_eq!(code, 2, "{err}");
     assert!(out.is_empty());
     assert!(
-        err.contains("--steps: needs 10000000 sweep points, more than limits.sweep_points = 1000000")
-            && err.contains("--set limits.sweep_points=N"),
+        err.contains(
+            "--steps: needs 10000000 sweep points, more than limits.sweep_points = 1000000"
+        ) && err.contains("--set limits.sweep_points=N"),
         "{err}"
     );
     let mut a = base.to_vec();
@@ -422,7 +445,14 @@ fn sweep_points_are_bounded_by_the_limit() {
     let (code, _, err) = flexarm(&a);
     assert_eq!(code, 2, "{err}");
     let mut a = base.to_vec();
-    a.extend(["--steps", "2", "--set", "limits.sweep_points=2", "--format", "csv"]);
+    a.extend([
+        "--steps",
+        "2",
+        "--set",
+        "limits.sweep_points=2",
+        "--format",
+        "csv",
+    ]);
     let (code, out, err) = flexarm(&a);
     assert_eq!(code, 0, "{err}");
     // Two points of two dominant poles each, under one header.

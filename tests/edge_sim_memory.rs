@@ -165,7 +165,10 @@ fn a_sweep_streams_its_points() {
     use flexarm::cli::design::{SweepRange, sweep_to};
     use flexarm::cli::stream::Output;
     let _turn = TURN.lock().unwrap_or_else(|e| e.into_inner());
-    let path = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/example3.toml"));
+    let path = std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenarios/example3.toml"
+    ));
     let input = flexarm::cli::load(path, &[]).unwrap();
     let range = SweepRange {
         param: "control.omega",
@@ -179,7 +182,7 @@ fn a_sweep_streams_its_points() {
             at_line_start: true,
             ..Counter::default()
         };
-        let (peak, r) = peak_of(|| {
+        let (peak, ()) = peak_of(|| {
             sweep_to(
                 &input,
                 &range,
@@ -187,14 +190,18 @@ fn a_sweep_streams_its_points() {
                 &mut Output::new(&mut sink, "<counter>", false),
                 &never,
             )
+            .unwrap()
         });
-        r.unwrap();
         eprintln!(
             "sweep of 20000 points ({format:?}): {} bytes, peak heap {} KB",
             sink.bytes,
             peak / 1024
         );
         assert!(sink.bytes > 4_000_000, "{} bytes", sink.bytes);
-        assert!(peak < MB, "peak heap {peak} bytes for {} bytes written", sink.bytes);
+        assert!(
+            peak < MB,
+            "peak heap {peak} bytes for {} bytes written",
+            sink.bytes
+        );
     }
 }

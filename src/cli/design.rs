@@ -137,19 +137,19 @@ pub const TEXT_BLOCK: usize = 4096;
 
 /// Why a streamed sweep stopped early: a failure, or a reader that closed the pipe.
 enum Stop {
-    Failed(CliError),
+    Failed(Box<CliError>),
     Closed,
 }
 
 impl From<crate::study::StudyError> for Stop {
     fn from(e: crate::study::StudyError) -> Stop {
-        Stop::Failed(e.into())
+        Stop::Failed(Box::new(e.into()))
     }
 }
 
 impl From<crate::io::WriteError> for Stop {
     fn from(e: crate::io::WriteError) -> Stop {
-        Stop::Failed(e.into())
+        Stop::Failed(Box::new(e.into()))
     }
 }
 
@@ -269,7 +269,7 @@ pub fn sweep_to(
     });
     match r {
         Ok(()) | Err(Stop::Closed) => Ok(()),
-        Err(Stop::Failed(e)) => Err(e),
+        Err(Stop::Failed(e)) => Err(*e),
     }
 }
 

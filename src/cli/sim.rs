@@ -95,7 +95,14 @@ pub fn run_every(input: &Input, every: u64, cancel: &AtomicBool) -> Result<SimRe
     let plan = plan(input)?;
     let a = input.arm()?;
     let limits = &input.resolved.limits;
-    Ok(sim::run_within(&a, plan, limits, every, &mut |_| {}, cancel)?)
+    Ok(sim::run_within(
+        &a,
+        plan,
+        limits,
+        every,
+        &mut |_| {},
+        cancel,
+    )?)
 }
 
 /// `--every`: at least 1.

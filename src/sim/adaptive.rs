@@ -359,14 +359,12 @@ pub fn integrate_dopri5(
             t,
             allowed: tol.max_steps,
         }),
-        Err(Dopri5Error::Failed(Dopri5Failure::Stiff { t, h, needed })) => {
-            Err(SimError::Stiff {
-                integrator: "dopri5",
-                t,
-                h,
-                needed,
-            })
-        }
+        Err(Dopri5Error::Failed(Dopri5Failure::Stiff { t, h, needed })) => Err(SimError::Stiff {
+            integrator: "dopri5",
+            t,
+            h,
+            needed,
+        }),
         Err(Dopri5Error::Failed(Dopri5Failure::OutOfBudget {
             t,
             h,
@@ -402,8 +400,17 @@ mod tests {
             atol: 0.0,
             max_steps: 1000,
         };
-        let e = integrate_dopri5(&f, &[1.0], 1.0, 0.1, tol, &mut |_, _| Ok(()), &mut |_| {}, &never)
-            .unwrap_err();
+        let e = integrate_dopri5(
+            &f,
+            &[1.0],
+            1.0,
+            0.1,
+            tol,
+            &mut |_, _| Ok(()),
+            &mut |_| {},
+            &never,
+        )
+        .unwrap_err();
         assert_eq!(
             e,
             SimError::Dopri5(Dopri5Failure::BadInput {

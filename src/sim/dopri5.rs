@@ -336,7 +336,12 @@ pub fn integrate<E>(
             stats.stiff_at = Some(t_new);
             let needed = (t_end - t_new) / h;
             if opts.stiff_patience > 0 && needed > opts.stiff_patience as f64 {
-                return Err(Dopri5Failure::Stiff { t: t_new, h, needed }.into());
+                return Err(Dopri5Failure::Stiff {
+                    t: t_new,
+                    h,
+                    needed,
+                }
+                .into());
             }
         }
         let t_next_out = t0 + k_out as f64 * dt_out;
@@ -416,7 +421,11 @@ impl Stiffness {
             num += (w.k[6][i] - w.k[5][i]).powi(2);
             den += (w.y1[i] - w.ysti[i]).powi(2);
         }
-        let hlamb = if den > 0.0 { h * (num / den).sqrt() } else { 0.0 };
+        let hlamb = if den > 0.0 {
+            h * (num / den).sqrt()
+        } else {
+            0.0
+        };
         if hlamb > 3.25 {
             self.quiet = 0;
             self.flagged += 1;

@@ -147,7 +147,12 @@ impl Grid {
     pub fn new(t_end: f64, dt: f64, n: u64) -> Grid {
         let n = n.max(1);
         let whole = ((n as f64) * dt - t_end).abs() <= 64.0 * f64::EPSILON * t_end.abs().max(dt);
-        Grid { n, dt, t_end, whole }
+        Grid {
+            n,
+            dt,
+            t_end,
+            whole,
+        }
     }
 
     /// Output time k (0 ≤ k ≤ n): k·dt, and t_end for k = n when t_end is not a whole

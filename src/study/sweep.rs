@@ -260,7 +260,8 @@ fn sweep_control_each<E: From<StudyError>>(
         }
         let v = value(i);
         set_knob(&mut spec, key, k_knob, v)?;
-        let designed = design::controller_into(&spec, &base.arm, &mut k).map_err(StudyError::from)?;
+        let designed =
+            design::controller_into(&spec, &base.arm, &mut k).map_err(StudyError::from)?;
         let spectrum: &[C64] = if designed {
             // A + (B K), in the order `&a + &b * k` of the general path.
             lin.b.mul_to(&k, &mut bk);
