@@ -215,6 +215,7 @@ impl<'a> Prepared<'a> {
             prepared: self,
             every: every.max(1),
             countdown: 1,
+            k: 0,
             pending: None,
             held: vec![0.0; self.start.len()],
             x: Vec::with_capacity(self.start.len()),
@@ -317,12 +318,15 @@ impl<'a> Prepared<'a> {
     }
 }
 
-/// Keeps every `every`-th output (from the first) and the last: the states between are
-/// held (one copy) until the next one, so the last output is kept whichever it is.
+/// Keeps every `every`-th output (from the first) and the last: near the end of the grid
+/// (fewer than `every` outputs to go) each state not kept is held (one copy) until the
+/// next one, so the last output is kept whichever it is.
 struct Decimate<'p, 's, 'r, 'a> {
     prepared: &'p Prepared<'a>,
     every: u64,
     countdown: u64,
+    /// Index of the next output.
+    k: u64,
     pending: Option<f64>,
     held: Vec<f64>,
     x: Vec<f64>,
@@ -332,14 +336,18 @@ struct Decimate<'p, 's, 'r, 'a> {
 
 impl Decimate<'_, '_, '_, '_> {
     fn offer(&mut self, t: f64, s: &[f64]) -> Result<(), SimError> {
+        let k = self.k;
+        self.k = k.saturating_add(1);
         self.countdown -= 1;
         if self.countdown == 0 {
             self.countdown = self.every;
             self.pending = None;
             self.emit(t, s)
         } else {
-            self.held.copy_from_slice(s);
-            self.pending = Some(t);
+            if k.saturating_add(self.every) > self.prepared.grid.n {
+                self.held.copy_from_slice(s);
+                self.pending = Some(t);
+            }
             Ok(())
         }
     }
