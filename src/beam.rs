@@ -3,7 +3,8 @@
 //! "consistent" reproduces the thesis's numbers, whose mass density is a weight density).
 
 use crate::model::beam::chain::{BeamChain, SearchRange};
-use crate::model::beam::tmm::{Beam, BeamError, Boundary, RootKind, RootSet};
+use crate::model::beam::tmm::{Beam, BeamError, ModeShape, RootKind, RootSet};
+use std::sync::atomic::AtomicBool;
 use crate::table::{Cell, JsonLayout, Table};
 use crate::units::UnitSystem;
 
@@ -21,42 +22,104 @@ pub struct BeamAnalysis {
     pub collocated: Option<RootSet>,
 }
 
-/// The default search range: from 0 to the frequency where the total wave phase R√ω
-/// reaches 10.5π, i.e. about the first ten poles and zeros.
-fn default_range(beam: &Beam) -> (f64, f64) {
-    let r = beam.phase_coefficient();
-    (0.0, (10.5 * std::f64::consts::PI / r).powi(2))
+/// Search a resolved beam for its poles, zeros and collocated zeros (each in the chain's
+/// search range, or the default range of about ten roots). Not cancellable: see
+/// [`analyze_with_cancel`].
+pub fn analyze(chain: &BeamChain) -> Result<BeamAnalysis, BeamError> {
+    analyze_with_cancel(chain, &AtomicBool::new(false))
 }
 
-/// Search a resolved beam for its poles, zeros and collocated zeros (each in the chain's
-/// search range, or the default range of about ten roots).
-pub fn analyze(chain: &BeamChain) -> Result<BeamAnalysis, BeamError> {
+/// [`analyze`], stopping with [`BeamError::Cancelled`] soon after `cancel` is set (pass
+/// `&crate::cli::INTERRUPTED` in the CLI, the job's flag in the workbench). The work is
+/// bounded before it starts: `scenario::resolve` checks [`BeamChain::search_work`] of each
+/// search against `limits.root_intervals`. Every number returned is finite (else
+/// [`BeamError::NonFinite`]).
+pub fn analyze_with_cancel(
+    chain: &BeamChain,
+    cancel: &AtomicBool,
+) -> Result<BeamAnalysis, BeamError> {
     let beam = chain.beam.clone();
-    let (lo, hi) = default_range(&beam);
-    let range = |r: Option<SearchRange>| r.map(|r| (r.from, r.to)).unwrap_or((lo, hi));
-    let (pf, pt) = range(chain.poles);
-    let (zf, zt) = range(chain.zeros);
-    let poles = beam.roots(RootKind::Poles, pf, pt)?;
-    let has_zeros = matches!(
-        beam.boundary(),
-        Boundary::PinnedFree | Boundary::ClampedFree
-    );
-    let zeros = if has_zeros {
-        Some(beam.roots(RootKind::Zeros, zf, zt)?)
+    let search = |kind, r: SearchRange| beam.roots_with_cancel(kind, r.from, r.to, cancel);
+    let poles = search(RootKind::Poles, chain.pole_range())?;
+    let (zeros, collocated) = if chain.has_zeros() {
+        (
+            Some(search(RootKind::Zeros, chain.zero_range())?),
+            Some(search(RootKind::CollocatedZeros, chain.pole_range())?),
+        )
     } else {
-        None
+        (None, None)
     };
-    let collocated = if has_zeros {
-        Some(beam.roots(RootKind::CollocatedZeros, pf, pt)?)
-    } else {
-        None
-    };
+    for set in [Some(&poles), zeros.as_ref(), collocated.as_ref()]
+        .into_iter()
+        .flatten()
+    {
+        let what = match set.kind {
+            RootKind::Poles => "pole",
+            RootKind::Zeros => "zero",
+            RootKind::CollocatedZeros => "collocated zero",
+        };
+        if let Some(&v) = [set.from, set.to]
+            .iter()
+            .chain(&set.roots)
+            .find(|v| !v.is_finite())
+        {
+            return Err(BeamError::NonFinite { what, value: v });
+        }
+    }
     Ok(BeamAnalysis {
         beam,
         poles,
         zeros,
         collocated,
     })
+}
+
+/// The mode shapes at the poles of an analysis, `interior` points inside each element:
+/// refused before any work when their points (one row each) exceed `limits.rows`; stops
+/// with [`BeamError::Cancelled`] between shapes once `cancel` is set; every value finite.
+pub fn mode_shapes(
+    a: &BeamAnalysis,
+    interior: usize,
+    limits: &crate::limits::Limits,
+    cancel: &AtomicBool,
+) -> Result<Vec<ModeShape>, BeamError> {
+    let per_shape = shape_points(&a.beam, interior);
+    limits.allow(
+        crate::limits::Limit::Rows,
+        per_shape * a.poles.roots.len() as f64,
+    )?;
+    let mut out = Vec::new();
+    for &w in &a.poles.roots {
+        if cancel.load(std::sync::atomic::Ordering::Relaxed) {
+            return Err(BeamError::Cancelled);
+        }
+        out.push(a.beam.mode_shape(w, interior)?);
+    }
+    check_shapes(&out)?;
+    Ok(out)
+}
+
+/// Points of one mode shape: every element end and `interior` points inside each element.
+pub fn shape_points(beam: &Beam, interior: usize) -> f64 {
+    beam.elements().len() as f64 * (interior as f64 + 1.0) + 1.0
+}
+
+/// Every value of mode shapes finite, else [`BeamError::NonFinite`] (checked before the
+/// shapes are shown or written).
+pub fn check_shapes(shapes: &[ModeShape]) -> Result<(), BeamError> {
+    for s in shapes {
+        for p in &s.points {
+            for v in [p.x, p.displacement, p.slope, p.moment, p.shear, s.omega] {
+                if !v.is_finite() {
+                    return Err(BeamError::NonFinite {
+                        what: "mode shape",
+                        value: v,
+                    });
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The order of poles and zeros along the frequency axis, e.g. `z1 p1 z2 p2 p3 z3`

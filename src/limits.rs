@@ -31,7 +31,9 @@ pub enum Limit {
     SweepPoints,
     /// Elements of one beam chain, after tapering.
     Elements,
-    /// Bracketing intervals one root search scans (search width / step).
+    /// Work of one beam root search: the intervals its scan grid has (0.5 rad of wave
+    /// phase each), each counted once per element piece the determinant is marched through
+    /// there (`Beam::search_work`), so that the count is proportional to the search's cost.
     RootIntervals,
 }
 
@@ -77,7 +79,9 @@ impl Limit {
             Limit::SweepPoints => 1_000_000,
             // A chain of 1e5 elements: one determinant ~0.1 s, a root search ~minutes.
             Limit::Elements => 100_000,
-            Limit::RootIntervals => 1_000_000,
+            // ~0.7 µs per interval (opt-level 1): ~1 minute per search. TAPB3's poles to
+            // 1e9 rad/s would need 1.1e9 (~15 minutes); its default search needs ~2e3.
+            Limit::RootIntervals => 100_000_000,
         }
     }
 }
@@ -199,7 +203,7 @@ pub struct LimitsSpec {
     /// Most elements of one beam chain (default 1e5).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub elements: Option<f64>,
-    /// Most intervals of one root search (default 1e6).
+    /// Most work of one root search, in intervals (default 1e8).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub root_intervals: Option<f64>,
 }

@@ -1,21 +1,23 @@
 //! CLI commands over the transfer-matrix beam: `beam` (poles, zeros, mode shapes) and
 //! `taper` (the constant-I_y family and the normalized-zero design of Girvin 4.4).
 
-use super::{CliError, FlagProblem, Format, Input, render};
+use super::{CliError, FlagProblem, Format, INTERRUPTED, Input, finite_flag, render};
 use crate::beam;
+use crate::limits::{Limit, Limits};
 use crate::model::beam::taper::{self, DesignSpec, Discretization};
 use crate::table::{Cell, JsonLayout, Table};
 use clap::Args;
 use serde_json::json;
 
-/// `flexarm beam`.
+/// `flexarm beam`: the searches (bounded at load by `limits.root_intervals`, stopped by
+/// [`INTERRUPTED`]), the mode shapes (bounded by `limits.rows`).
 pub fn beam_command(input: &Input, mode_shapes: bool, format: Format) -> Result<String, CliError> {
     let s = &input.resolved;
-    let a = beam::analyze(input.beam()?)?;
+    let a = beam::analyze_with_cancel(input.beam()?, &INTERRUPTED)?;
     let mut t = beam::roots_table(&s.name, s.units, &a);
     let (pattern, swaps) = beam::pattern(&a);
     let shapes = if mode_shapes {
-        a.beam.mode_shapes(&a.poles, 4)?
+        beam::mode_shapes(&a, 4, &s.limits, &INTERRUPTED)?
     } else {
         Vec::new()
     };
@@ -93,6 +95,37 @@ pub struct TaperArgs {
 /// `flexarm taper`: either B for (A, I_y) with its poles and zeros, or the normalized-zero
 /// design (R, then size for p1, then H for I_y).
 pub fn taper_command(a: &TaperArgs) -> Result<String, CliError> {
+    for (flag, v) in [
+        ("--length", a.length),
+        ("--youngs-modulus", a.youngs_modulus),
+        ("--density", a.density),
+        ("--height", a.height),
+        ("--iy", a.iy),
+        ("--r-min", a.r_min),
+        ("--r-max", a.r_max),
+    ] {
+        finite_flag(flag, v)?;
+    }
+    for (flag, v) in [
+        ("--base-width", a.base_width),
+        ("--zero-pole-ratio", a.zero_pole_ratio),
+        ("--first-pole", a.first_pole),
+    ] {
+        if let Some(v) = v {
+            finite_flag(flag, v)?;
+        }
+    }
+    // Counted before the chain is allocated (the default limits: the command has no file).
+    let max = Limits::default().get(Limit::Elements);
+    if a.elements as u64 > max {
+        return Err(CliError::Flag {
+            flag: "--elements",
+            problem: FlagProblem::TooLarge {
+                max: usize::try_from(max).unwrap_or(usize::MAX),
+                got: a.elements,
+            },
+        });
+    }
     let mut t = Table::new(
         "taper design (Girvin 4.4)",
         &[("quantity", ""), ("value", "")],
@@ -110,7 +143,12 @@ pub fn taper_command(a: &TaperArgs) -> Result<String, CliError> {
                 youngs_modulus: a.youngs_modulus,
                 density: a.density,
             };
-            let (z1, p1, q) = taper::first_zero_pole(&link, a.elements, Discretization::HalfEnd)?;
+            let (z1, p1, q) = taper::first_zero_pole_with_cancel(
+                &link,
+                a.elements,
+                Discretization::HalfEnd,
+                &INTERRUPTED,
+            )?;
             for (k, v) in [
                 ("base width A", base),
                 ("tip width B", b),
@@ -125,7 +163,7 @@ pub fn taper_command(a: &TaperArgs) -> Result<String, CliError> {
             json!({"base_width": base, "tip_width": b, "ratio": base / b, "iy": link.base_inertia(), "p1": p1, "z1": z1, "z1_over_p1": q})
         }
         (None, Some(ratio), Some(p1)) => {
-            let d = taper::design_for_zero_ratio(&DesignSpec {
+            let d = taper::design_for_zero_ratio_with_cancel(&DesignSpec {
                 zero_pole_ratio: ratio,
                 first_pole: p1,
                 base_inertia: a.iy,
@@ -136,7 +174,7 @@ pub fn taper_command(a: &TaperArgs) -> Result<String, CliError> {
                 discretization: Discretization::HalfEnd,
                 r_min: a.r_min,
                 r_max: a.r_max,
-            })?;
+            }, &INTERRUPTED)?;
             for (k, v) in [
                 ("ratio R = A/B", d.ratio),
                 ("base width A", d.taper.base_width),

@@ -297,7 +297,7 @@ impl App {
         self.beam_pending = false;
         match &self.scenario.beam {
             None => self.beam = None,
-            Some(b) if beam_elements(b) > BIG_BEAM => {
+            Some(_) if beam_on_worker(&self.scenario) => {
                 self.beam_pending = true;
                 if self.beam.is_none() {
                     self.beam = Some(Err(TuiError::BeamSearching));

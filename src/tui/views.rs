@@ -209,12 +209,26 @@ pub struct BeamView {
 impl BeamView {
     /// Search the beam of a scenario and prepare its views.
     pub fn of(s: &Scenario) -> Result<BeamView, TuiError> {
+        BeamView::of_with_cancel(s, &std::sync::atomic::AtomicBool::new(false))
+    }
+
+    /// [`BeamView::of`], stopping with `BeamError::Cancelled` soon after `cancel` is set
+    /// (the worker job's flag: Esc). Mode shapes are drawn for as many poles as
+    /// `limits.rows` points allow.
+    pub fn of_with_cancel(
+        s: &Scenario,
+        cancel: &std::sync::atomic::AtomicBool,
+    ) -> Result<BeamView, TuiError> {
         let r = s.resolved()?;
         let chain = r.beam().ok_or(TuiError::NoBeam)?;
-        let a = crate::beam::analyze(chain)?;
-        let shapes = a
-            .beam
-            .mode_shapes(&a.poles, 4)?
+        let mut a = crate::beam::analyze_with_cancel(chain, cancel)?;
+        let per_shape = crate::beam::shape_points(&a.beam, 4);
+        let fit = (r.limits.rows as f64 / per_shape).floor() as usize;
+        let all = std::mem::take(&mut a.poles.roots);
+        a.poles.roots = all.iter().copied().take(fit).collect();
+        let shapes = crate::beam::mode_shapes(&a, 4, &r.limits, cancel);
+        a.poles.roots = all;
+        let shapes = shapes?
             .into_iter()
             .map(|m| {
                 (
@@ -373,6 +387,24 @@ pub fn compact(z: C64) -> String {
 
 /// Beams with more elements than this are searched on the worker thread.
 pub const BIG_BEAM: usize = 500;
+
+/// Searches of more work than this (root-search intervals, `BeamChain::search_work`; about
+/// 0.05 s) run on the worker thread, whatever the element count.
+pub const BIG_SEARCH: f64 = 1e5;
+
+/// True when the beam of `s` must be searched on the worker: many elements, or a search
+/// of much work (a wide range), or a scenario that does not resolve (its error is shown at
+/// once either way).
+pub fn beam_on_worker(s: &Scenario) -> bool {
+    let Some(b) = &s.beam else { return false };
+    if beam_elements(b) > BIG_BEAM {
+        return true;
+    }
+    match s.resolved() {
+        Ok(r) => r.beam().is_some_and(|c| c.search_work() > BIG_SEARCH),
+        Err(_) => false,
+    }
+}
 
 /// Number of elements a `[beam]` section makes.
 pub fn beam_elements(b: &crate::scenario::BeamSpec) -> usize {

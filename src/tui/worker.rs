@@ -103,7 +103,7 @@ pub fn run_job(
         }
         Job::Beam { scenario } => {
             progress(0.0);
-            let v = BeamView::of(scenario)?;
+            let v = BeamView::of_with_cancel(scenario, cancel)?;
             progress(1.0);
             Ok(JobOutput::Beam(Box::new((scenario.clone(), v))))
         }

@@ -17,6 +17,7 @@
 use crate::model::beam::brent::brent;
 use crate::model::beam::tmm::{Beam, BeamError, Boundary, Element, RootKind};
 use serde::{Deserialize, Serialize};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// How a linear taper is cut into uniform elements.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -84,41 +85,48 @@ impl LinearTaper {
     }
 
     /// The element chain, base first (Method 2 needs n >= 2; n = 1 of Method 1 is one
-    /// element at the mean width).
+    /// element at the mean width). A count too large to allocate is an error, not an abort
+    /// (callers bound it first: `limits.elements`).
     pub fn elements(&self, n: usize, method: Discretization) -> Result<Vec<Element>, BeamError> {
         self.validate()?;
         let l = self.length;
-        match (method, n) {
-            (_, 0) | (Discretization::HalfEnd, 1) => Err(BeamError::InvalidParameter {
+        if n == 0 || (method == Discretization::HalfEnd && n == 1) {
+            return Err(BeamError::InvalidParameter {
                 field: "elements",
                 value: n as f64,
                 reason: "need at least 1 element (2 for half-end)",
-            }),
-            (Discretization::Equal, 1) => Ok(vec![self.element(l, self.width_at(0.5 * l))]),
+            });
+        }
+        let mut out = Vec::new();
+        out.try_reserve_exact(n)
+            .map_err(|_| BeamError::InvalidParameter {
+                field: "elements",
+                value: n as f64,
+                reason: "too many elements to hold in memory",
+            })?;
+        match (method, n) {
+            (Discretization::Equal, 1) => out.push(self.element(l, self.width_at(0.5 * l))),
             (Discretization::Equal, n) => {
                 let h = l / n as f64;
-                Ok((0..n)
-                    .map(|k| {
-                        let w = match k {
-                            0 => self.base_width,
-                            k if k == n - 1 => self.tip_width,
-                            k => self.width_at((k as f64 + 0.5) * h),
-                        };
-                        self.element(h, w)
-                    })
-                    .collect())
+                out.extend((0..n).map(|k| {
+                    let w = match k {
+                        0 => self.base_width,
+                        k if k == n - 1 => self.tip_width,
+                        k => self.width_at((k as f64 + 0.5) * h),
+                    };
+                    self.element(h, w)
+                }));
             }
             (Discretization::HalfEnd, n) => {
                 let h = l / (n - 1) as f64;
-                Ok((0..n)
-                    .map(|k| match k {
-                        0 => self.element(0.5 * h, self.base_width),
-                        k if k == n - 1 => self.element(0.5 * h, self.tip_width),
-                        k => self.element(h, self.width_at(k as f64 * h)),
-                    })
-                    .collect())
+                out.extend((0..n).map(|k| match k {
+                    0 => self.element(0.5 * h, self.base_width),
+                    k if k == n - 1 => self.element(0.5 * h, self.tip_width),
+                    k => self.element(h, self.width_at(k as f64 * h)),
+                }));
             }
         }
+        Ok(out)
     }
 
     /// The discretized beam with the given boundary conditions.
@@ -213,7 +221,7 @@ pub fn tip_width_for_inertia(
             0.5 * (lo + hi)
         };
     }
-    Ok(b)
+    finite("tip width", b)
 }
 
 /// The height H that gives base inertia `iy` (I_y is proportional to H).
@@ -227,15 +235,26 @@ pub fn height_for_inertia(
     positive("iy", iy)?;
     let per_height = base_inertia(length, base_width, tip_width, 1.0, density);
     positive("base inertia per unit height", per_height)?;
-    Ok(iy / per_height)
+    positive("height", iy / per_height)
 }
 
-/// First root of a kind (rad/s), searching outward from the rigid-body range.
+/// First root of a kind (rad/s), searching outward from the rigid-body range (phases 8,
+/// 16, … 256: every link's first pole and zero lies far below; the last search is ~0.1 %
+/// of the default `limits.root_intervals`).
 pub fn first_root(beam: &Beam, kind: RootKind) -> Result<f64, BeamError> {
+    first_root_with_cancel(beam, kind, &AtomicBool::new(false))
+}
+
+/// [`first_root`], stopping with [`BeamError::Cancelled`] soon after `cancel` is set.
+pub fn first_root_with_cancel(
+    beam: &Beam,
+    kind: RootKind,
+    cancel: &AtomicBool,
+) -> Result<f64, BeamError> {
     let r = beam.phase_coefficient();
     let mut phi = 8.0;
-    for _ in 0..12 {
-        let set = beam.roots(kind, 0.0, (phi / r).powi(2))?;
+    for _ in 0..6 {
+        let set = beam.roots_with_cancel(kind, 0.0, (phi / r).powi(2), cancel)?;
         if let Some(&x) = set.roots.first() {
             return Ok(x);
         }
@@ -254,10 +273,32 @@ pub fn first_zero_pole(
     n: usize,
     method: Discretization,
 ) -> Result<(f64, f64, f64), BeamError> {
+    first_zero_pole_with_cancel(taper, n, method, &AtomicBool::new(false))
+}
+
+/// [`first_zero_pole`], stopping with [`BeamError::Cancelled`] soon after `cancel` is set;
+/// every value finite (else [`BeamError::NonFinite`]).
+pub fn first_zero_pole_with_cancel(
+    taper: &LinearTaper,
+    n: usize,
+    method: Discretization,
+    cancel: &AtomicBool,
+) -> Result<(f64, f64, f64), BeamError> {
     let beam = taper.beam(n, method, Boundary::PinnedFree)?;
-    let z1 = first_root(&beam, RootKind::Zeros)?;
-    let p1 = first_root(&beam, RootKind::Poles)?;
-    Ok((z1, p1, z1 / p1))
+    let z1 = first_root_with_cancel(&beam, RootKind::Zeros, cancel)?;
+    let p1 = first_root_with_cancel(&beam, RootKind::Poles, cancel)?;
+    let q = z1 / p1;
+    finite("z1/p1", q)?;
+    Ok((z1, p1, q))
+}
+
+/// `Ok(v)` when finite, else [`BeamError::NonFinite`].
+fn finite(what: &'static str, value: f64) -> Result<f64, BeamError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(BeamError::NonFinite { what, value })
+    }
 }
 
 /// What the normalized-zero design (section 4.4.1) must achieve, and with what.
@@ -308,6 +349,16 @@ pub struct TaperDesign {
 /// that put p1 at `spec.first_pole` (frequencies scale with the widths), and the height
 /// that gives `spec.base_inertia` (H moves neither poles nor zeros, Table 4.10).
 pub fn design_for_zero_ratio(spec: &DesignSpec) -> Result<TaperDesign, BeamError> {
+    design_for_zero_ratio_with_cancel(spec, &AtomicBool::new(false))
+}
+
+/// [`design_for_zero_ratio`], stopping with [`BeamError::Cancelled`] soon after `cancel` is
+/// set (polled by every root search and between the ratio iterations); every number of
+/// the design finite (else [`BeamError::NonFinite`]).
+pub fn design_for_zero_ratio_with_cancel(
+    spec: &DesignSpec,
+    cancel: &AtomicBool,
+) -> Result<TaperDesign, BeamError> {
     positive("zero_pole_ratio", spec.zero_pole_ratio)?;
     positive("first_pole", spec.first_pole)?;
     positive("r_min", spec.r_min)?;
@@ -326,7 +377,12 @@ pub fn design_for_zero_ratio(spec: &DesignSpec) -> Result<TaperDesign, BeamError
         youngs_modulus: spec.youngs_modulus,
         density: spec.density,
     };
-    let ratio_at = |r: f64| first_zero_pole(&shape(r), spec.elements, spec.discretization);
+    let ratio_at = |r: f64| {
+        if cancel.load(Ordering::Relaxed) {
+            return Err(BeamError::Cancelled);
+        }
+        first_zero_pole_with_cancel(&shape(r), spec.elements, spec.discretization, cancel)
+    };
     let (f_lo, f_hi) = (ratio_at(spec.r_min)?.2, ratio_at(spec.r_max)?.2);
     let target = spec.zero_pole_ratio;
     let (min, max) = (f_lo.min(f_hi), f_lo.max(f_hi));
@@ -369,7 +425,16 @@ pub fn design_for_zero_ratio(spec: &DesignSpec) -> Result<TaperDesign, BeamError
     taper.base_width = r * b;
     taper.tip_width = b;
     taper.height = height_for_inertia(spec.base_inertia, spec.length, r * b, b, spec.density)?;
-    let (z1, p1, _) = first_zero_pole(&taper, spec.elements, spec.discretization)?;
+    let (z1, p1, _) =
+        first_zero_pole_with_cancel(&taper, spec.elements, spec.discretization, cancel)?;
+    for (what, v) in [
+        ("base width", taper.base_width),
+        ("tip width", taper.tip_width),
+        ("height", taper.height),
+        ("base inertia", taper.base_inertia()),
+    ] {
+        finite(what, v)?;
+    }
     Ok(TaperDesign {
         ratio: r,
         first_pole: p1,

@@ -23,127 +23,20 @@
 //! marching, stable at any frequency.
 
 mod element;
+mod error;
 mod kernel;
 mod search;
 mod shapes;
 
 pub use element::Element;
+pub use error::BeamError;
 pub use shapes::{ModeShape, ShapePoint};
 
 use element::{Chain, Scaled};
 use kernel::Det;
 use nalgebra::Complex;
 use serde::{Deserialize, Serialize};
-use thiserror::Error;
-
-/// Errors of the beam models (transfer matrices, tapers, assumed modes).
-#[derive(Debug, Error, Clone, PartialEq)]
-pub enum BeamError {
-    /// A beam needs at least one element.
-    #[error("the beam has no elements; give at least one element or a taper")]
-    NoElements,
-    /// An element property is not finite and positive.
-    #[error("element {index}: {field} must be finite and > 0 (got {value})")]
-    InvalidElement {
-        /// Element index, 0-based from the base.
-        index: usize,
-        /// The property's name.
-        field: &'static str,
-        /// The value given.
-        value: f64,
-    },
-    /// A hub or tip property is not finite and non-negative.
-    #[error("{field} must be finite and >= 0 (got {value})")]
-    InvalidPointElement {
-        /// The property's name.
-        field: &'static str,
-        /// The value given.
-        value: f64,
-    },
-    /// A search range is not 0 <= from < to, finite.
-    #[error("search range must satisfy 0 <= from < to, both finite (got from = {from}, to = {to})")]
-    InvalidRange {
-        /// Lower end given (rad/s).
-        from: f64,
-        /// Upper end given (rad/s).
-        to: f64,
-    },
-    /// The root search could not prove that it bracketed every root.
-    #[error(
-        "could not certify the {kind} between {from:.6} and {to:.6} rad/s: the argument \
-         principle counts {counted} roots but {bracketed} sign changes were found (a double \
-         or near-double root?); try a slightly different range"
-    )]
-    Uncertified {
-        /// What was searched for.
-        kind: RootKind,
-        /// Lower end of the interval where the counts disagree (rad/s).
-        from: f64,
-        /// Its upper end (rad/s).
-        to: f64,
-        /// Roots counted by the argument principle (−1 if the count failed).
-        counted: i64,
-        /// Sign changes found on the finest grid.
-        bracketed: usize,
-    },
-    /// A taper or design parameter is out of its domain.
-    #[error("{field}: {reason} (got {value})")]
-    InvalidParameter {
-        /// The parameter's name.
-        field: &'static str,
-        /// The value given.
-        value: f64,
-        /// The domain it violates.
-        reason: &'static str,
-    },
-    /// No taper ratio in the allowed range gives the wanted first-zero/first-pole ratio.
-    #[error(
-        "zero/pole ratio {target} is out of reach: taper ratios R = A/B from {r_min} to {r_max} \
-         give {min:.6} to {max:.6}"
-    )]
-    RatioOutOfReach {
-        /// The wanted first-zero/first-pole ratio.
-        target: f64,
-        /// Smallest ratio the allowed taper ratios give.
-        min: f64,
-        /// Largest ratio they give.
-        max: f64,
-        /// Smallest taper ratio allowed.
-        r_min: f64,
-        /// Largest taper ratio allowed.
-        r_max: f64,
-    },
-    /// A beam has no first pole or zero below the largest phase searched.
-    #[error("no {kind} below phase {phase} (frequency {frequency} rad/s)")]
-    NoFirstRoot {
-        /// Poles or zeros.
-        kind: RootKind,
-        /// The largest total wave phase R√ω searched.
-        phase: f64,
-        /// The frequency at that phase [rad/s].
-        frequency: f64,
-    },
-    /// The taper-ratio search of the normalized-zero design did not converge.
-    #[error("taper ratio search did not converge (last R = {last})")]
-    RatioSearchFailed {
-        /// The last ratio A/B tried.
-        last: f64,
-    },
-    /// The beam's assumed-modes mass matrix is not positive definite.
-    #[error("the assumed-modes mass matrix is not positive definite")]
-    ModalMassNotPositive,
-    /// The assumed-modes model needs a uniform link.
-    #[error(
-        "the assumed-modes model needs a uniform link (element {index} differs from element 0)"
-    )]
-    NotUniform {
-        /// The first element that differs, 0-based.
-        index: usize,
-    },
-    /// A linear-algebra failure.
-    #[error(transparent)]
-    Linalg(#[from] crate::linalg::LinalgError),
-}
+use std::sync::atomic::AtomicBool;
 
 /// Boundary conditions at base and tip (thesis Figure 3.4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -239,6 +132,33 @@ pub struct RootSet {
 const PHI_MIN_RIGID: f64 = 0.05;
 const PHI_MIN: f64 = 1e-3;
 
+/// Highest phase whose frequency (φ/R)² a beam must represent in f64 to be accepted: 64π,
+/// past the default search (10.5π) and any first-root search of the taper design.
+const PHI_CHECKED: f64 = 64.0 * std::f64::consts::PI;
+
+/// Largest magnitude (and inverse of the smallest) a scaled kernel factor may have, so
+/// that a propagated vector (kept within 2^±100) times it stays far inside f64 range.
+const KERNEL_RANGE: f64 = 1e150;
+
+/// A flag that is never set, for the searches that cannot be cancelled.
+static NEVER: AtomicBool = AtomicBool::new(false);
+
+/// `Ok(value)` when finite, > 0 and, if `bounded`, within [1/KERNEL_RANGE, KERNEL_RANGE].
+fn representable(what: impl Fn() -> String, value: f64, bounded: bool) -> Result<f64, BeamError> {
+    let ok = value.is_finite()
+        && value > 0.0
+        && value >= f64::MIN_POSITIVE
+        && (!bounded || (1.0 / KERNEL_RANGE..=KERNEL_RANGE).contains(&value));
+    if ok {
+        Ok(value)
+    } else {
+        Err(BeamError::OutOfRange {
+            what: what(),
+            value,
+        })
+    }
+}
+
 /// A single flexible link as a transfer-matrix chain, validated and ready to search.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Beam {
@@ -283,14 +203,47 @@ impl Beam {
                 }
             }
         }
-        let length: f64 = elements.iter().map(|e| e.length).sum();
+        let length = representable(
+            || "the beam's length".into(),
+            elements.iter().map(|e| e.length).sum(),
+            false,
+        )?;
         let ei_ref = elements.iter().fold(0.0f64, |m, e| m.max(e.ei));
-        let r: Vec<f64> = elements
-            .iter()
-            .map(|e| e.length * (e.mass_per_length / e.ei).powf(0.25))
-            .collect();
-        let phase_coefficient: f64 = r.iter().sum();
-        let scaled = elements
+        let mut r = Vec::new();
+        r.try_reserve_exact(elements.len())
+            .map_err(|_| BeamError::InvalidParameter {
+                field: "elements",
+                value: elements.len() as f64,
+                reason: "too many elements to hold in memory",
+            })?;
+        for (i, e) in elements.iter().enumerate() {
+            let ri = e.length * (e.mass_per_length / e.ei).powf(0.25);
+            r.push(representable(
+                || format!("element {i}: its wave-phase coefficient l (mu/EI)^(1/4)"),
+                ri,
+                false,
+            )?);
+        }
+        let phase_coefficient = representable(
+            || "the wave-phase coefficient R = sum of l (mu/EI)^(1/4)".into(),
+            r.iter().sum(),
+            false,
+        )?;
+        // Frequencies are (φ/R)² and ω² enters as (φ/R)⁴·R⁴: every one of the searched
+        // phases must map to a normal, finite frequency, and R⁴ must be representable.
+        representable(
+            || "R^4 (R = the wave-phase coefficient)".into(),
+            phase_coefficient.powi(4),
+            false,
+        )?;
+        for phi in [PHI_MIN, PHI_CHECKED] {
+            representable(
+                || format!("the frequency (phi/R)^2 at phase {phi:e}"),
+                (phi / phase_coefficient).powi(2),
+                false,
+            )?;
+        }
+        let scaled: Vec<Scaled> = elements
             .iter()
             .zip(&r)
             .map(|(e, ri)| Scaled {
@@ -299,6 +252,16 @@ impl Beam {
                 e: e.ei / ei_ref,
             })
             .collect();
+        for (i, el) in scaled.iter().enumerate() {
+            // The kernel's similarity factors are e/ξ³ … ξ³/e (element::Similarity).
+            for (what, v) in [
+                ("length fraction l/L", el.xi),
+                ("stiffness ratio EI/EI_max", el.e),
+                ("factor EI/(EI_max (l/L)^3)", el.e / el.xi.powi(3)),
+            ] {
+                representable(|| format!("element {i}: its {what}"), v, true)?;
+            }
+        }
         let chain = Chain::new(scaled);
         Ok(Beam {
             elements,
@@ -339,10 +302,21 @@ impl Beam {
         self.hub_inertia = check_point("hub_inertia", hub_inertia)?;
         self.tip_mass = check_point("tip_mass", tip_mass)?;
         self.tip_inertia = check_point("tip_inertia", tip_inertia)?;
-        let r4 = self.phase_coefficient.powi(4);
-        self.chain.hub = hub_inertia * self.length / (self.ei_ref * r4);
-        self.chain.tip_mass = tip_mass * self.length.powi(3) / (self.ei_ref * r4);
-        self.chain.tip_inertia = tip_inertia * self.length / (self.ei_ref * r4);
+        let (r4, length, ei_ref) = (self.phase_coefficient.powi(4), self.length, self.ei_ref);
+        let scaled = |field: &'static str, value: f64, length_power: i32| {
+            let v = value * (length.powi(length_power) / ei_ref) / r4;
+            if v.is_finite() && v <= KERNEL_RANGE {
+                Ok(v)
+            } else {
+                Err(BeamError::OutOfRange {
+                    what: format!("{field} scaled by L^{length_power}/(EI R^4)"),
+                    value: v,
+                })
+            }
+        };
+        self.chain.hub = scaled("hub_inertia", hub_inertia, 1)?;
+        self.chain.tip_mass = scaled("tip_mass", tip_mass, 3)?;
+        self.chain.tip_inertia = scaled("tip_inertia", tip_inertia, 1)?;
         Ok(self)
     }
 
@@ -401,46 +375,97 @@ impl Beam {
         }
     }
 
-    /// Every root of one kind in [from, to] (rad/s), certified complete (module doc of
-    /// `search`). Zeros of either kind are not defined here for a pinned-pinned or free-free
-    /// beam: empty set.
-    pub fn roots(&self, kind: RootKind, from: f64, to: f64) -> Result<RootSet, BeamError> {
-        if !(from.is_finite() && to.is_finite() && from >= 0.0 && from < to) {
-            return Err(BeamError::InvalidRange { from, to });
-        }
-        let r = self.phase_coefficient;
+    /// The phase interval [lo, hi] a search of `kind` over [from, to] (rad/s) scans, or None
+    /// when it scans nothing (a kind the boundary conditions do not define, or a range
+    /// below the smallest phase searched). `from`, `to` as checked by [`Beam::roots`].
+    fn phases(&self, kind: RootKind, from: f64, to: f64) -> Option<(Det, bool, f64, f64)> {
+        let (det, zeros_axis) = self.det_for(kind)?;
+        let hi = self.phase_coefficient * to.sqrt();
+        let lo = self.lowest_phase(kind, from);
+        (hi > lo).then_some((det, zeros_axis, lo, hi))
+    }
+
+    /// The phase a search of `kind` from `from` (rad/s) starts at: R√from, raised to the
+    /// smallest phase searched (module constants).
+    fn lowest_phase(&self, kind: RootKind, from: f64) -> f64 {
         let rigid = self.det_for(kind).is_some_and(|(d, _)| {
             d == Boundary::PinnedFree.pole_det() || d == Boundary::FreeFree.pole_det()
         });
-        let lo = (r * from.sqrt()).max(if rigid { PHI_MIN_RIGID } else { PHI_MIN });
-        let hi = r * to.sqrt();
-        let eff_from = (lo / r).powi(2).max(from);
-        let empty = |evaluations| RootSet {
-            kind,
-            roots: Vec::new(),
-            from: eff_from,
-            to,
-            count: 0,
-            off_axis: 0,
-            evaluations,
-        };
-        let Some((det, zeros_axis)) = self.det_for(kind) else {
-            return Ok(empty(0));
-        };
-        if hi <= lo {
-            return Ok(empty(0));
+        (self.phase_coefficient * from.sqrt()).max(if rigid { PHI_MIN_RIGID } else { PHI_MIN })
+    }
+
+    /// The work of [`Beam::roots`] over [from, to] (rad/s), in root-search intervals (the
+    /// unit of `limits.root_intervals`): the intervals of the search's scan grid (0.5 rad
+    /// of wave phase each, about six per root), each counted once for every element piece
+    /// the determinant is marched through there (every element, cut into pieces of at most
+    /// 1 rad of phase: NE + φ pieces at most at phase φ). Known before the search starts;
+    /// the search's cost is proportional to it. 0 when nothing is scanned; inf or NaN for a
+    /// range that is not 0 <= from < to, finite.
+    pub fn search_work(&self, kind: RootKind, from: f64, to: f64) -> f64 {
+        if !(from.is_finite() && to.is_finite() && from >= 0.0 && from < to) {
+            return f64::INFINITY;
         }
+        match self.phases(kind, from, to) {
+            None => 0.0,
+            Some((_, _, lo, hi)) => {
+                (search::scan_intervals(lo, hi) + 1.0) * (self.elements.len() as f64 + 0.5 * (lo + hi))
+            }
+        }
+    }
+
+    /// Every root of one kind in [from, to] (rad/s), certified complete (module doc of
+    /// `search`). Zeros of either kind are not defined here for a pinned-pinned or free-free
+    /// beam: empty set. Not cancellable: see [`Beam::roots_with_cancel`].
+    pub fn roots(&self, kind: RootKind, from: f64, to: f64) -> Result<RootSet, BeamError> {
+        self.roots_with_cancel(kind, from, to, &NEVER)
+    }
+
+    /// [`Beam::roots`], stopping with [`BeamError::Cancelled`] soon after `cancel` is set
+    /// (polled before every evaluation of the determinant). A range whose
+    /// [`Beam::search_work`] exceeds 2^53 intervals is refused before any work.
+    pub fn roots_with_cancel(
+        &self,
+        kind: RootKind,
+        from: f64,
+        to: f64,
+        cancel: &AtomicBool,
+    ) -> Result<RootSet, BeamError> {
+        if !(from.is_finite() && to.is_finite() && from >= 0.0 && from < to) {
+            return Err(BeamError::InvalidRange { from, to });
+        }
+        let work = self.search_work(kind, from, to);
+        if !(work <= crate::limits::MAX_LIMIT as f64) {
+            return Err(BeamError::TooMuchWork { kind, from, to, work });
+        }
+        let r = self.phase_coefficient;
+        let eff_from = (self.lowest_phase(kind, from) / r).powi(2).max(from);
+        let Some((det, zeros_axis, lo, hi)) = self.phases(kind, from, to) else {
+            // Nothing scanned: the range lies below the smallest phase searched (reported
+            // as the empty range [to, to]) or the kind is not defined here.
+            return Ok(RootSet {
+                kind,
+                roots: Vec::new(),
+                from: eff_from.min(to),
+                to,
+                count: 0,
+                off_axis: 0,
+                evaluations: 0,
+            });
+        };
         let f = Searched {
             chain: &self.chain,
             det,
             zeros_axis,
         };
-        let found = search::find(&f, lo, hi).map_err(|e| BeamError::Uncertified {
-            kind,
-            from: (e.lo / r).powi(2),
-            to: (e.hi / r).powi(2),
-            counted: e.counted,
-            bracketed: e.bracketed,
+        let found = search::find(&f, lo, hi, cancel).map_err(|e| match e {
+            search::SearchError::Cancelled => BeamError::Cancelled,
+            search::SearchError::Uncertified(e) => BeamError::Uncertified {
+                kind,
+                from: (e.lo / r).powi(2),
+                to: (e.hi / r).powi(2),
+                counted: e.counted,
+                bracketed: e.bracketed,
+            },
         })?;
         let roots: Vec<f64> = found.roots.iter().map(|p| (p / r).powi(2)).collect();
         Ok(RootSet {

@@ -114,7 +114,7 @@ pub fn resolve(s: &Scenario) -> Check<Resolved> {
                     },
                 );
             }
-            System::Beam(beam::resolve_beam(beam)?)
+            System::Beam(beam::resolve_beam(beam, &limits)?)
         }
     };
     let control = match (&s.control, &system) {

@@ -15,10 +15,13 @@
 //! 4. Refine each bracket with Brent's method ([`crate::model::beam::brent`], Brent 1973
 //!    "zeroin") to full precision, 4ε relative.
 //!
-//! Nothing depends on a user-chosen subdivision count.
+//! Nothing depends on a user-chosen subdivision count. The work is known before the search
+//! starts ([`scan_intervals`]: the first grid has that many intervals; refinement only
+//! revisits ranges whose counts disagree), and every evaluation polls a cancellation flag.
 
 use crate::model::beam::brent::brent;
 use nalgebra::Complex;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Grid spacing in phase units.
 const GRID: f64 = 0.5;
@@ -48,6 +51,21 @@ pub(crate) struct Found {
     pub evaluations: usize,
 }
 
+/// Intervals of the first scan grid (step [`GRID`]) on [lo, hi] (phase units): ⌈(hi − lo) / GRID⌉, at
+/// least 1 (as f64: a huge range gives a huge count, never an overflow).
+pub(crate) fn scan_intervals(lo: f64, hi: f64) -> f64 {
+    ((hi - lo) / GRID).ceil().max(1.0)
+}
+
+/// Why a search ended without a result.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum SearchError {
+    /// The counts could not be made to agree.
+    Uncertified(SearchFailure),
+    /// The cancellation flag was set.
+    Cancelled,
+}
+
 /// Why a search could not prove its result.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct SearchFailure {
@@ -64,14 +82,31 @@ pub(crate) struct SearchFailure {
 struct Counter<'a, F: PhaseFunction> {
     f: &'a F,
     evals: usize,
+    cancel: &'a AtomicBool,
+    /// Set once the flag was seen: every later evaluation returns NaN at once, which ends
+    /// whatever loop asked for it (contours give up on non-finite values, Brent stops).
+    stopped: bool,
 }
 
 impl<F: PhaseFunction> Counter<'_, F> {
+    /// True when the search must stop (polled before every evaluation).
+    fn stop(&mut self) -> bool {
+        if !self.stopped && self.cancel.load(Ordering::Relaxed) {
+            self.stopped = true;
+        }
+        self.stopped
+    }
     fn re(&mut self, x: f64) -> f64 {
+        if self.stop() {
+            return f64::NAN;
+        }
         self.evals += 1;
         self.f.real(x)
     }
     fn cx(&mut self, z: Complex<f64>) -> Complex<f64> {
+        if self.stop() {
+            return Complex::new(f64::NAN, f64::NAN);
+        }
         self.evals += 1;
         self.f.complex(z)
     }
@@ -200,18 +235,36 @@ fn clear_endpoint<F: PhaseFunction>(c: &mut Counter<'_, F>, x: f64, outward: f64
     (x, fx)
 }
 
-/// Finds every root of `f` in [lo, hi] (phase units, 0 < lo < hi), with a proof of count.
-pub(crate) fn find<F: PhaseFunction>(f: &F, lo: f64, hi: f64) -> Result<Found, SearchFailure> {
-    let mut c = Counter { f, evals: 0 };
+/// Finds every root of `f` in [lo, hi] (phase units, 0 < lo < hi), with a proof of count;
+/// stops with [`SearchError::Cancelled`] soon after `cancel` is set (it is polled before
+/// every evaluation).
+pub(crate) fn find<F: PhaseFunction>(
+    f: &F,
+    lo: f64,
+    hi: f64,
+    cancel: &AtomicBool,
+) -> Result<Found, SearchError> {
+    let mut c = Counter {
+        f,
+        evals: 0,
+        cancel,
+        stopped: false,
+    };
     let (a, fa) = clear_endpoint(&mut c, lo, -1.0);
     let (b, fb) = clear_endpoint(&mut c, hi, 1.0);
     let mut stack = vec![(a, b, fa, fb, GRID, 0usize)];
     let mut accepted = Vec::new();
     let mut off_axis = 0usize;
     while let Some((a, b, fa, fb, step, depth)) = stack.pop() {
+        if c.stop() {
+            return Err(SearchError::Cancelled);
+        }
         let (xs, fs) = grid(&mut c, a, b, fa, fb, step);
         let br = brackets(&xs, &fs);
         let counted = c.count(a, b, fa, fb, HEIGHT);
+        if c.stop() {
+            return Err(SearchError::Cancelled);
+        }
         if counted == Some(br.len() as i64) {
             accepted.extend(br);
             continue;
@@ -228,12 +281,12 @@ pub(crate) fn find<F: PhaseFunction>(f: &F, lo: f64, hi: f64) -> Result<Found, S
                 accepted.extend(br);
                 continue;
             }
-            return Err(SearchFailure {
+            return Err(SearchError::Uncertified(SearchFailure {
                 lo: a,
                 hi: b,
                 counted: counted.unwrap_or(-1),
                 bracketed: br.len(),
-            });
+            }));
         }
         // Split at the interior grid point nearest the middle whose value is not negligible.
         let scale = fs.iter().fold(0.0f64, |m, v| m.max(v.abs()));
@@ -261,6 +314,9 @@ pub(crate) fn find<F: PhaseFunction>(f: &F, lo: f64, hi: f64) -> Result<Found, S
         })
         .filter(|&x| x >= lo && x <= hi)
         .collect();
+    if c.stop() {
+        return Err(SearchError::Cancelled);
+    }
     roots.sort_by(f64::total_cmp);
     roots.dedup();
     Ok(Found {
@@ -288,7 +344,7 @@ mod tests {
     /// cos φ has roots (k + ½)π: the search finds exactly those in range.
     #[test]
     fn finds_cosine_roots() {
-        let r = find(&Cos, 1.0, 20.0).unwrap();
+        let r = find(&Cos, 1.0, 20.0, &AtomicBool::new(false)).unwrap();
         let want: Vec<f64> = (0..6)
             .map(|k| (k as f64 + 0.5) * std::f64::consts::PI)
             .collect();
@@ -311,8 +367,15 @@ mod tests {
     /// Two roots 0.01 apart share a grid cell: the count exposes them and the grid refines.
     #[test]
     fn close_pair_is_resolved() {
-        let r = find(&Pair, 1.0, 10.0).unwrap();
+        let r = find(&Pair, 1.0, 10.0, &AtomicBool::new(false)).unwrap();
         assert_eq!(r.roots.len(), 3, "{:?}", r.roots);
         assert!((r.roots[0] - 3.0).abs() < 1e-14 && (r.roots[1] - 3.01).abs() < 1e-14);
+    }
+
+    /// A flag set before the call stops the search before its first evaluation.
+    #[test]
+    fn a_set_flag_cancels() {
+        let r = find(&Cos, 1.0, 20.0, &AtomicBool::new(true));
+        assert_eq!(r, Err(SearchError::Cancelled));
     }
 }
