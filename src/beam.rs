@@ -4,9 +4,9 @@
 
 use crate::model::beam::chain::{BeamChain, SearchRange};
 use crate::model::beam::tmm::{Beam, BeamError, ModeShape, RootKind, RootSet};
-use std::sync::atomic::AtomicBool;
 use crate::table::{Cell, JsonLayout, Table};
 use crate::units::UnitSystem;
+use std::sync::atomic::AtomicBool;
 
 /// Everything the beam views show.
 #[derive(Debug, Clone)]

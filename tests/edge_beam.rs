@@ -177,7 +177,9 @@ fn taper_command_bounds_and_finite() {
 
 fn tapb3() -> flexarm::scenario::Resolved {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/girvin_tapb3.toml");
-    flexarm::scenario::load(&path, &[]).expect("TAPB3 loads").resolved
+    flexarm::scenario::load(&path, &[])
+        .expect("TAPB3 loads")
+        .resolved
 }
 
 /// A flag set before the call: the search returns Cancelled at once.
@@ -203,8 +205,7 @@ fn a_running_search_is_cancelled_from_another_thread() {
     assert!(beam.search_work(RootKind::Poles, 1.0, 1e9) > 1e9);
     let flag = Arc::new(AtomicBool::new(false));
     let f = flag.clone();
-    let worker =
-        std::thread::spawn(move || beam.roots_with_cancel(RootKind::Poles, 1.0, 1e9, &f));
+    let worker = std::thread::spawn(move || beam.roots_with_cancel(RootKind::Poles, 1.0, 1e9, &f));
     std::thread::sleep(std::time::Duration::from_millis(200));
     flag.store(true, Ordering::Relaxed);
     let got = worker.join().expect("the search thread does not panic");
@@ -259,11 +260,17 @@ fn tapb3_reference_values_hold() {
     let half = |x: f64| 0.5 * 10f64.powi(x.log10().floor() as i32 - 6) + 1e-9;
     for (k, want) in poles.iter().enumerate() {
         let got = a.poles.roots[k];
-        assert!((got - want).abs() <= half(*want), "pole {k}: {got} vs {want}");
+        assert!(
+            (got - want).abs() <= half(*want),
+            "pole {k}: {got} vs {want}"
+        );
     }
     let z = &a.zeros.as_ref().expect("pinned-free has zeros").roots;
     for (k, want) in zeros.iter().enumerate() {
         let got = z[k];
-        assert!((got - want).abs() <= half(*want), "zero {k}: {got} vs {want}");
+        assert!(
+            (got - want).abs() <= half(*want),
+            "zero {k}: {got} vs {want}"
+        );
     }
 }

@@ -163,18 +163,21 @@ pub fn taper_command(a: &TaperArgs) -> Result<String, CliError> {
             json!({"base_width": base, "tip_width": b, "ratio": base / b, "iy": link.base_inertia(), "p1": p1, "z1": z1, "z1_over_p1": q})
         }
         (None, Some(ratio), Some(p1)) => {
-            let d = taper::design_for_zero_ratio_with_cancel(&DesignSpec {
-                zero_pole_ratio: ratio,
-                first_pole: p1,
-                base_inertia: a.iy,
-                length: a.length,
-                youngs_modulus: a.youngs_modulus,
-                density: a.density,
-                elements: a.elements,
-                discretization: Discretization::HalfEnd,
-                r_min: a.r_min,
-                r_max: a.r_max,
-            }, &INTERRUPTED)?;
+            let d = taper::design_for_zero_ratio_with_cancel(
+                &DesignSpec {
+                    zero_pole_ratio: ratio,
+                    first_pole: p1,
+                    base_inertia: a.iy,
+                    length: a.length,
+                    youngs_modulus: a.youngs_modulus,
+                    density: a.density,
+                    elements: a.elements,
+                    discretization: Discretization::HalfEnd,
+                    r_min: a.r_min,
+                    r_max: a.r_max,
+                },
+                &INTERRUPTED,
+            )?;
             for (k, v) in [
                 ("ratio R = A/B", d.ratio),
                 ("base width A", d.taper.base_width),

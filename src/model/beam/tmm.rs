@@ -408,7 +408,8 @@ impl Beam {
         match self.phases(kind, from, to) {
             None => 0.0,
             Some((_, _, lo, hi)) => {
-                (search::scan_intervals(lo, hi) + 1.0) * (self.elements.len() as f64 + 0.5 * (lo + hi))
+                (search::scan_intervals(lo, hi) + 1.0)
+                    * (self.elements.len() as f64 + 0.5 * (lo + hi))
             }
         }
     }
@@ -435,7 +436,12 @@ impl Beam {
         }
         let work = self.search_work(kind, from, to);
         if !(work <= crate::limits::MAX_LIMIT as f64) {
-            return Err(BeamError::TooMuchWork { kind, from, to, work });
+            return Err(BeamError::TooMuchWork {
+                kind,
+                from,
+                to,
+                work,
+            });
         }
         let r = self.phase_coefficient;
         let eff_from = (self.lowest_phase(kind, from) / r).powi(2).max(from);

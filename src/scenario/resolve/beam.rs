@@ -140,7 +140,11 @@ pub fn resolve_beam(b: &BeamSpec, limits: &Limits) -> Check<BeamChain> {
     // Every search's work, known now, against limits.root_intervals (located at the range
     // that sets it; without one, at the section that would hold it).
     for (kind, r) in chain.searches() {
-        let name = if kind == RootKind::Zeros { "zeros" } else { "poles" };
+        let name = if kind == RootKind::Zeros {
+            "zeros"
+        } else {
+            "poles"
+        };
         over_limit(
             &format!("beam.search.{name}.to"),
             limits.allow(
