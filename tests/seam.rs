@@ -238,7 +238,8 @@ fn beam_scenario() -> impl Strategy<Value = String> {
             format!(
                 "name = \"random beam\"\nunits = \"consistent\"\n[beam]\nboundary = \"{b}\"\n\
                  hub_inertia = {hub:?}\ntip_mass = {tip:?}\n{chain}\
-                 [beam.search]\npoles = {{ from = 0.5, to = {top:?} }}\n"
+                 [beam.search]\npoles = {{ from = 0.5, to = {top:?} }}\n\
+                 [limits]\nroot_intervals = 9007199254740992\n"
             )
         },
     )

@@ -132,13 +132,14 @@ pub struct RootSet {
 const PHI_MIN_RIGID: f64 = 0.05;
 const PHI_MIN: f64 = 1e-3;
 
-/// Highest phase whose frequency (φ/R)² a beam must represent in f64 to be accepted: 64π,
-/// past the default search (10.5π) and any first-root search of the taper design.
-const PHI_CHECKED: f64 = 64.0 * std::f64::consts::PI;
+/// Highest phase whose frequency (φ/R)² a beam must represent in f64 to be accepted: 512,
+/// past the default search (10.5π) and any first-root search of the taper design (256).
+const PHI_CHECKED: f64 = 512.0;
 
 /// Largest magnitude (and inverse of the smallest) a scaled kernel factor may have, so
-/// that a propagated vector (kept within 2^±100) times it stays far inside f64 range.
-const KERNEL_RANGE: f64 = 1e150;
+/// that products of two of them, times the piece counts' powers (n⁵ ≤ 1e45) and a
+/// propagated vector (kept within 2^±100), stay inside f64 range.
+const KERNEL_RANGE: f64 = 1e100;
 
 /// A flag that is never set, for the searches that cannot be cancelled.
 static NEVER: AtomicBool = AtomicBool::new(false);
