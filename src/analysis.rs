@@ -22,6 +22,8 @@ pub struct ArmAnalysis {
     pub linear: Linear,
     /// Controller gains (internal units), if any.
     pub gains: Option<DMatrix<f64>>,
+    /// What the design verified it achieved (`design::verify`), for designed controllers.
+    pub verification: Option<design::Verification>,
     /// Sorted open-loop eigenvalues.
     pub open: Vec<C64>,
     /// Sorted closed-loop eigenvalues, with a controller.
@@ -34,7 +36,9 @@ impl ArmAnalysis {
         let params = params.clone();
         let arm = TwoLink::new(params.clone());
         let linear = arm.linearize_at_operating_point()?;
-        let gains = design::controller(control, &arm)?;
+        let designed = design::design(control, &arm)?;
+        let gains = designed.as_ref().map(|d| d.gains.clone());
+        let verification = designed.and_then(|d| d.verification);
         let open = linalg::eigenvalues(&linear.a)?;
         let closed = match &gains {
             Some(k) => Some(linalg::eigenvalues(&(&linear.a + &linear.b * k))?),
@@ -45,6 +49,7 @@ impl ArmAnalysis {
             arm,
             linear,
             gains,
+            verification,
             open,
             closed,
         })

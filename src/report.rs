@@ -9,7 +9,7 @@ use crate::analysis::{self, ArmAnalysis};
 use crate::design::bandwidth::Bandwidth;
 use crate::design::failure::FailureCase;
 use crate::design::sensitivity::ClosedLoop;
-use crate::design::{self, Method};
+use crate::design::{self, Method, Verification};
 use crate::error::ModelError;
 use crate::linalg::{self, C64};
 use crate::study::sweep::{FormulationResult, SweepPoint};
@@ -61,6 +61,9 @@ pub fn gains_table(of: Of, method: Method, a: &ArmAnalysis) -> Table {
     );
     of.meta(&mut t);
     t.set_meta("method", method.name());
+    if let Some(v) = &a.verification {
+        t.set_meta("verification", verification_json(v));
+    }
     for (i, input) in INPUTS.iter().enumerate() {
         let mut cells = vec![Cell::Text(input.to_string())];
         cells.extend(
@@ -281,4 +284,102 @@ pub fn compare_table(of: Of, results: &[FormulationResult; 2]) -> Table {
             .push(vec![Cell::Int(i as i64 + 1), c(&old.poles), c(&new.poles)]);
     }
     t
+}
+
+fn pole_json(z: C64) -> Value {
+    json!({"re": z.re + 0.0, "im": z.im + 0.0})
+}
+
+/// A design's verification as JSON (README "Control design"): `{"kind", "model",
+/// "requested": [{re, im}, …], "achieved": [{re, im}, …], "residual", "tolerance", "ok",
+/// "moved": [{"before": {re, im}, "after": {re, im}, "distance"}, …], "note",
+/// "amplification"}`; poles in
+/// rad/s (w_d), residual and distances relative.
+pub fn verification_json(v: &Verification) -> Value {
+    json!({
+        "kind": v.kind.name(),
+        "model": v.model,
+        "requested": v.requested.iter().map(|&z| pole_json(z)).collect::<Vec<_>>(),
+        "achieved": v.achieved.iter().map(|&z| pole_json(z)).collect::<Vec<_>>(),
+        "residual": v.residual,
+        "tolerance": v.tolerance,
+        "ok": v.ok,
+        "moved": v.moved.iter().map(|m| json!({
+            "before": pole_json(m.before),
+            "after": pole_json(m.after),
+            "distance": m.distance,
+        })).collect::<Vec<_>>(),
+        "note": v.note,
+        "amplification": v.amplification,
+    })
+}
+
+/// A design's verification as text lines, printed after the gains and closed-loop pole
+/// tables: the check, residual against tolerance, each requested pole with the achieved
+/// one and their relative distance, the poles that moved unasked, and the note.
+pub fn verification_text(v: &Verification) -> String {
+    let mut out = format!(
+        "verification ({}): {}\n  residual {:.3e} {} tolerance {:.0e}: {}\n",
+        v.kind.name(),
+        v.model,
+        v.residual,
+        if v.ok { "<=" } else { ">" },
+        v.tolerance,
+        if v.ok { "ok" } else { "FAILED" }
+    );
+    if !v.requested.is_empty() {
+        out.push_str(&format!(
+            "  {:<26}  {:<26}  distance\n",
+            "requested", "achieved"
+        ));
+        for (r, a) in v.requested.iter().zip(&v.achieved) {
+            out.push_str(&format!(
+                "  {:<26}  {:<26}  {:.3e}\n",
+                linalg::fmt_c(*r),
+                linalg::fmt_c(*a),
+                design::verify::rel(*r, *a)
+            ));
+        }
+    }
+    if !v.moved.is_empty() {
+        out.push_str(&format!(
+            "  {} pole(s) moved that no shift asked to move:\n  {:<26}  {:<26}  distance\n",
+            v.moved.len(),
+            "before",
+            "after"
+        ));
+        for m in &v.moved {
+            out.push_str(&format!(
+                "  {:<26}  {:<26}  {:.3e}\n",
+                linalg::fmt_c(m.before),
+                linalg::fmt_c(m.after),
+                m.distance
+            ));
+        }
+    }
+    if let Some(amp) = v.amplification {
+        out.push_str(&format!(
+            "  amplification {amp:.3e} <= {:.0e} (relative pole change per relative gain change)\n",
+            design::verify::MAX_AMPLIFICATION
+        ));
+    }
+    if let Some(n) = &v.note {
+        out.push_str(&format!("  note: {n}\n"));
+    }
+    out
+}
+
+/// One line for the workbench: `verified (poles): residual 1.2e-13 <= 1e-8, 6 moved`.
+pub fn verification_line(v: &Verification) -> String {
+    let mut s = format!(
+        "verified ({}): residual {:.1e} {} {:.0e}",
+        v.kind.name(),
+        v.residual,
+        if v.ok { "<=" } else { ">" },
+        v.tolerance
+    );
+    if !v.moved.is_empty() {
+        s.push_str(&format!(", {} other pole(s) moved", v.moved.len()));
+    }
+    s
 }

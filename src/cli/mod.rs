@@ -461,14 +461,19 @@ pub fn poles(input: &Input, which: Option<Loop>, format: Format) -> Result<Strin
         Loop::Open
     });
     let values = a.poles(which)?;
-    let t = spectrum::pole_table(
+    let mut t = spectrum::pole_table(
         &s.name,
         s.units,
         values,
         which,
         &analysis::formulation_label(&a.params),
     );
-    Ok(render(&t, format))
+    // The closed loop carries what the design verified (JSON field, text lines after).
+    let v = a.verification.as_ref().filter(|_| which == Loop::Closed);
+    if let Some(v) = v {
+        t.set_meta("verification", report::verification_json(v));
+    }
+    Ok(with_verification(render(&t, format), v, format))
 }
 
 /// `flexarm gains`: the 2 × n matrix in the scenario's units.
@@ -479,8 +484,19 @@ pub fn gains(input: &Input, format: Format) -> Result<String, CliError> {
         name: &s.name,
         units: s.units,
     };
-    Ok(render(
-        &report::gains_table(of, s.control.method(), &a),
-        format,
-    ))
+    let text = render(&report::gains_table(of, s.control.method(), &a), format);
+    Ok(with_verification(text, a.verification.as_ref(), format))
+}
+
+/// Text output followed by the design's verification lines (CSV and JSON unchanged: JSON
+/// carries it as the `verification` field).
+fn with_verification(
+    mut text: String,
+    v: Option<&crate::design::Verification>,
+    format: Format,
+) -> String {
+    if let (Some(v), Format::Text) = (v, format) {
+        text.push_str(&report::verification_text(v));
+    }
+    text
 }

@@ -208,6 +208,107 @@ pub enum DesignError {
         /// What went wrong.
         reason: RiccatiFailure,
     },
+    /// A target pole asked for more often than the inputs allow: each copy of a pole needs
+    /// its own eigenvector, and with m inputs only m independent ones exist for one value.
+    #[error(
+        "{} is asked for {count} times, but {inputs} independent input direction(s) can place \
+         one pole value at most {inputs} times ({why}): repeat it at most {inputs} times or \
+         move the copies apart (e.g. re - 0.1, re - 0.2)",
+        fmt_c(*target)
+    )]
+    RepeatedTarget {
+        /// The repeated target.
+        target: C64,
+        /// How often it is asked for (a conjugate pair counts once).
+        count: usize,
+        /// The rank of B (robust) or 1 (one Simon-Mitter shift, along one direction g0).
+        inputs: usize,
+        /// Why that rank, in words.
+        why: &'static str,
+    },
+    /// A complex target given with a negative imaginary part: targets are upper-half-plane
+    /// representatives of conjugate pairs.
+    #[error(
+        "{key} = [{re}, {im}] has im < 0: a complex target [re, im] stands for the pair \
+         re ± im j and is given with im > 0; write [{re}, {}]",
+        -im
+    )]
+    TargetBelowAxis {
+        /// The scenario key, e.g. `control.targets[2]`.
+        key: String,
+        /// Real part given.
+        re: f64,
+        /// Imaginary part given (< 0).
+        im: f64,
+    },
+    /// A Simon-Mitter target on a pole the loop already has and keeps.
+    #[error(
+        "the shift would put {} onto the pole {} that the loop already has and keeps: a \
+         double pole made along one input direction is defective (a Jordan block, moved by \
+         every round-off to its square root); choose a target away from it, or shift that \
+         pole too",
+        fmt_c(*target),
+        fmt_c(*pole)
+    )]
+    TargetOnExistingPole {
+        /// The target.
+        target: C64,
+        /// The pole it meets.
+        pole: C64,
+    },
+    /// A mode no feedback can move (Popov-Belevitch-Hautus: it stays an eigenvalue of
+    /// A + B K for every K).
+    #[error(
+        "the open-loop mode {} is uncontrollable: it stays where it is (to {measure:.1e}, \
+         relative) under any feedback, so no gains move it; include it among the targets, \
+         or use a method that leaves it (lqr, when it is stable)",
+        fmt_c(*pole)
+    )]
+    UncontrollableMode {
+        /// The mode's eigenvalue.
+        pole: C64,
+        /// Its largest relative distance from the poles of two loops closed by test gains.
+        measure: f64,
+    },
+    /// The designed loop does not achieve what was asked (see `design::verify`).
+    #[error(
+        "the {} design does not achieve what was asked: {kind} residual {residual:.3e} > \
+         tolerance {tolerance:.0e} ({worst}); the gains are refused. Ask for targets nearer the \
+         open-loop poles or closer to each other, or fewer shifts",
+        method.name()
+    )]
+    VerificationFailed {
+        /// The design method.
+        method: Method,
+        /// "poles", "rigid-poles" or "riccati".
+        kind: &'static str,
+        /// The residual found.
+        residual: f64,
+        /// The tolerance.
+        tolerance: f64,
+        /// The worst requested / achieved pair, formatted (empty for LQR).
+        worst: String,
+    },
+    /// The designed loop's poles hang on more digits of the gains than can be meant.
+    #[error(
+        "the {} design's gains are too large to mean anything: max |K| = {gain:.3e}, and a \
+         relative change of {perturbation:.0e} in every gain moves the poles by \
+         {amplification:.3e} times as much (relative), more than the {limit:.0e} allowed \
+         (design::verify::MAX_AMPLIFICATION); ask for targets nearer the open-loop poles",
+        method.name()
+    )]
+    IllConditioned {
+        /// The design method.
+        method: Method,
+        /// Largest |K| entry (internal units).
+        gain: f64,
+        /// The relative gain change tried.
+        perturbation: f64,
+        /// Largest relative pole change over the relative gain change.
+        amplification: f64,
+        /// The largest amplification allowed.
+        limit: f64,
+    },
     /// A study was stopped through its cancellation flag.
     #[error("cancelled")]
     Cancelled,

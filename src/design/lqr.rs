@@ -20,7 +20,8 @@ pub struct Lqr {
     pub gains: DMatrix<f64>,
     /// The stabilizing Riccati solution P (symmetric, n × n).
     pub riccati: DMatrix<f64>,
-    /// ‖AᵀP + PA − PBR⁻¹BᵀP + Q‖_F / (‖Q‖_F + 2‖AᵀP‖_F + ‖PBR⁻¹BᵀP‖_F).
+    /// ‖AᵀP + PA − PBR⁻¹BᵀP + Q‖_F / (‖Q‖_F + 2‖AᵀP‖_F + ‖PBR⁻¹BᵀP‖_F)
+    /// ([`super::verify::riccati`]).
     pub residual: f64,
     /// Sorted closed-loop eigenvalues of A + B K.
     pub closed: Vec<C64>,
@@ -55,21 +56,6 @@ fn check(
         });
     }
     Ok(())
-}
-
-/// Riccati residual matrix AᵀP + PA − PGP + Q and its relative size.
-fn residual(
-    a: &DMatrix<f64>,
-    g: &DMatrix<f64>,
-    q: &DMatrix<f64>,
-    p: &DMatrix<f64>,
-) -> (DMatrix<f64>, f64) {
-    let atp = a.transpose() * p;
-    let pgp = p * g * p;
-    let res = &atp + atp.transpose() - &pgp + q;
-    let scale = q.norm() + 2.0 * atp.norm() + pgp.norm();
-    let rel = res.norm() / scale.max(1e-300);
-    (res, rel)
 }
 
 /// Solve Acᵀ X + X Ac = −C (C symmetric) through the Kronecker form.
@@ -140,7 +126,7 @@ pub fn lqr(
     let pc = pt.transpose();
     let p0 = pc.map(|z| z.re);
     let mut p = (&p0 + p0.transpose()) * 0.5;
-    let (_, mut rel) = residual(a, &g, q, &p);
+    let mut rel = super::verify::riccati(a, &g, q, &p);
     let mut newton_steps = 0;
     if n <= NEWTON_MAX_N {
         for _ in 0..4 {
@@ -150,7 +136,7 @@ pub fn lqr(
             let ac = a - &g * &p;
             let c = q + &p * &g * &p;
             let Some(next) = lyapunov(&ac, &c) else { break };
-            let (_, next_rel) = residual(a, &g, q, &next);
+            let next_rel = super::verify::riccati(a, &g, q, &next);
             if next_rel.is_nan() || next_rel >= rel {
                 break;
             }

@@ -22,55 +22,117 @@ pub mod robust;
 pub mod sensitivity;
 pub mod simon_mitter;
 pub mod spec;
+pub mod verify;
+mod checks;
 
 pub use error::{DesignError, RiccatiFailure, Shape};
+pub use verify::{MovedPole, Verification, VerifyKind};
 pub use spec::{AngleFeedback, BaseKind, ControllerSpec, Method, RigidDesign, ShiftBase};
 
 use crate::model::arm::twolink::TwoLink;
 use crate::units::UnitSystem;
 use nalgebra::DMatrix;
 
+/// A designed controller: its gains and what the design verified it achieved.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Design {
+    /// u = K x, 2 × n, internal units.
+    pub gains: DMatrix<f64>,
+    /// The check of the result ([`verify`]); `None` for explicit gains (nothing was asked).
+    pub verification: Option<Verification>,
+}
+
 /// The gain matrix of a resolved controller in internal units (SI or nondimensional);
-/// `None` for the open loop. Simon-Mitter from base "none" on an arm whose open loop has
-/// repeated poles (the rigid-body poles at the origin) first adds
-/// [`simon_mitter::split_repeated`] with [`simon_mitter::DEFAULT_SPLIT`], as the thesis did
-/// for Table 4.5; the split gains stay part of the returned K.
+/// `None` for the open loop. See [`design`], which this is without the verification.
 pub fn controller(
     spec: &ControllerSpec,
     arm: &TwoLink,
 ) -> Result<Option<DMatrix<f64>>, DesignError> {
+    Ok(design(spec, arm)?.map(|d| d.gains))
+}
+
+/// Design the controller of `spec` for `arm` and verify it ([`verify`]): a design whose
+/// verification fails is an error ([`DesignError::VerificationFailed`]), so its gains are
+/// never returned. `None` for the open loop. Simon-Mitter from base "none" on an arm whose
+/// open loop has repeated poles (the rigid-body poles at the origin) first adds
+/// [`simon_mitter::split_repeated`] with [`simon_mitter::DEFAULT_SPLIT`], as the thesis did
+/// for Table 4.5; the split gains stay part of the returned K, and the verification lists
+/// every pole that moved although no shift asked for it (`moved`) and says so (`note`).
+pub fn design(spec: &ControllerSpec, arm: &TwoLink) -> Result<Option<Design>, DesignError> {
     let n = 2 * arm.dof();
+    let done = |gains: DMatrix<f64>, v: Verification| {
+        Ok(Some(Design {
+            gains,
+            verification: Some(v),
+        }))
+    };
     match spec {
         ControllerSpec::None => Ok(None),
-        ControllerSpec::Gains(k) => Ok(Some(k.clone())),
-        ControllerSpec::Grg(r) => Ok(Some(rigid_gains(arm, r, false))),
-        ControllerSpec::RigidDiagonal(r) => Ok(Some(rigid_gains(arm, r, true))),
+        ControllerSpec::Gains(k) => Ok(Some(Design {
+            gains: k.clone(),
+            verification: None,
+        })),
+        ControllerSpec::Grg(r) | ControllerSpec::RigidDiagonal(r) => {
+            let diagonal = matches!(spec, ControllerSpec::RigidDiagonal(_));
+            let k = rigid_gains(arm, r, diagonal);
+            let v = checks::rigid(arm, r, diagonal, &k)?.require(spec.method())?;
+            done(k, v)
+        }
         ControllerSpec::SimonMitter { base, shifts } => {
             let lin = arm.linearize_at_operating_point()?;
+            let user_base = match base {
+                ShiftBase::None => DMatrix::zeros(2, n),
+                ShiftBase::Grg(r) => rigid_gains(arm, r, false),
+                ShiftBase::Gains(k) => k.clone(),
+            };
             let k0 = match base {
                 ShiftBase::None => simon_mitter::split_if_repeated(
                     arm,
                     &lin.a,
                     &lin.b,
-                    DMatrix::zeros(2, n),
+                    user_base.clone(),
                     simon_mitter::DEFAULT_SPLIT,
                 )?,
-                ShiftBase::Grg(r) => rigid_gains(arm, r, false),
-                ShiftBase::Gains(k) => k.clone(),
+                _ => user_base.clone(),
             };
-            Ok(Some(
-                simon_mitter::simon_mitter(&lin.a, &lin.b, &k0, shifts)?.gains,
-            ))
+            let split = k0 != user_base;
+            let sm = simon_mitter::simon_mitter(&lin.a, &lin.b, &k0, shifts)?;
+            let mut v = checks::simon_mitter(&lin, &user_base, &sm, split)?;
+            let closed = crate::linalg::eigenvalues(&(&lin.a + &lin.b * &sm.gains))?;
+            let amp = verify::amplification(&lin.a, &lin.b, &sm.gains, &closed)?;
+            v.amplification = Some(amp);
+            let v = v.require(Method::SimonMitter)?;
+            verify::require_meaningful(Method::SimonMitter, amp, &sm.gains)?;
+            done(sm.gains, v)
         }
         ControllerSpec::Robust { targets } => {
+            checks::upper_half(targets)?;
             let lin = arm.linearize_at_operating_point()?;
-            Ok(Some(
-                robust::place(&lin.a, &lin.b, targets, robust::DEFAULT_SWEEPS)?.gains,
-            ))
+            let r = robust::place(&lin.a, &lin.b, targets, robust::DEFAULT_SWEEPS)?;
+            let closed = crate::linalg::eigenvalues(&(&lin.a + &lin.b * &r.gains))?;
+            let mut v = Verification::poles(
+                VerifyKind::Poles,
+                "closed-loop poles of A + B K (flexible model) against control.targets".into(),
+                targets,
+                &closed,
+            );
+            let amp = verify::amplification(&lin.a, &lin.b, &r.gains, &closed)?;
+            v.amplification = Some(amp);
+            let v = v.require(Method::Robust)?;
+            verify::require_meaningful(Method::Robust, amp, &r.gains)?;
+            done(r.gains, v)
         }
         ControllerSpec::Lqr { q, r } => {
             let lin = arm.linearize_at_operating_point()?;
-            Ok(Some(lqr::lqr(&lin.a, &lin.b, q, r)?.gains))
+            let l = lqr::lqr(&lin.a, &lin.b, q, r)?;
+            let v = Verification::riccati(
+                "Riccati residual |A'P + PA - P B R^-1 B' P + Q|_F over |Q|_F + 2|A'P|_F + \
+                 |P B R^-1 B' P|_F (flexible model)"
+                    .into(),
+                l.residual,
+            )
+            .require(Method::Lqr)?;
+            done(l.gains, v)
         }
     }
 }

@@ -138,6 +138,8 @@ pub fn place(
     if sb[m - 1] <= 1e-12 * sb[0] {
         return Err(DesignError::RankDeficientInput);
     }
+    refuse_repeated(targets, m)?;
+    refuse_uncontrollable(a, b, targets)?;
     let u0 = ub.columns(0, m).map(|z| z.re);
     let u1 = ub.columns(m, n - m).map(|z| z.re);
     let z = u0.transpose() * b;
@@ -224,7 +226,7 @@ pub fn place(
                 x.set_column(p, &v.map(|z| z.conj()));
             }
         }
-        pair_sweep(&mut x, &spaces, targets);
+        pair_sweep(&mut x, &spaces, targets, &partner);
         let det = x.determinant().norm();
         if (det - det_prev).abs() <= 1e-10 * det.max(1e-300) {
             break;
@@ -242,22 +244,10 @@ pub fn place(
     })?;
     let gains = zinv * u0.transpose() * (target_a - a);
     let cl = super::sensitivity::ClosedLoop::new(a, b, &gains)?;
-    let mut used = vec![false; n];
-    let mut achieved = Vec::with_capacity(n);
-    let mut condition = Vec::with_capacity(n);
-    for t in targets {
-        let k = (0..n)
-            .filter(|&k| !used[k])
-            .min_by(|&i, &j| {
-                (cl.values()[i] - t)
-                    .norm()
-                    .total_cmp(&(cl.values()[j] - t).norm())
-            })
-            .unwrap_or(0);
-        used[k] = true;
-        achieved.push(cl.values()[k]);
-        condition.push(cl.condition[k]);
-    }
+    // Each target's achieved pole by optimal assignment (super::verify::match_poles).
+    let (assign, _) = super::verify::match_poles(targets, cl.values());
+    let achieved = assign.iter().map(|&k| cl.values()[k]).collect();
+    let condition = assign.iter().map(|&k| cl.condition[k]).collect();
     Ok(Robust {
         gains,
         requested: targets.to_vec(),
@@ -267,6 +257,75 @@ pub fn place(
         det_x_start,
         sweeps: done,
     })
+}
+
+/// Two targets closer than this (relative to max(|t|, 1)) are the same pole.
+const SAME_TARGET: f64 = 1e-9;
+
+/// Refuse a target asked for more than `m` (= rank B) times: its copies need independent
+/// eigenvectors in its m-dimensional admissible space S_j, and there are only m (three
+/// copies of −3 ± 3j on Example 3 gave poles at +4.18 and +13.73 with no error).
+fn refuse_repeated(targets: &[C64], m: usize) -> Result<(), DesignError> {
+    for (i, &t) in targets.iter().enumerate() {
+        let count = targets
+            .iter()
+            .filter(|&&u| (u - t).norm() <= SAME_TARGET * t.norm().max(1.0))
+            .count();
+        let first = targets[..i]
+            .iter()
+            .all(|&u| (u - t).norm() > SAME_TARGET * t.norm().max(1.0));
+        if count > m && first {
+            return Err(DesignError::RepeatedTarget {
+                target: t,
+                count,
+                inputs: m,
+                why: "B has rank m, so each value's eigenvectors lie in an m-dimensional space",
+            });
+        }
+    }
+    Ok(())
+}
+
+/// An open-loop pole still present, to this relative distance, in both loops closed by
+/// [`refuse_uncontrollable`]'s test gains is uncontrollable.
+const UNCONTROLLABLE: f64 = 1e-9;
+
+/// Refuse an open-loop mode that no feedback moves, unless it is itself a target. The test
+/// is the definition (Popov-Belevitch-Hautus: a mode is uncontrollable exactly when it is an
+/// eigenvalue of A + B K for every K): two fixed pseudo-random gains scaled so that
+/// ‖B K‖ = ‖A‖ move every controllable pole far (on any scale: the SI arm's origin modes
+/// and its 3e4 rad/s ones alike, where a singular-value test against ‖A‖ cannot tell the
+/// rigid-body modes from uncontrollable ones), and an eigenvalue of A found in both loops
+/// is refused. The measure reported is its largest relative distance in the two loops.
+fn refuse_uncontrollable(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    targets: &[C64],
+) -> Result<(), DesignError> {
+    let (n, m) = (a.nrows(), b.ncols());
+    let open = crate::linalg::eigenvalues(a)?;
+    let mut loops = Vec::with_capacity(2);
+    for seed in [7usize, 11] {
+        let v = start_vector(m * n, seed);
+        let r = DMatrix::from_fn(m, n, |i, j| v[i * n + j].re);
+        let scale = a.norm().max(1e-300) / (b * &r).norm().max(1e-300);
+        loops.push(crate::linalg::eigenvalues(&(a + b * r * scale))?);
+    }
+    let dist = |lam: C64, vals: &[C64]| {
+        vals.iter()
+            .map(|&z| super::verify::rel(lam, z))
+            .fold(f64::INFINITY, f64::min)
+    };
+    for &lam in &open {
+        if targets.iter().any(|&t| super::verify::rel(t, lam) <= 1e-8) {
+            continue;
+        }
+        let measure = loops.iter().map(|l| dist(lam, l)).fold(0.0, f64::max);
+        if measure <= UNCONTROLLABLE {
+            return Err(DesignError::UncontrollableMode { pole: lam, measure });
+        }
+    }
+    Ok(())
 }
 
 /// Real orthonormal basis (n × 2) of the orthogonal complement of the span of `others`
@@ -303,7 +362,12 @@ fn real_complement(others: &DMatrix<C64>) -> Option<DMatrix<f64>> {
 /// M = Qᵀ S, J = [[0, 1], [−1, 0]], maximized exactly by the leading singular pair. It never
 /// decreases |det X| and converges far faster than the one-column updates alone (KNV
 /// example 1: method 0 needs ~600 sweeps to reach |det X| = 0.66014).
-fn pair_sweep(x: &mut DMatrix<C64>, spaces: &[DMatrix<C64>], targets: &[C64]) {
+fn pair_sweep(
+    x: &mut DMatrix<C64>,
+    spaces: &[DMatrix<C64>],
+    targets: &[C64],
+    partner: &[Option<usize>],
+) {
     let n = x.nrows();
     let real: Vec<usize> = (0..n).filter(|&j| targets[j].im == 0.0).collect();
     let jm = nalgebra::Matrix2::new(0.0, 1.0, -1.0, 0.0);
@@ -334,7 +398,7 @@ fn pair_sweep(x: &mut DMatrix<C64>, spaces: &[DMatrix<C64>], targets: &[C64]) {
             x.set_column(j, &xj.map(|v| C64::new(v, 0.0)));
         }
     }
-    complex_pair_sweep(x, spaces, targets);
+    complex_pair_sweep(x, spaces, targets, partner);
 }
 
 /// The same exact two-column update for a conjugate pair (x, x̄) (Tits and Yang 1996):
@@ -345,16 +409,24 @@ fn pair_sweep(x: &mut DMatrix<C64>, spaces: &[DMatrix<C64>], targets: &[C64]) {
 /// complex column (kept, x̄ following) does not maximize over the pair; without this update
 /// KNV example 1 with −1 ± 2j, −5, −8 stops at |det X| 0.326 where a 1e-4 step of x still
 /// gains 1.4e-4.
-fn complex_pair_sweep(x: &mut DMatrix<C64>, spaces: &[DMatrix<C64>], targets: &[C64]) {
+///
+/// The partner of each column is the one [`place`] paired it with: with a pair repeated,
+/// "the first conjugate in the list" would pair both copies with the same column, break
+/// X's conjugate structure and leave X Λ X⁻¹ complex (its dropped imaginary part missed a
+/// repeated Example 3 pair by 1e-3).
+fn complex_pair_sweep(
+    x: &mut DMatrix<C64>,
+    spaces: &[DMatrix<C64>],
+    targets: &[C64],
+    partner: &[Option<usize>],
+) {
     let n = x.nrows();
     let jm = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -1.0, 0.0]);
     for j in 0..n {
         if targets[j].im <= 0.0 {
             continue;
         }
-        let Some(p) = (0..n).find(|&p| {
-            p != j && (targets[p] - targets[j].conj()).norm() <= 1e-12 * targets[j].norm()
-        }) else {
+        let Some(p) = partner[j] else {
             continue;
         };
         let keep: Vec<usize> = (0..n).filter(|&c| c != j && c != p).collect();

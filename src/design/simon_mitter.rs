@@ -215,6 +215,28 @@ pub fn shift_pair(
         Target::Complex(z) => (z, z.conj()),
         Target::Real([r1, r2]) => (C64::new(r1, 0.0), C64::new(r2, 0.0)),
     };
+    // A double pole made along one direction g0 is defective: refuse it, whether the two
+    // targets coincide or a target meets a pole the loop keeps.
+    let radius = e.values.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    let tol = REPEATED_TOL * radius.max(g1.norm()).max(1e-300);
+    if (g1 - g2).norm() <= tol {
+        return Err(DesignError::RepeatedTarget {
+            target: g1,
+            count: 2,
+            inputs: 1,
+            why: "a shift moves its two poles along one input direction g0",
+        });
+    }
+    for (k, &z) in e.values.iter().enumerate() {
+        if k == i1 || k == i2 {
+            continue;
+        }
+        for g in [g1, g2] {
+            if (g - z).norm() <= tol {
+                return Err(DesignError::TargetOnExistingPole { target: g, pole: z });
+            }
+        }
+    }
     let r = b.ncols();
     let bc = b.map(|x| C64::new(x, 0.0));
     let pt = e.left.adjoint() * &bc; // mode controllability Pᵀ = Wᴴ B (3.4.3)
@@ -300,7 +322,16 @@ pub fn simon_mitter(
     }
     let mut k = k0.clone();
     let mut steps = Vec::with_capacity(shifts.len());
-    for s in shifts {
+    for (i, s) in shifts.iter().enumerate() {
+        if let Target::Complex(z) = s.to
+            && z.im < 0.0
+        {
+            return Err(DesignError::TargetBelowAxis {
+                key: format!("control.shift[{i}].to"),
+                re: z.re,
+                im: z.im,
+            });
+        }
         let step = shift_pair(a, b, &k, s)?;
         k += &step.delta;
         steps.push(step);

@@ -173,7 +173,8 @@ fn targets(t: &[Vec<f64>], n: usize) -> Check<Vec<C64>> {
         let key = format!("control.targets[{i}]");
         length(&key, v, 2, "numbers [re, im]")?;
         all_finite(&key, v)?;
-        let (re, im) = (v[0], v[1].abs());
+        // The sign is kept: design refuses im < 0 (exit 1, design::checks::upper_half).
+        let (re, im) = (v[0], v[1]);
         out.push(C64::new(re, im));
         if im != 0.0 {
             out.push(C64::new(re, -im));
@@ -230,7 +231,8 @@ fn shift(s: &ShiftSpec, i: usize) -> Check<Shift> {
                     },
                 );
             }
-            Target::Complex(C64::new(re, im.abs()))
+            // The sign is kept: simon_mitter refuses im < 0 (exit 1).
+            Target::Complex(C64::new(re, im))
         }
         (None, Some(t)) => Target::Real(two(t, "to_real")?),
         (Some(_), Some(_)) => {

@@ -24,6 +24,15 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         .get("method")
         .and_then(|m| m.as_str())
         .unwrap_or("none");
+    // What the design verified it achieved (report::verification_line), in the title.
+    let verified = match &app.results {
+        Ok(a) => a
+            .verification
+            .as_ref()
+            .map(|v| format!(" - {}", crate::report::verification_line(v)))
+            .unwrap_or_default(),
+        Err(_) => String::new(),
+    };
     // Column j + 1 of the table is state j; row 0 the shoulder's gains, row 1 the elbow's.
     let gain = |i: usize, j: usize| {
         t.rows
@@ -60,7 +69,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         Row::new(vec!["state", "gains", "    shoulder", "       elbow"])
             .style(Style::new().add_modifier(Modifier::BOLD)),
     )
-    .block(block(app, format!("3 Gains - {method}, u = K x"), focused))
+    .block(block(app, format!("3 Gains - {method}, u = K x{verified}"), focused))
     .row_highlight_style(app_style(
         app,
         Style::new().add_modifier(Modifier::REVERSED),
