@@ -15,11 +15,13 @@ use super::DesignError;
 use crate::linalg::{C64, fmt_c};
 
 /// Tolerance of a pole verification: the largest relative distance of an achieved pole from
-/// its requested one. A placement of well-conditioned eigenvectors hits its targets to
-/// ~1e-13 (Example 3: robust 1e-13, Simon-Mitter 3e-13, repeated robust pair 1e-13); 1e-8
-/// leaves room for eigenvalue condition numbers up to ~1e5 and still refuses any miss that
-/// would show in the 7 digits printed.
-pub const POLE_TOL: f64 = 1e-8;
+/// its requested one. Well-conditioned placements hit their targets far closer (measured
+/// 2026-12-17: Example 3 Simon-Mitter 1.3e-13, robust with a pair given twice 1.5e-11);
+/// in SI units the slow poles of a stiff loop are only as accurate as ε‖A + BK‖κ/|λ|
+/// allows (Fig. 5.1, robust, −20 ± 20j beside 2.9e4 rad/s modes: 8.9e-9). 1e-6 keeps those
+/// and refuses every miss that shows in the 7 significant digits printed (the issue's
+/// repeated pair missed by 4.8e-5, poles at +4.18 for −3 ± 3j).
+pub const POLE_TOL: f64 = 1e-6;
 
 /// Tolerance of the LQR verification: the relative Riccati residual (see [`riccati`]).
 /// Newton-refined solutions reach ~1e-15; 1e-10 refuses a P that is not a solution to
