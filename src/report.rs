@@ -62,7 +62,7 @@ pub fn gains_table(of: Of, method: Method, a: &ArmAnalysis) -> Table {
     of.meta(&mut t);
     t.set_meta("method", method.name());
     if let Some(v) = &a.verification {
-        t.set_meta("verification", verification_json(v));
+        attach_verification(&mut t, v);
     }
     for (i, input) in INPUTS.iter().enumerate() {
         let mut cells = vec![Cell::Text(input.to_string())];
@@ -314,6 +314,14 @@ pub fn verification_json(v: &Verification) -> Value {
     })
 }
 
+/// Put a design's verification on a table (the gains table, the closed-loop pole table):
+/// the JSON field `verification` and the text lines after the rows, so the CLI and the
+/// workbench's export show the same.
+pub fn attach_verification(t: &mut Table, v: &Verification) {
+    t.set_meta("verification", verification_json(v));
+    t.notes = verification_text(v).lines().map(str::to_string).collect();
+}
+
 /// A design's verification as text lines, printed after the gains and closed-loop pole
 /// tables: the check, residual against tolerance, each requested pole with the achieved
 /// one and their relative distance, the poles that moved unasked, and the note.
@@ -369,17 +377,17 @@ pub fn verification_text(v: &Verification) -> String {
     out
 }
 
-/// One line for the workbench: `verified (poles): residual 1.2e-13 <= 1e-8, 6 moved`.
+/// One line for the workbench's Gains pane title: `poles residual 1e-13 ok, 8 moved`
+/// (the check, its residual, ok or FAILED against its tolerance, unasked moves).
 pub fn verification_line(v: &Verification) -> String {
     let mut s = format!(
-        "verified ({}): residual {:.1e} {} {:.0e}",
+        "{} residual {:.0e} {}",
         v.kind.name(),
         v.residual,
-        if v.ok { "<=" } else { ">" },
-        v.tolerance
+        if v.ok { "ok" } else { "FAILED" }
     );
     if !v.moved.is_empty() {
-        s.push_str(&format!(", {} other pole(s) moved", v.moved.len()));
+        s.push_str(&format!(", {} moved", v.moved.len()));
     }
     s
 }

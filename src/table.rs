@@ -112,6 +112,9 @@ pub struct Table {
     pub meta: Map<String, Value>,
     /// The JSON shape.
     pub layout: JsonLayout,
+    /// Lines printed after the rows in text output only (e.g. a design's verification,
+    /// whose data JSON carries in `meta`); CSV stays rows only.
+    pub notes: Vec<String>,
 }
 
 /// Format a number with 7 significant digits (see module doc).
@@ -179,6 +182,7 @@ impl Table {
             rows: Vec::new(),
             meta: Map::new(),
             layout: JsonLayout::Rows,
+            notes: Vec::new(),
         }
     }
 
@@ -212,6 +216,7 @@ impl Table {
                 .collect(),
             meta: self.meta.clone(),
             layout: JsonLayout::Rows,
+            notes: self.notes.clone(),
         }
     }
 
@@ -273,6 +278,10 @@ impl Table {
                 })
                 .collect();
             out.push_str(line.join("  ").trim_end());
+            out.push('\n');
+        }
+        for n in &self.notes {
+            out.push_str(n);
             out.push('\n');
         }
         out

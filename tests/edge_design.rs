@@ -42,7 +42,14 @@ fn brute_bottleneck(req: &[C64], pool: &[C64]) -> f64 {
         for k in 0..pool.len() {
             if !used[k] {
                 used[k] = true;
-                go(i + 1, req, pool, used, worst.max(rel(req[i], pool[k])), best);
+                go(
+                    i + 1,
+                    req,
+                    pool,
+                    used,
+                    worst.max(rel(req[i], pool[k])),
+                    best,
+                );
                 used[k] = false;
             }
         }
@@ -63,11 +70,24 @@ fn poles_of(v: &Value) -> Vec<C64> {
 /// Each refusal with its exact input: exit 1 and a message saying why and what would work.
 #[test]
 fn impossible_designs_are_refused_with_exit_1() {
-    let cases: [(&str, &str, &[&str]); 7] = [
+    let cases: [(&str, &str, &[&str]); 8] = [
+        (
+            "design_robust_near_triple.toml",
+            "poles",
+            &[
+                "does not achieve what was asked: poles residual",
+                "> tolerance 1e-6",
+                "requested -3.000010",
+            ],
+        ),
         (
             "design_robust_triple_pair.toml",
             "poles",
-            &["-3.000000+3.000000j is asked for 3 times", "at most 2 times", "move the copies apart"],
+            &[
+                "-3.000000+3.000000j is asked for 3 times",
+                "at most 2 times",
+                "move the copies apart",
+            ],
         ),
         (
             "design_robust_triple_real.toml",
@@ -82,12 +102,18 @@ fn impossible_designs_are_refused_with_exit_1() {
         (
             "design_sm_below_axis.toml",
             "gains",
-            &["control.shift[0].to = [-2.8, -2.9] has im < 0", "write [-2.8, 2.9]"],
+            &[
+                "control.shift[0].to = [-2.8, -2.9] has im < 0",
+                "write [-2.8, 2.9]",
+            ],
         ),
         (
             "design_sm_onto_pole.toml",
             "poles",
-            &["onto the pole -1.540379+3.775425j that the loop already has", "choose a target"],
+            &[
+                "onto the pole -1.540379+3.775425j that the loop already has",
+                "choose a target",
+            ],
         ),
         (
             "design_sm_real_double.toml",
@@ -97,7 +123,11 @@ fn impossible_designs_are_refused_with_exit_1() {
         (
             "design_sm_huge.toml",
             "gains",
-            &["too large to mean anything", "MAX_AMPLIFICATION", "targets nearer"],
+            &[
+                "too ill-conditioned to mean anything",
+                "MAX_AMPLIFICATION",
+                "targets nearer",
+            ],
         ),
     ];
     for (file, cmd, expect) in cases {
@@ -119,6 +149,7 @@ fn impossible_designs_are_refused_with_exit_1() {
                     | DesignError::TargetBelowAxis { .. }
                     | DesignError::TargetOnExistingPole { .. }
                     | DesignError::IllConditioned { .. }
+                    | DesignError::VerificationFailed { .. }
             ),
             "{file}: {e:?}"
         );
@@ -132,7 +163,7 @@ fn huge_gains_are_named() {
     let k: f64 = err
         .split("max |K| = ")
         .nth(1)
-        .and_then(|s| s.split(',').next())
+        .and_then(|s| s.split(')').next())
         .unwrap()
         .parse()
         .unwrap();
@@ -152,9 +183,13 @@ fn repeated_pair_is_hit_and_the_residual_is_printed() {
     let ControllerSpec::Robust { targets } = &l.resolved.control else {
         panic!("robust fixture");
     };
-    // -3 ± 3j twice: 4 targets of 12; the brute force over 12!/8! assignments is cheap
-    // for the slow four (the others are far from them).
-    let slow: Vec<C64> = targets.iter().copied().filter(|t| t.norm() < 10.0).collect();
+    // The six slow targets (−3 ± 3j twice, −5 ± 4j) against the closed loop's six slow
+    // poles by brute force (the other poles are beyond |λ| = 68).
+    let slow: Vec<C64> = targets
+        .iter()
+        .copied()
+        .filter(|t| t.norm() < 10.0)
+        .collect();
     let pool: Vec<C64> = closed.iter().copied().filter(|z| z.norm() < 10.0).collect();
     assert_eq!(slow.len(), 6);
     let worst_slow = brute_bottleneck(&slow, &pool);
@@ -166,7 +201,10 @@ fn repeated_pair_is_hit_and_the_residual_is_printed() {
     let (code, text, _) = flexarm(&["gains", &fixture(file)]);
     assert_eq!(code, 0);
     assert!(text.contains("verification (poles)"), "{text}");
-    let line = text.lines().find(|l| l.trim().starts_with("residual")).unwrap();
+    let line = text
+        .lines()
+        .find(|l| l.trim().starts_with("residual"))
+        .unwrap();
     let printed: f64 = line.split_whitespace().nth(1).unwrap().parse().unwrap();
     assert!(printed < 1e-10 && line.ends_with("ok"), "{line}");
     // The text lists each requested pole beside the achieved one.
@@ -213,7 +251,10 @@ fn grg_is_verified_on_the_rigid_model() {
     let (w, z) = (4.0f64, 0.7f64);
     let want = C64::new(-z * w, w * (1.0 - z * z).sqrt());
     for r in poles_of(&ver["requested"]) {
-        assert!((r - want).norm() < 1e-12 || (r - want.conj()).norm() < 1e-12, "{r}");
+        assert!(
+            (r - want).norm() < 1e-12 || (r - want.conj()).norm() < 1e-12,
+            "{r}"
+        );
     }
     let first = &j["poles"][0];
     assert!((first["re"].as_f64().unwrap() + 2.792536).abs() < 1e-6);
@@ -251,10 +292,24 @@ fn simon_mitter_reports_the_poles_it_moved() {
     // Two shifts place 4 of 12 poles; the 8 flexible poles all moved (the split's doing).
     assert_eq!(moved.len(), 8, "{ver}");
     for m in moved {
-        let b = C64::new(m["before"]["re"].as_f64().unwrap(), m["before"]["im"].as_f64().unwrap());
-        let a = C64::new(m["after"]["re"].as_f64().unwrap(), m["after"]["im"].as_f64().unwrap());
-        assert!(open_p.iter().any(|p| (p - b).norm() < 1e-9 * b.norm().max(1.0)));
-        assert!(closed_p.iter().any(|p| (p - a).norm() < 1e-9 * a.norm().max(1.0)));
+        let b = C64::new(
+            m["before"]["re"].as_f64().unwrap(),
+            m["before"]["im"].as_f64().unwrap(),
+        );
+        let a = C64::new(
+            m["after"]["re"].as_f64().unwrap(),
+            m["after"]["im"].as_f64().unwrap(),
+        );
+        assert!(
+            open_p
+                .iter()
+                .any(|p| (p - b).norm() < 1e-9 * b.norm().max(1.0))
+        );
+        assert!(
+            closed_p
+                .iter()
+                .any(|p| (p - a).norm() < 1e-9 * a.norm().max(1.0))
+        );
         let d = m["distance"].as_f64().unwrap();
         assert!((d - rel(b, a)).abs() <= 1e-12 * d.max(1e-300));
         assert!(d > verify::POLE_TOL);
@@ -265,7 +320,10 @@ fn simon_mitter_reports_the_poles_it_moved() {
             && (m["after"]["im"].as_f64().unwrap() - 44.337).abs() < 1e-3
     }));
     let (_, text, _) = flexarm(&["gains", &file]);
-    assert!(text.contains("8 pole(s) moved that no shift asked to move"), "{text}");
+    assert!(
+        text.contains("8 pole(s) moved that no shift asked to move"),
+        "{text}"
+    );
     assert!(text.contains("note: base \"none\""), "{text}");
 }
 
@@ -316,7 +374,17 @@ fn robust_matches_the_analytic_two_state_placement() {
     assert!((r.gains[(0, 0)] + 4.0).abs() < 1e-12 && (r.gains[(0, 1)] + 5.0).abs() < 1e-12);
     // One input cannot place a pole twice.
     let e = robust::place(&a, &b, &[C64::new(-2.0, 0.0); 2], 60).unwrap_err();
-    assert!(matches!(e, DesignError::RepeatedTarget { count: 2, inputs: 1, .. }), "{e:?}");
+    assert!(
+        matches!(
+            e,
+            DesignError::RepeatedTarget {
+                count: 2,
+                inputs: 1,
+                ..
+            }
+        ),
+        "{e:?}"
+    );
 }
 
 /// An uncontrollable mode (−3 here: no input reaches the third state) is refused unless it
@@ -331,7 +399,12 @@ fn uncontrollable_mode_is_refused() {
         DesignError::UncontrollableMode { pole, .. } => assert!((pole + 3.0).norm() < 1e-12),
         other => panic!("{other:?}"),
     }
-    assert!(e_message_says_what_works(&robust::place(&a, &b, &t([-4.0, -5.0, -6.0]), 60)));
+    assert!(e_message_says_what_works(&robust::place(
+        &a,
+        &b,
+        &t([-4.0, -5.0, -6.0]),
+        60
+    )));
     let ok = robust::place(&a, &b, &t([-4.0, -5.0, -3.0]), 60).unwrap();
     let closed = linalg::eigenvalues(&(&a + &b * &ok.gains)).unwrap();
     assert!(brute_bottleneck(&t([-4.0, -5.0, -3.0]), &closed) < 1e-12);
@@ -350,7 +423,9 @@ fn e_message_says_what_works(r: &Result<robust::Robust, DesignError>) -> bool {
 fn pole_matching_is_optimal() {
     let mut s = 12345u64;
     let mut next = || {
-        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         ((s >> 11) as f64) / ((1u64 << 53) as f64) * 4.0 - 2.0
     };
     for _ in 0..200 {
@@ -369,6 +444,9 @@ fn pole_matching_is_optimal() {
             .fold(0.0, f64::max);
         assert_eq!(check, worst);
         let best = brute_bottleneck(&req, &pool);
-        assert!((worst - best).abs() <= 1e-15 * best.max(1.0), "{worst} vs {best}");
+        assert!(
+            (worst - best).abs() <= 1e-15 * best.max(1.0),
+            "{worst} vs {best}"
+        );
     }
 }

@@ -469,11 +469,10 @@ pub fn poles(input: &Input, which: Option<Loop>, format: Format) -> Result<Strin
         &analysis::formulation_label(&a.params),
     );
     // The closed loop carries what the design verified (JSON field, text lines after).
-    let v = a.verification.as_ref().filter(|_| which == Loop::Closed);
-    if let Some(v) = v {
-        t.set_meta("verification", report::verification_json(v));
+    if let Some(v) = a.verification.as_ref().filter(|_| which == Loop::Closed) {
+        report::attach_verification(&mut t, v);
     }
-    Ok(with_verification(render(&t, format), v, format))
+    Ok(render(&t, format))
 }
 
 /// `flexarm gains`: the 2 × n matrix in the scenario's units.
@@ -484,19 +483,8 @@ pub fn gains(input: &Input, format: Format) -> Result<String, CliError> {
         name: &s.name,
         units: s.units,
     };
-    let text = render(&report::gains_table(of, s.control.method(), &a), format);
-    Ok(with_verification(text, a.verification.as_ref(), format))
-}
-
-/// Text output followed by the design's verification lines (CSV and JSON unchanged: JSON
-/// carries it as the `verification` field).
-fn with_verification(
-    mut text: String,
-    v: Option<&crate::design::Verification>,
-    format: Format,
-) -> String {
-    if let (Some(v), Format::Text) = (v, format) {
-        text.push_str(&report::verification_text(v));
-    }
-    text
+    Ok(render(
+        &report::gains_table(of, s.control.method(), &a),
+        format,
+    ))
 }

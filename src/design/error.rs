@@ -273,8 +273,8 @@ pub enum DesignError {
     /// The designed loop does not achieve what was asked (see `design::verify`).
     #[error(
         "the {} design does not achieve what was asked: {kind} residual {residual:.3e} > \
-         tolerance {tolerance:.0e} ({worst}); the gains are refused. Ask for targets nearer the \
-         open-loop poles or closer to each other, or fewer shifts",
+         tolerance {tolerance:.0e}{worst}; the gains are refused. Ask for targets nearer the \
+         open-loop poles (smaller gains) and farther from each other",
         method.name()
     )]
     VerificationFailed {
@@ -286,15 +286,17 @@ pub enum DesignError {
         residual: f64,
         /// The tolerance.
         tolerance: f64,
-        /// The worst requested / achieved pair, formatted (empty for LQR).
+        /// " (requested …, achieved …)", the worst pair (empty for LQR).
         worst: String,
     },
-    /// The designed loop's poles hang on more digits of the gains than can be meant.
+    /// The designed loop's poles hang on more digits of the gains than can be meant (huge
+    /// gains, or nearly dependent eigenvectors).
     #[error(
-        "the {} design's gains are too large to mean anything: max |K| = {gain:.3e}, and a \
-         relative change of {perturbation:.0e} in every gain moves the poles by \
-         {amplification:.3e} times as much (relative), more than the {limit:.0e} allowed \
-         (design::verify::MAX_AMPLIFICATION); ask for targets nearer the open-loop poles",
+        "the {} design is too ill-conditioned to mean anything: a relative change of \
+         {perturbation:.0e} in every gain moves the poles {amplification:.3e} times as much \
+         (relative), more than the {limit:.0e} allowed (design::verify::MAX_AMPLIFICATION; \
+         max |K| = {gain:.3e}); ask for targets nearer the open-loop poles and farther from \
+         each other",
         method.name()
     )]
     IllConditioned {

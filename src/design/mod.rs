@@ -14,6 +14,7 @@
 //! - [`failure`]: cross-joint gains cut alone and together (4.11).
 
 pub mod bandwidth;
+mod checks;
 mod error;
 pub mod failure;
 pub mod grg;
@@ -23,11 +24,10 @@ pub mod sensitivity;
 pub mod simon_mitter;
 pub mod spec;
 pub mod verify;
-mod checks;
 
 pub use error::{DesignError, RiccatiFailure, Shape};
-pub use verify::{MovedPole, Verification, VerifyKind};
 pub use spec::{AngleFeedback, BaseKind, ControllerSpec, Method, RigidDesign, ShiftBase};
+pub use verify::{MovedPole, Verification, VerifyKind};
 
 use crate::model::arm::twolink::TwoLink;
 use crate::units::UnitSystem;

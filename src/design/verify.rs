@@ -134,7 +134,8 @@ impl Verification {
         }
     }
 
-    /// The requested / achieved pair with the largest relative distance, formatted.
+    /// The requested / achieved pair with the largest relative distance, formatted as
+    /// " (requested …, achieved …)"; empty without requested poles.
     pub fn worst(&self) -> String {
         let worst = (0..self.requested.len().min(self.achieved.len())).max_by(|&i, &j| {
             rel(self.requested[i], self.achieved[i])
@@ -142,7 +143,7 @@ impl Verification {
         });
         match worst {
             Some(i) => format!(
-                "requested {}, achieved {}",
+                " (requested {}, achieved {})",
                 fmt_c(self.requested[i]),
                 fmt_c(self.achieved[i])
             ),
@@ -425,8 +426,16 @@ mod tests {
 
     #[test]
     fn moved_poles_leave_out_the_targets() {
-        let before = [C64::new(-1.0, 0.0), C64::new(-2.0, 0.0), C64::new(-3.0, 0.0)];
-        let after = [C64::new(-5.0, 0.0), C64::new(-2.0, 0.0), C64::new(-3.3, 0.0)];
+        let before = [
+            C64::new(-1.0, 0.0),
+            C64::new(-2.0, 0.0),
+            C64::new(-3.0, 0.0),
+        ];
+        let after = [
+            C64::new(-5.0, 0.0),
+            C64::new(-2.0, 0.0),
+            C64::new(-3.3, 0.0),
+        ];
         let m = moved_poles(&before, &after, &[C64::new(-5.0, 0.0)], 1e-8);
         assert_eq!(m.len(), 1);
         assert_eq!(m[0].before, C64::new(-3.0, 0.0));

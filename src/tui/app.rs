@@ -355,10 +355,13 @@ impl App {
             Loop::Open,
             &label,
         ));
-        self.closed_table = a
-            .closed
-            .as_ref()
-            .map(|c| spectrum::pole_table(of.name, of.units, c, Loop::Closed, &label));
+        self.closed_table = a.closed.as_ref().map(|c| {
+            let mut t = spectrum::pole_table(of.name, of.units, c, Loop::Closed, &label);
+            if let Some(v) = &a.verification {
+                report::attach_verification(&mut t, v);
+            }
+            t
+        });
         self.show_loop = if self.closed_table.is_some() {
             Loop::Closed
         } else {

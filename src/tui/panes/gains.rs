@@ -69,7 +69,11 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         Row::new(vec!["state", "gains", "    shoulder", "       elbow"])
             .style(Style::new().add_modifier(Modifier::BOLD)),
     )
-    .block(block(app, format!("3 Gains - {method}, u = K x{verified}"), focused))
+    .block(block(
+        app,
+        format!("3 Gains - {method}, u = K x{verified}"),
+        focused,
+    ))
     .row_highlight_style(app_style(
         app,
         Style::new().add_modifier(Modifier::REVERSED),
