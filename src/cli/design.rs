@@ -251,7 +251,7 @@ pub fn sweep_to(
                 *c = Cell::Int(i as i64 + 1);
             }
         }
-        super::finite_table(&t).map_err(Stop::Failed)?;
+        super::finite_table(&t).map_err(|e| Stop::Failed(Box::new(e)))?;
         let text = writer.point(&t);
         put(out, &text)
     };

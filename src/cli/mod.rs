@@ -485,13 +485,17 @@ pub fn poles(input: &Input, which: Option<Loop>, format: Format) -> Result<Strin
         Loop::Open
     });
     let values = a.poles(which)?;
-    let t = spectrum::pole_table(
+    let mut t = spectrum::pole_table(
         &s.name,
         s.units,
         values,
         which,
         &analysis::formulation_label(&a.params),
     );
+    // The closed loop carries what the design verified (JSON field, text lines after).
+    if let Some(v) = a.verification.as_ref().filter(|_| which == Loop::Closed) {
+        report::attach_verification(&mut t, v);
+    }
     render(&t, format)
 }
 
