@@ -12,10 +12,11 @@ use std::time::{Duration, Instant};
 #[test]
 fn a_long_simulation_is_cancelled_from_the_workbench() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/fig5_1.toml");
-    // 2000x longer than Fig. 5.1: minutes of RK4 at dt = 2e-5 s.
+    // 430x longer than Fig. 5.1: many seconds of RK4 at dt = 2e-5 s (950,001 rows, within
+    // the default limits.rows = 1e6 of a result kept in memory).
     let s = Scenario::load(std::path::Path::new(path))
         .unwrap()
-        .with_sets(&["simulation.t_end=100.0"])
+        .with_sets(&["simulation.t_end=19.0"])
         .unwrap();
     let mut app = App::new(s, None);
     let before = app.closed_table.clone();
