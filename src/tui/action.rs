@@ -11,6 +11,8 @@ pub enum Action {
     Quit,
     /// Quit without asking.
     ForceQuit,
+    /// Ctrl-C: cancel the running job; with no job (or pressed again), quit as `q` does.
+    Interrupt,
     /// Toggle the help overlay.
     Help,
     /// Focus the next pane.
@@ -63,7 +65,11 @@ pub enum Action {
 
 /// (keys, what they do) as shown in the help overlay, in order.
 pub const KEYS: &[(&str, &str)] = &[
-    ("q / Ctrl-C", "quit (q asks when there are unsaved changes)"),
+    ("q", "quit (asks when there are unsaved changes)"),
+    (
+        "Ctrl-C",
+        "cancel the running job; again, or with no job: quit as q",
+    ),
     ("?", "this help"),
     ("Tab / Shift-Tab", "next / previous pane"),
     (
@@ -89,7 +95,7 @@ pub const KEYS: &[(&str, &str)] = &[
 pub fn map_key(app: &App, key: KeyEvent) -> Option<Action> {
     let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
     if ctrl && key.code == KeyCode::Char('c') {
-        return Some(Action::ForceQuit);
+        return Some(Action::Interrupt);
     }
     match &app.mode {
         Mode::Editing { .. } | Mode::Command { .. } => match key.code {

@@ -170,10 +170,15 @@ pub struct App {
     pub beam: Option<Result<BeamView, TuiError>>,
     /// Set when the beam must be searched on the worker (see [`BIG_BEAM`]).
     pub beam_pending: bool,
+    /// Beams with more elements than this are searched on the worker: [`BIG_BEAM`] for
+    /// [`App::new`] (scripts, tests), 0 in the interactive workbench ([`App::interactive`]).
+    pub worker_beam_above: usize,
     /// The last simulation and how it is viewed.
     pub sim: Option<SimView>,
     /// The job running on the worker thread: label and fraction done.
     pub busy: Option<(String, f64)>,
+    /// The running job was asked to stop (Esc or Ctrl-C); a further Ctrl-C quits.
+    pub cancel_requested: bool,
     /// Which loop the Poles pane shows.
     pub show_loop: Loop,
     /// Focused pane.
@@ -207,6 +212,16 @@ pub struct App {
 impl App {
     /// A workbench on a scenario.
     pub fn new(scenario: Scenario, path: Option<PathBuf>) -> App {
+        App::with_worker_beams(scenario, path, BIG_BEAM)
+    }
+
+    /// The interactive workbench's state: every beam is searched on the worker, so the UI
+    /// thread never waits for a root search (its results arrive as a job).
+    pub fn interactive(scenario: Scenario, path: Option<PathBuf>) -> App {
+        App::with_worker_beams(scenario, path, 0)
+    }
+
+    fn with_worker_beams(scenario: Scenario, path: Option<PathBuf>, above: usize) -> App {
         let mut app = App {
             saved: scenario.clone(),
             scenario,
@@ -221,8 +236,10 @@ impl App {
             modal_table: None,
             locus: None,
             busy: None,
+            cancel_requested: false,
             beam: None,
             beam_pending: false,
+            worker_beam_above: above,
             sim: None,
             show_loop: Loop::Closed,
             focus: Pane::Parameters,
@@ -297,7 +314,7 @@ impl App {
         self.beam_pending = false;
         match &self.scenario.beam {
             None => self.beam = None,
-            Some(b) if beam_elements(b) > BIG_BEAM => {
+            Some(b) if beam_elements(b) > self.worker_beam_above => {
                 self.beam_pending = true;
                 if self.beam.is_none() {
                     self.beam = Some(Err(TuiError::BeamSearching));

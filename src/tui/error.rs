@@ -167,6 +167,15 @@ pub enum TuiError {
     /// A zero screen size.
     #[error("size must be at least 1x1")]
     ZeroSize,
+    /// A job panicked on the worker (a bug): caught, logged, the app goes on.
+    #[error("the job stopped on an internal error (please report it): {message}")]
+    JobPanicked {
+        /// The panic's message and location.
+        message: String,
+    },
+    /// The worker thread ended (or could not start) without sending a result.
+    #[error("the worker thread ended without a result")]
+    WorkerLost,
     /// The placeholder before the first computation.
     #[error("not computed yet")]
     NotComputed,

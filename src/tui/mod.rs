@@ -21,41 +21,82 @@ pub mod worker;
 pub use error::TuiError;
 use std::io::IsTerminal;
 use std::path::Path;
+use std::sync::atomic::{AtomicBool, Ordering};
 
-/// Open the workbench on a scenario file (or the embedded default) and run until quit.
-/// The terminal is restored on return, on error and on panic (ratatui's hook).
+/// Set while the workbench owns the terminal (raw mode, alternate screen).
+static ACTIVE: AtomicBool = AtomicBool::new(false);
+
+/// How often the idle event loop wakes to look for a stop signal, in milliseconds (no work
+/// is done on such a wake: idle CPU stays ≈ 0).
+const SIGNAL_POLL_MS: u64 = 200;
+
+/// Give the terminal back: raw mode off, main screen, cursor shown. Safe to call twice.
+pub fn restore_terminal() {
+    use crossterm::{cursor, execute, terminal};
+    let _ = terminal::disable_raw_mode();
+    let _ = execute!(
+        std::io::stdout(),
+        terminal::LeaveAlternateScreen,
+        cursor::Show
+    );
+}
+
+/// [`restore_terminal`] if the workbench is running (for a signal handler or a panic hook).
+pub fn restore_if_active() {
+    if ACTIVE.swap(false, Ordering::SeqCst) {
+        restore_terminal();
+    }
+}
+
+/// Open the workbench on a scenario file (or the embedded default) and run until quit or
+/// until a stop signal sets [`crate::cli::INTERRUPTED`] (SIGINT, SIGTERM, SIGHUP; the
+/// binary installs the handlers). The terminal is restored on return, on error and on a
+/// panic of the UI thread; a panic of a job is caught on the worker and logged
+/// ([`worker::install_panic_hook`]), and nothing is printed over the screen.
 pub fn run(path: Option<&Path>, ascii: bool) -> Result<(), TuiError> {
     if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
         return Err(TuiError::NoTerminal);
     }
-    let mut app = match path {
-        Some(p) => app::App::open(p)?,
-        None => app::App::new(crate::scenario::Scenario::default_scenario(), None),
+    let scenario = match path {
+        Some(p) => crate::scenario::Scenario::load(p)?,
+        None => crate::scenario::Scenario::default_scenario(),
     };
+    // Every beam search goes to the worker: the UI thread never waits for one.
+    let mut app = app::App::interactive(scenario, path.map(Path::to_path_buf));
     app.ascii = ascii;
     app.color = std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty());
     let mut terminal = ratatui::try_init()?;
+    ACTIVE.store(true, Ordering::SeqCst);
+    // Wraps ratatui's hook: a UI-thread panic restores the terminal, then prints.
+    worker::install_panic_hook(restore_if_active);
     let result = event_loop(&mut terminal, &mut app);
-    ratatui::restore();
+    restore_if_active();
+    drop(terminal);
     result
+}
+
+fn stop_requested() -> bool {
+    crate::cli::INTERRUPTED.load(Ordering::SeqCst)
 }
 
 fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut app::App) -> Result<(), TuiError> {
     use crossterm::event::{self, Event, KeyEventKind};
+    use std::sync::mpsc::TryRecvError;
     use std::time::Duration;
     let mut running: Option<worker::Running> = None;
     if let update::Effect::Start(job) = update::update(app, action::Action::JobProgress(0.0)) {
         running = Some(worker::spawn(*job));
     }
     terminal.draw(|f| view::render(app, f))?;
-    while !app.quit {
+    while !app.quit && !stop_requested() {
         let mut effects = Vec::new();
-        // Block on input when idle; poll while a job runs so its progress shows.
-        let ready = match running {
-            Some(_) => event::poll(Duration::from_millis(50))?,
-            None => true,
+        // Wait for input; wake every 50 ms while a job runs so its progress shows, and
+        // now and then when idle to notice a stop signal.
+        let wait = match running {
+            Some(_) => Duration::from_millis(50),
+            None => Duration::from_millis(SIGNAL_POLL_MS),
         };
-        if ready {
+        if event::poll(wait)? {
             match event::read()? {
                 Event::Key(k) if k.kind != KeyEventKind::Release => {
                     if let Some(a) = action::map_key(app, k) {
@@ -65,18 +106,30 @@ fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut app::App) -> Re
                 Event::Resize(_, _) => {}
                 _ => continue,
             }
+        } else if running.is_none() {
+            continue;
         }
         if let Some(r) = &running {
-            while let Ok(msg) = r.rx.try_recv() {
-                let a = match msg {
-                    worker::Msg::Progress(f) => action::Action::JobProgress(f),
-                    worker::Msg::Done(res) => {
+            loop {
+                match r.rx.try_recv() {
+                    Ok(worker::Msg::Progress(f)) => {
+                        effects.push(update::update(app, action::Action::JobProgress(f)));
+                    }
+                    Ok(worker::Msg::Done(res)) => {
                         effects.push(update::update(app, action::Action::JobDone(res)));
                         running = None;
                         break;
                     }
-                };
-                effects.push(update::update(app, a));
+                    Err(TryRecvError::Empty) => break,
+                    // The thread ended without a result (it cannot, as jobs are caught,
+                    // but a dead worker must not leave the app busy for ever).
+                    Err(TryRecvError::Disconnected) => {
+                        let lost = Err(TuiError::WorkerLost);
+                        effects.push(update::update(app, action::Action::JobDone(lost)));
+                        running = None;
+                        break;
+                    }
+                }
             }
         }
         for e in effects {
@@ -84,7 +137,7 @@ fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut app::App) -> Re
                 update::Effect::None => {}
                 update::Effect::Cancel => {
                     if let Some(r) = &running {
-                        r.cancel.store(true, std::sync::atomic::Ordering::Relaxed);
+                        r.cancel.store(true, Ordering::Relaxed);
                     }
                 }
                 update::Effect::Start(job) => running = Some(worker::spawn(*job)),
@@ -102,7 +155,7 @@ fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut app::App) -> Re
         terminal.draw(|f| view::render(app, f))?;
     }
     if let Some(r) = running {
-        r.cancel.store(true, std::sync::atomic::Ordering::Relaxed);
+        r.cancel.store(true, Ordering::Relaxed);
     }
     Ok(())
 }

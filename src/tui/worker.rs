@@ -7,9 +7,10 @@ use super::error::TuiError;
 use super::views::{BeamView, SimOutput};
 use crate::scenario::Scenario;
 use crate::study::sweep::{self, SweepPoint};
-use std::sync::Arc;
+use std::cell::{Cell, RefCell};
 use std::sync::atomic::AtomicBool;
 use std::sync::mpsc::{Receiver, Sender, channel};
+use std::sync::{Arc, Once};
 
 /// A unit of long work, with everything it needs (owned: it crosses threads).
 #[derive(Debug, Clone, PartialEq)]
@@ -150,23 +151,92 @@ pub struct Running {
     pub cancel: Arc<AtomicBool>,
 }
 
-/// Start a job on a new thread.
+/// Start a job on a new thread. A panic inside it ends the job with
+/// [`TuiError::JobPanicked`] (see [`run_caught`]); the app stays usable.
 pub fn spawn(job: Job) -> Running {
+    spawn_task(move |progress, cancel| run_job(&job, progress, cancel))
+}
+
+/// Start any job body on a new worker thread: it gets a progress callback (fraction done)
+/// and the cancel flag; its result (or its caught panic) arrives as [`Msg::Done`]. If the
+/// thread cannot be started the channel closes without a `Done`, which the event loop
+/// reports as [`TuiError::WorkerLost`].
+pub fn spawn_task<F>(task: F) -> Running
+where
+    F: FnOnce(&mut dyn FnMut(f64), &AtomicBool) -> Result<JobOutput, TuiError> + Send + 'static,
+{
     let (tx, rx): (Sender<Msg>, Receiver<Msg>) = channel();
     let cancel = Arc::new(AtomicBool::new(false));
     let flag = cancel.clone();
-    std::thread::spawn(move || {
-        let ptx = tx.clone();
-        let mut last = -1.0;
-        let mut progress = |f: f64| {
-            // Throttle: one message per percent.
-            if f - last >= 0.01 || f >= 1.0 {
-                last = f;
-                let _ = ptx.send(Msg::Progress(f));
-            }
-        };
-        let result = run_job(&job, &mut progress, &flag);
-        let _ = tx.send(Msg::Done(result));
-    });
+    let started = std::thread::Builder::new()
+        .name("flexarm-worker".into())
+        .spawn(move || {
+            let ptx = tx.clone();
+            let mut last = -1.0;
+            let mut progress = |f: f64| {
+                // Throttle: one message per percent.
+                if f - last >= 0.01 || f >= 1.0 {
+                    last = f;
+                    let _ = ptx.send(Msg::Progress(f));
+                }
+            };
+            let result = run_caught(|| task(&mut progress, &flag));
+            let _ = tx.send(Msg::Done(result));
+        });
+    // A thread that could not start dropped its sender: the caller sees a closed channel.
+    drop(started);
     Running { rx, cancel }
+}
+
+thread_local! {
+    /// Set while this thread runs a job inside [`run_caught`].
+    static IN_JOB: Cell<bool> = const { Cell::new(false) };
+    /// The last panic of a job on this thread, as the hook described it.
+    static LAST_PANIC: RefCell<Option<String>> = const { RefCell::new(None) };
+}
+
+static HOOK: Once = Once::new();
+
+/// Install (once per process) a panic hook for the workbench: a panic inside a job
+/// ([`run_caught`]) is recorded with its location and not printed (it would draw over the
+/// screen); any other panic calls `restore` (give the terminal back) and then the hook
+/// that was there before (which prints it).
+pub fn install_panic_hook(restore: fn()) {
+    HOOK.call_once(|| {
+        let prev = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if IN_JOB.try_with(Cell::get).unwrap_or(false) {
+                let what = info.payload_as_str().unwrap_or("a panic");
+                let text = match info.location() {
+                    Some(l) => format!("{what} (at {}:{})", l.file(), l.line()),
+                    None => what.to_string(),
+                };
+                let _ = LAST_PANIC.try_with(|p| *p.borrow_mut() = Some(text));
+            } else {
+                restore();
+                prev(info);
+            }
+        }));
+    });
+}
+
+/// Run a job body, turning a panic into [`TuiError::JobPanicked`] with its message (and
+/// its location, when [`install_panic_hook`] is installed).
+pub fn run_caught(
+    body: impl FnOnce() -> Result<JobOutput, TuiError>,
+) -> Result<JobOutput, TuiError> {
+    IN_JOB.with(|c| c.set(true));
+    let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(body));
+    IN_JOB.with(|c| c.set(false));
+    caught.unwrap_or_else(|payload| {
+        let recorded = LAST_PANIC.with(|p| p.borrow_mut().take());
+        let message = recorded.unwrap_or_else(|| {
+            payload
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| payload.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "a panic".into())
+        });
+        Err(TuiError::JobPanicked { message })
+    })
 }

@@ -15,6 +15,22 @@ pub fn quit(app: &mut App) {
     }
 }
 
+/// Ctrl-C: stop the running job; when none runs, or it was already asked to stop, quit
+/// as `q` does (in the quit question, Ctrl-C quits).
+pub fn interrupt(app: &mut App) -> Effect {
+    if app.mode == Mode::ConfirmQuit {
+        app.quit = true;
+    } else if app.busy.is_some() && !app.cancel_requested {
+        app.cancel_requested = true;
+        app.status = "cancelling... (Ctrl-C again quits)".into();
+        return Effect::Cancel;
+    } else {
+        app.mode = Mode::Normal;
+        quit(app);
+    }
+    Effect::None
+}
+
 /// `?`: open or close the help overlay.
 pub fn help(app: &mut App) {
     app.mode = if app.mode == Mode::Help {
@@ -32,6 +48,7 @@ pub fn cancel(app: &mut App) -> Effect {
         Mode::Command { .. } => app.status = "command cancelled".into(),
         Mode::ConfirmQuit => app.status = "quit cancelled".into(),
         Mode::Normal if app.busy.is_some() => {
+            app.cancel_requested = true;
             app.status = "cancelling...".into();
             return Effect::Cancel;
         }

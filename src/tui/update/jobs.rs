@@ -6,6 +6,9 @@ use crate::report;
 use crate::tui::error::TuiError;
 use crate::tui::worker::JobOutput;
 
+/// The label of the beam-search job ([`crate::tui::worker::Job::label`]).
+const BEAM_LABEL: &str = "beam search";
+
 /// A progress report: the status line shows the percentage.
 pub fn progress(app: &mut App, f: f64) {
     if let Some((label, _)) = &app.busy {
@@ -17,6 +20,7 @@ pub fn progress(app: &mut App, f: f64) {
 
 /// The job ended: keep its result, or log why it failed.
 pub fn done(app: &mut App, result: Result<JobOutput, TuiError>) {
+    app.cancel_requested = false;
     let label = app
         .busy
         .take()
@@ -54,6 +58,14 @@ pub fn done(app: &mut App, result: Result<JobOutput, TuiError>) {
             app.sim = Some(SimView::new(*out));
             app.record(label, Ok(msg));
         }
-        Err(e) => app.record(label, Err(e)),
+        Err(e) => {
+            // A failed (or cancelled, or panicked) beam search: the Beam pane says why
+            // instead of "searching" for ever.
+            let searching = matches!(app.beam, Some(Err(TuiError::BeamSearching)));
+            if searching && label == BEAM_LABEL {
+                app.beam = Some(Err(e.clone()));
+            }
+            app.record(label, Err(e))
+        }
     }
 }
