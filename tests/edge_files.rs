@@ -311,7 +311,7 @@ fn sigterm_during_simulate_keeps_the_old_out_file() {
     let dir = tmp("sigterm");
     let f = dir.join("run.csv");
     std::fs::write(&f, "old contents\n").unwrap();
-    let mut child = Command::new(env!("CARGO_BIN_EXE_flexarm"))
+    let child = Command::new(env!("CARGO_BIN_EXE_flexarm"))
         .args([
             "simulate",
             "scenarios/fig5_1.toml",

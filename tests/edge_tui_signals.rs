@@ -320,3 +320,29 @@ fn child_panics_in_a_job() {
     println!("caught: {res:?}");
     assert!(matches!(res, Err(TuiError::JobPanicked { .. })));
 }
+
+/// In the interactive workbench every beam search, even of a small beam, is a worker job
+/// (a wide search range is long whatever the element count); a failed search is shown in
+/// the Beam pane instead of "searching" for ever.
+#[test]
+fn the_interactive_workbench_searches_every_beam_on_the_worker() {
+    let path = std::path::Path::new("scenarios/girvin_tapb3.toml");
+    let s = flexarm::scenario::Scenario::load(path).unwrap();
+    let mut app = App::interactive(s, None);
+    assert!(app.beam_pending, "the beam was searched on the UI thread");
+    assert!(matches!(app.beam, Some(Err(TuiError::BeamSearching))));
+    let e = update(&mut app, Action::JobProgress(0.0));
+    let Effect::Start(job) = e else {
+        panic!("no beam job: {e:?}")
+    };
+    assert!(matches!(*job, worker::Job::Beam { .. }));
+    let lost = Err(TuiError::JobPanicked {
+        message: "x".into(),
+    });
+    update(&mut app, Action::JobDone(lost));
+    assert!(
+        matches!(app.beam, Some(Err(TuiError::JobPanicked { .. }))),
+        "{:?}",
+        app.beam
+    );
+}

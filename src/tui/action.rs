@@ -65,10 +65,9 @@ pub enum Action {
 
 /// (keys, what they do) as shown in the help overlay, in order.
 pub const KEYS: &[(&str, &str)] = &[
-    ("q", "quit (asks when there are unsaved changes)"),
     (
-        "Ctrl-C",
-        "cancel the running job; again, or with no job: quit as q",
+        "q / Ctrl-C",
+        "quit (asks if unsaved); Ctrl-C first cancels a running job",
     ),
     ("?", "this help"),
     ("Tab / Shift-Tab", "next / previous pane"),

@@ -1,7 +1,9 @@
 //! The interactive workbench (feature `tui`), in The Elm Architecture: [`app::App`] holds
 //! the state, [`action`] maps keys to [`action::Action`]s, [`update::update`] is the only
-//! mutator, [`view::render`] draws `&App` and computes nothing. The event loop blocks on
-//! input (no busy loop: idle CPU ≈ 0) and redraws only after an event.
+//! mutator, [`view::render`] draws `&App` and computes nothing. The event loop waits on
+//! input (idle, it wakes five times a second only to look for a stop signal: CPU ≈ 0) and
+//! redraws only after an event. Long work (sweeps, simulations, every beam search) runs on
+//! the [`worker`] thread, so Esc and Ctrl-C always answer.
 //!
 //! Dependencies go one way: [`error`] ← [`views`] (view models, the simulation output) ←
 //! [`worker`] (jobs) and [`app`] (state) ← [`action`] ← [`command`] ← [`update`] ←
