@@ -3,6 +3,8 @@
 //! cancels a running job and, with none, quits; a panic inside a job is caught, logged as
 //! an error, prints nothing over the screen, and the app still takes keys and new jobs.
 #![cfg(feature = "tui")]
+// The jobs' results are the workbench's own `Result<JobOutput, TuiError>`.
+#![allow(clippy::result_large_err)]
 
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use flexarm::tui::action::{Action, map_key};

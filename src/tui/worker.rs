@@ -206,7 +206,12 @@ pub fn install_panic_hook(restore: fn()) {
         let prev = std::panic::take_hook();
         std::panic::set_hook(Box::new(move |info| {
             if IN_JOB.try_with(Cell::get).unwrap_or(false) {
-                let what = info.payload_as_str().unwrap_or("a panic");
+                let payload = info.payload();
+                let what = payload
+                    .downcast_ref::<&str>()
+                    .copied()
+                    .or_else(|| payload.downcast_ref::<String>().map(String::as_str))
+                    .unwrap_or("a panic");
                 let text = match info.location() {
                     Some(l) => format!("{what} (at {}:{})", l.file(), l.line()),
                     None => what.to_string(),
