@@ -97,10 +97,10 @@ pub fn simon_mitter(
     for step in &sm.steps {
         for moved in step.moved {
             let (hit, d) = verify::match_poles(&[moved], &requested);
-            if d <= 1e-6 {
-                if let Some(&i) = hit.first() {
-                    requested.remove(i);
-                }
+            if d <= 1e-6
+                && let Some(&i) = hit.first()
+            {
+                requested.remove(i);
             }
         }
         requested.extend(step.targets);

@@ -11,6 +11,9 @@
 //! does Tits and Yang's exact two-column updates: every pair of real targets, and every
 //! conjugate pair (x, x̄) as one unit; method 0 alone converges slowly for real targets
 //! (~600 sweeps on KNV example 1) and does not reach a maximum for complex ones.
+//! Refused before any sweep: a target asked for more than rank B times, and an open-loop
+//! mode that no feedback moves unless it is a target (`design::verify` then checks what the
+//! gains achieved).
 //! Units: poles in rad/s (w_d), gains in the model's units.
 
 use super::DesignError;
