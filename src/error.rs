@@ -43,6 +43,18 @@ pub enum Problem {
     /// The file could not be read.
     #[error("cannot read: {0}")]
     Unreadable(#[source] Arc<std::io::Error>),
+    /// The path names a directory, a device, a FIFO or a socket, not a regular file.
+    #[error("not a regular file ({kind}): give a scenario or script file")]
+    NotAFile {
+        /// What it is, e.g. "a character device".
+        kind: &'static str,
+    },
+    /// The file is larger than an input file may be.
+    #[error("the file is larger than {limit} bytes, the most an input file may have")]
+    TooLarge {
+        /// The limit in bytes ([`crate::limits::MAX_INPUT_BYTES`]).
+        limit: u64,
+    },
     /// The file is not UTF-8 text.
     #[error("not UTF-8 text (invalid byte 0x{byte:02x})")]
     NotUtf8 {

@@ -168,6 +168,6 @@ fn editing_a_parameter_recomputes_the_poles() {
     assert_ne!(app.closed_table.as_ref().unwrap(), &before);
     key(&mut app, KeyCode::Char('q'));
     assert!(!app.quit);
-    key(&mut app, KeyCode::Char('y'));
+    key(&mut app, KeyCode::Char('d'));
     assert!(app.quit);
 }

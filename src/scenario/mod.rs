@@ -6,19 +6,20 @@
 //! Angles in files are degrees; the resolved values are radians and SI (or the
 //! nondimensional groups as given). English inputs are converted to SI by `resolve`.
 
+mod document;
 mod locate;
 mod overrides;
 mod resolve;
 pub mod rules;
 mod types;
 
+pub use document::{Document, read_text};
 pub use overrides::{Override, apply_override};
 pub use resolve::{Resolved, System, resolve};
 pub use types::*;
 
 use crate::error::{Problem, ScenarioError};
 use rules::Invalid;
-use std::sync::Arc;
 
 /// The default scenario the workbench opens on: the 1974 thesis's Example 3 with general
 /// rigid gains ω = 4, ζ = 0.7 (spec/cli.md).
@@ -32,122 +33,6 @@ pub struct Loaded {
     pub scenario: Scenario,
     /// Everything resolved.
     pub resolved: Resolved,
-}
-
-/// A scenario's text with its origin, parsed, and the overrides applied to it so far.
-#[derive(Debug, Clone)]
-pub struct Document {
-    origin: String,
-    text: String,
-    tree: toml::Table,
-    overrides: Vec<Override>,
-}
-
-impl Document {
-    /// Parse TOML text; `origin` names the file in errors.
-    pub fn parse(text: &str, origin: &str) -> Result<Document, ScenarioError> {
-        let tree = text
-            .parse::<toml::Table>()
-            .map_err(|e| toml_error(text, origin, "", e))?;
-        Ok(Document {
-            origin: origin.to_string(),
-            text: text.to_string(),
-            tree,
-            overrides: Vec::new(),
-        })
-    }
-
-    /// Read and parse a scenario file (not UTF-8: located at the first bad byte).
-    pub fn read(path: &std::path::Path) -> Result<Document, ScenarioError> {
-        let origin = path.display().to_string();
-        let at = |line, column, problem| ScenarioError {
-            origin: origin.clone(),
-            line,
-            column,
-            key: "(file)".into(),
-            problem,
-        };
-        let bytes = std::fs::read(path).map_err(|e| at(0, 0, Problem::Unreadable(Arc::new(e))))?;
-        let text = String::from_utf8(bytes).map_err(|e| {
-            let good = e.utf8_error().valid_up_to();
-            let bytes = e.as_bytes();
-            // ok: `good` is a char boundary of the valid prefix (Utf8Error::valid_up_to).
-            let prefix = std::str::from_utf8(&bytes[..good]).unwrap_or("");
-            let line = prefix.matches('\n').count() + 1;
-            let column = prefix.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-            at(line, column, Problem::NotUtf8 { byte: bytes[good] })
-        })?;
-        Document::parse(&text, &origin)
-    }
-
-    /// Apply `KEY=VALUE` overrides to the document (all of them, before anything is
-    /// checked, so their order does not matter unless two set the same key).
-    pub fn apply(&mut self, sets: &[Override]) -> Result<(), ScenarioError> {
-        for o in sets {
-            overrides::apply_override(&mut self.tree, o).map_err(|e| ScenarioError {
-                origin: o.label.clone(),
-                line: 0,
-                column: 0,
-                key: o.key.clone(),
-                problem: Problem::Override(e),
-            })?;
-            self.overrides.push(o.clone());
-        }
-        Ok(())
-    }
-
-    /// Deserialize and resolve: the scenario and its typed values, or the first broken
-    /// rule located in the file (or at the override that set the key).
-    pub fn load(&self) -> Result<Loaded, ScenarioError> {
-        let scenario: Scenario = if self.overrides.is_empty() && !self.text.is_empty() {
-            let de = toml::Deserializer::parse(&self.text)
-                .map_err(|e| toml_error(&self.text, &self.origin, "", e))?;
-            serde_path_to_error::deserialize(de).map_err(|e| {
-                let path = path_string(e.path());
-                toml_error(&self.text, &self.origin, &path, e.into_inner())
-            })?
-        } else {
-            serde_path_to_error::deserialize(self.tree.clone()).map_err(|e| {
-                let path = path_string(e.path());
-                let e = toml_error("", &self.origin, &path, e.into_inner());
-                self.place(e.key, e.problem)
-            })?
-        };
-        let resolved = resolve(&scenario).map_err(|e| self.place(e.key, e.problem))?;
-        Ok(Loaded { scenario, resolved })
-    }
-
-    /// Locate a problem at `key`: at the override that set it, or in the text.
-    fn place(&self, key: String, problem: Problem) -> ScenarioError {
-        let overlaps = |o: &&Override| {
-            key == o.key
-                || key.starts_with(&format!("{}.", o.key))
-                || key.starts_with(&format!("{}[", o.key))
-                || o.key.starts_with(&format!("{key}."))
-                || o.key.starts_with(&format!("{key}["))
-        };
-        if let Some(o) = self.overrides.iter().rev().find(overlaps) {
-            return ScenarioError {
-                origin: o.label.clone(),
-                line: 0,
-                column: 0,
-                key,
-                problem,
-            };
-        }
-        let (line, column) = if self.text.is_empty() {
-            (0, 0)
-        } else {
-            locate::locate(&self.text, &key)
-        };
-        ScenarioError {
-            origin: self.origin.clone(),
-            line,
-            column,
-            key,
-            problem,
-        }
-    }
 }
 
 /// Read a scenario file, apply the overrides, resolve.
@@ -183,14 +68,7 @@ impl Scenario {
 
     /// The scenario as a TOML document (origin `<edit>`, no text to locate errors in).
     pub fn document(&self) -> Document {
-        // ok: a Scenario serializes to a table (see to_toml_string).
-        let tree = toml::Table::try_from(self).expect("scenario serializes to a table");
-        Document {
-            origin: "<edit>".into(),
-            text: String::new(),
-            tree,
-            overrides: Vec::new(),
-        }
+        Document::of(self)
     }
 
     /// Resolve this scenario (every rule checked; errors unlocated, origin `<edit>`).
@@ -271,9 +149,15 @@ fn path_string(path: &serde_path_to_error::Path) -> String {
 }
 
 /// Turn a toml/serde error into a located scenario error (`text` empty: unlocated).
-fn toml_error(text: &str, origin: &str, path: &str, e: toml::de::Error) -> ScenarioError {
+fn toml_error(
+    text: &str,
+    origin: &str,
+    path: &str,
+    message: String,
+    span: Option<std::ops::Range<usize>>,
+) -> ScenarioError {
     let mut key = path.to_string();
-    let message = e.message().trim().replace('\n', " ");
+    let message = message.trim().replace('\n', " ");
     // An unknown key is reported at the parent: add the key itself to the path.
     if let Some(rest) = message.strip_prefix("unknown field `")
         && let Some(name) = rest.split('`').next()
@@ -285,7 +169,7 @@ fn toml_error(text: &str, origin: &str, path: &str, e: toml::de::Error) -> Scena
             format!("{key}.{name}")
         };
     }
-    let (line, column) = match (e.span(), text.is_empty()) {
+    let (line, column) = match (span, text.is_empty()) {
         (_, true) => (0, 0),
         (Some(span), false) => locate::line_col(text, span.start),
         (None, false) => locate::locate(text, &key),

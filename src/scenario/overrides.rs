@@ -4,6 +4,7 @@
 //! set on a list-valued key sets every element (`control.omega=5` → `[5, 5]`).
 
 use crate::error::OverrideError;
+use toml_edit::{Array, InlineTable, Item, TableLike, Value};
 
 /// One `KEY=VALUE` override, with the label its errors are reported under.
 #[derive(Debug, Clone, PartialEq)]
@@ -78,79 +79,196 @@ fn parse_path(path: &str) -> Result<Vec<Seg>, OverrideError> {
     Ok(segs)
 }
 
-fn parse_value(value: &str) -> toml::Value {
-    match toml::from_str::<toml::Table>(&format!("v = {value}")) {
-        Ok(mut t) => t
-            .remove("v")
-            .unwrap_or(toml::Value::String(value.to_string())),
-        Err(_) => toml::Value::String(value.to_string()),
+/// VALUE as a TOML value; text that is not one TOML value is a string.
+fn parse_value(value: &str) -> Value {
+    let parsed = format!("v = {value}").parse::<toml_edit::DocumentMut>();
+    let mut v = match parsed.ok().and_then(|mut d| d.remove("v")) {
+        Some(Item::Value(v)) => v,
+        _ => Value::from(value),
+    };
+    v.decor_mut().clear();
+    v
+}
+
+/// Set `o.key` to `o.value` inside a scenario document, creating missing tables (so a
+/// controller or a simulation can be added to a scenario that has none). Everything else
+/// in the document (comments, order, the text of other numbers) is kept, and the value
+/// replaced keeps its place and its trailing comment.
+pub fn apply_override(root: &mut toml_edit::Table, o: &Override) -> Result<(), OverrideError> {
+    let segs = parse_path(&o.key)?;
+    let new = parse_value(&o.value);
+    set_in(root, false, &segs, &o.key, new)
+}
+
+/// Set the path `segs` (starting with a key) below a table (`inline`: an inline table,
+/// whose new children must be inline too).
+fn set_in(
+    t: &mut dyn TableLike,
+    inline: bool,
+    segs: &[Seg],
+    path: &str,
+    new: Value,
+) -> Result<(), OverrideError> {
+    let Some(Seg::Key(k)) = segs.first() else {
+        return Err(OverrideError::BadPath(format!(
+            "'{path}' starts with an index"
+        )));
+    };
+    let rest = &segs[1..];
+    if t.get(k).is_none_or(Item::is_none) {
+        let fresh = match rest.first() {
+            None => {
+                t.insert(k, Item::Value(new));
+                return Ok(());
+            }
+            Some(Seg::Index(_)) => Item::Value(Value::Array(Array::new())),
+            Some(Seg::Key(_)) if inline => Item::Value(Value::InlineTable(InlineTable::new())),
+            Some(Seg::Key(_)) => Item::Table(toml_edit::Table::new()),
+        };
+        t.insert(k, fresh);
+    }
+    let Some(item) = t.get_mut(k) else {
+        // Not reached: the key was inserted above.
+        return Err(OverrideError::BadPath(format!("'{path}' cannot be set")));
+    };
+    if rest.is_empty() {
+        set_item(item, new);
+        return Ok(());
+    }
+    descend_item(item, k, rest, path, new)
+}
+
+/// Follow `rest` (not empty) below the item of the key `step`.
+fn descend_item(
+    item: &mut Item,
+    step: &str,
+    rest: &[Seg],
+    path: &str,
+    new: Value,
+) -> Result<(), OverrideError> {
+    let n = match &rest[0] {
+        Seg::Key(_) => {
+            return match item {
+                Item::Value(Value::InlineTable(t)) => set_in(t, true, rest, path, new),
+                Item::Table(t) => set_in(t, false, rest, path, new),
+                _ => Err(OverrideError::NotATable {
+                    step: step.to_string(),
+                }),
+            };
+        }
+        Seg::Index(n) => *n,
+    };
+    if let Item::Value(v) = item {
+        return descend_value(v, step, rest, path, new);
+    }
+    let Item::ArrayOfTables(aot) = item else {
+        return Err(OverrideError::NotAList { index: n });
+    };
+    let len = aot.len();
+    if n >= len {
+        return Err(OverrideError::IndexOutOfRange { index: n, len });
+    }
+    if rest.len() > 1 {
+        return match aot.get_mut(n) {
+            Some(table) => after_index(table, step, &rest[1..], path, new),
+            None => Err(OverrideError::IndexOutOfRange { index: n, len }),
+        };
+    }
+    // A whole `[[table]]` replaced: it stays a table when the value is one, else the
+    // array becomes an inline array.
+    if let Value::InlineTable(it) = new {
+        aot.replace(n, it.into_table());
+        return Ok(());
+    }
+    let mut arr = std::mem::take(aot).into_array();
+    if let Some(v) = arr.get_mut(n) {
+        set_value(v, new);
+    }
+    *item = Item::Value(Value::Array(arr));
+    Ok(())
+}
+
+/// Continue below the table at an index of an array of tables.
+fn after_index(
+    table: &mut toml_edit::Table,
+    step: &str,
+    rest: &[Seg],
+    path: &str,
+    new: Value,
+) -> Result<(), OverrideError> {
+    match rest.first() {
+        Some(Seg::Key(_)) => set_in(table, false, rest, path, new),
+        Some(Seg::Index(n)) => Err(OverrideError::NotAList { index: *n }),
+        None => Err(OverrideError::NotATable {
+            step: step.to_string(),
+        }),
     }
 }
 
-/// Set `o.key` to `o.value` inside a TOML document, creating missing tables (so a
-/// controller or a simulation can be added to a scenario that has none).
-pub fn apply_override(root: &mut toml::Table, o: &Override) -> Result<(), OverrideError> {
-    let segs = parse_path(&o.key)?;
-    let new = parse_value(&o.value);
-    let mut cur: &mut toml::Table = root;
-    let mut i = 0;
-    loop {
-        let Seg::Key(k) = &segs[i] else {
-            return Err(OverrideError::BadPath(format!(
-                "'{}' starts with an index",
-                o.key
-            )));
-        };
-        let last = i + 1 == segs.len();
-        if last {
-            let slot = cur.entry(k.clone()).or_insert(toml::Value::Boolean(false));
-            set_value(slot, new);
-            return Ok(());
-        }
-        let next_is_index = matches!(segs.get(i + 1), Some(Seg::Index(_)));
-        let mut slot = cur.entry(k.clone()).or_insert_with(|| {
-            if next_is_index {
-                toml::Value::Array(Vec::new())
-            } else {
-                toml::Value::Table(Default::default())
-            }
-        });
-        i += 1;
-        // Indices below this key.
-        while let Some(Seg::Index(n)) = segs.get(i) {
-            let arr = slot
+/// Follow `rest` (not empty) below a value (inside an inline array or table).
+fn descend_value(
+    v: &mut Value,
+    step: &str,
+    rest: &[Seg],
+    path: &str,
+    new: Value,
+) -> Result<(), OverrideError> {
+    match &rest[0] {
+        Seg::Index(n) => {
+            let arr = v
                 .as_array_mut()
                 .ok_or(OverrideError::NotAList { index: *n })?;
             let len = arr.len();
             let item = arr
                 .get_mut(*n)
                 .ok_or(OverrideError::IndexOutOfRange { index: *n, len })?;
-            i += 1;
-            if i == segs.len() {
+            if rest.len() == 1 {
                 set_value(item, new);
-                return Ok(());
+                Ok(())
+            } else {
+                descend_value(item, step, &rest[1..], path, new)
             }
-            slot = item;
         }
-        cur = slot
-            .as_table_mut()
-            .ok_or_else(|| OverrideError::NotATable { step: k.clone() })?;
+        Seg::Key(_) => match v.as_inline_table_mut() {
+            Some(t) => set_in(t, true, rest, path, new),
+            None => Err(OverrideError::NotATable {
+                step: step.to_string(),
+            }),
+        },
     }
 }
 
-/// Replace `slot`; a scalar number assigned to a list of numbers fills the list.
-fn set_value(slot: &mut toml::Value, new: toml::Value) {
-    let is_number = matches!(new, toml::Value::Float(_) | toml::Value::Integer(_));
-    if let (toml::Value::Array(arr), true) = (&mut *slot, is_number)
+/// Replace an item: a value in place (see [`set_value`]); a `[table]` given an inline
+/// table stays a `[table]` where it was.
+fn set_item(item: &mut Item, new: Value) {
+    match (item, new) {
+        (Item::Value(v), new) => set_value(v, new),
+        (Item::Table(t), Value::InlineTable(it)) => {
+            let mut table = it.into_table();
+            *table.decor_mut() = t.decor().clone();
+            table.set_position(t.position());
+            *t = table;
+        }
+        (item, new) => *item = Item::Value(new),
+    }
+}
+
+/// Replace `slot`, keeping its surrounding whitespace and comment; a scalar number
+/// assigned to a list of numbers fills the list.
+fn set_value(slot: &mut Value, mut new: Value) {
+    let is_number = |v: &Value| matches!(v, Value::Float(_) | Value::Integer(_));
+    if let Value::Array(arr) = slot
+        && is_number(&new)
         && !arr.is_empty()
-        && arr
-            .iter()
-            .all(|v| matches!(v, toml::Value::Float(_) | toml::Value::Integer(_)))
+        && arr.iter().all(is_number)
     {
         for v in arr.iter_mut() {
+            let decor = v.decor().clone();
             *v = new.clone();
+            *v.decor_mut() = decor;
         }
         return;
     }
+    *new.decor_mut() = slot.decor().clone();
     *slot = new;
 }

@@ -1,7 +1,7 @@
 //! Every user action as one enum, and the one keymap from keys to actions (gitui/lazygit
 //! conventions). The help overlay and the status bar are generated from [`KEYS`].
 
-use super::app::{App, Mode, Pane};
+use super::app::{App, Mode, Pane, Reply};
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
 /// What the user asked for.
@@ -11,6 +11,8 @@ pub enum Action {
     Quit,
     /// Quit without asking.
     ForceQuit,
+    /// Answer the unsaved-changes question (save, discard, cancel).
+    Reply(super::app::Reply),
     /// Toggle the help overlay.
     Help,
     /// Focus the next pane.
@@ -63,7 +65,10 @@ pub enum Action {
 
 /// (keys, what they do) as shown in the help overlay, in order.
 pub const KEYS: &[(&str, &str)] = &[
-    ("q / Ctrl-C", "quit (q asks when there are unsaved changes)"),
+    (
+        "q / Ctrl-C",
+        "quit (unsaved changes: s save, d discard, c / Esc cancel)",
+    ),
     ("?", "this help"),
     ("Tab / Shift-Tab", "next / previous pane"),
     (
@@ -89,7 +94,10 @@ pub const KEYS: &[(&str, &str)] = &[
 pub fn map_key(app: &App, key: KeyEvent) -> Option<Action> {
     let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
     if ctrl && key.code == KeyCode::Char('c') {
-        return Some(Action::ForceQuit);
+        return Some(match app.mode {
+            Mode::Confirm { .. } => Action::Reply(Reply::Cancel),
+            _ => Action::Quit,
+        });
     }
     match &app.mode {
         Mode::Editing { .. } | Mode::Command { .. } => match key.code {
@@ -108,9 +116,14 @@ pub fn map_key(app: &App, key: KeyEvent) -> Option<Action> {
             }
             _ => None,
         },
-        Mode::ConfirmQuit => match key.code {
-            KeyCode::Char('y') | KeyCode::Char('q') => Some(Action::ForceQuit),
-            _ => Some(Action::Cancel),
+        // A modal question: only its answers do anything (a second q does not discard).
+        Mode::Confirm { .. } => match key.code {
+            KeyCode::Char('s') | KeyCode::Char('S') => Some(Action::Reply(Reply::Save)),
+            KeyCode::Char('d') | KeyCode::Char('D') => Some(Action::Reply(Reply::Discard)),
+            KeyCode::Char('c') | KeyCode::Char('C') | KeyCode::Esc => {
+                Some(Action::Reply(Reply::Cancel))
+            }
+            _ => None,
         },
         Mode::Normal => match key.code {
             KeyCode::Char('q') => Some(Action::Quit),
@@ -150,7 +163,7 @@ pub fn hints(app: &App) -> String {
         Mode::Editing { .. } => "Enter apply  Esc cancel  Backspace delete".into(),
         Mode::Command { .. } => "Enter run  Esc cancel  Tab complete  Up/Down history".into(),
         Mode::Help => "Esc / ? close help".into(),
-        Mode::ConfirmQuit => "y / q quit without saving  any other key: stay".into(),
+        Mode::Confirm { .. } => "s save  d discard changes  c / Esc cancel".into(),
         Mode::Normal => {
             let pane = match app.focus {
                 Pane::Parameters => "Enter edit  ",

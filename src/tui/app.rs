@@ -7,7 +7,7 @@ use crate::analysis::{self, ArmAnalysis};
 use crate::design::sensitivity::ClosedLoop;
 use crate::error::ScenarioError;
 use crate::report;
-use crate::scenario::Scenario;
+use crate::scenario::{DEFAULT_SCENARIO, Document, Scenario};
 use crate::spectrum::{self, Loop};
 use crate::table::{Cell, Table};
 use crate::units::UnitSystem;
@@ -113,8 +113,44 @@ pub enum Mode {
     },
     /// The help overlay is open.
     Help,
-    /// "Unsaved changes: quit?" is asked.
-    ConfirmQuit,
+    /// "Unsaved changes: save, discard or cancel?" is asked before `then` is done.
+    Confirm {
+        /// What waits for the answer.
+        then: Pending,
+    },
+}
+
+/// What waits for the answer to the unsaved-changes question.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Pending {
+    /// Quit the workbench.
+    Quit,
+    /// Start over on the embedded default scenario (`:new`).
+    New,
+    /// Open another scenario file (`:load PATH`).
+    Load(String),
+}
+
+impl Pending {
+    /// What is done after the answer, in words ("quit", "load B.toml").
+    pub fn describe(&self) -> String {
+        match self {
+            Pending::Quit => "quit".into(),
+            Pending::New => "start a new scenario".into(),
+            Pending::Load(p) => format!("load {p}"),
+        }
+    }
+}
+
+/// The answer to the unsaved-changes question.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reply {
+    /// Save the scenario to its file, then go on.
+    Save,
+    /// Drop the changes and go on.
+    Discard,
+    /// Do nothing; the changes stay.
+    Cancel,
 }
 
 /// One editable scenario value.
@@ -146,6 +182,9 @@ pub struct App {
     pub path: Option<PathBuf>,
     /// The scenario as last saved or loaded (unsaved changes = differs).
     pub saved: Scenario,
+    /// The file's document as last saved or loaded (holds `saved`): a save rewrites only
+    /// the values that changed and keeps its comments, order and number formatting.
+    pub doc: Document,
     /// The model results, or why they could not be computed.
     pub results: Result<ArmAnalysis, TuiError>,
     /// Flattened scenario values.
@@ -205,10 +244,20 @@ pub struct App {
 }
 
 impl App {
-    /// A workbench on a scenario.
+    /// A workbench on a scenario (the embedded default keeps its file's comments when
+    /// saved; any other scenario is saved as `toml` writes it).
     pub fn new(scenario: Scenario, path: Option<PathBuf>) -> App {
+        let doc = default_document()
+            .filter(|_| scenario == Scenario::default_scenario())
+            .unwrap_or_else(|| Document::of(&scenario));
+        App::with_document(scenario, doc, path)
+    }
+
+    /// A workbench on a scenario read from `doc` (which holds its values).
+    pub fn with_document(scenario: Scenario, doc: Document, path: Option<PathBuf>) -> App {
         let mut app = App {
             saved: scenario.clone(),
+            doc,
             scenario,
             path,
             results: Err(TuiError::NotComputed),
@@ -259,12 +308,39 @@ impl App {
 
     /// A workbench on a scenario file.
     pub fn open(path: &Path) -> Result<App, ScenarioError> {
-        Ok(App::new(Scenario::load(path)?, Some(path.to_path_buf())))
+        let doc = Document::read(path)?;
+        let loaded = doc.load()?;
+        Ok(App::with_document(
+            loaded.scenario,
+            doc,
+            Some(path.to_path_buf()),
+        ))
+    }
+
+    /// The file's name for messages (`example3.toml`; `untitled` without a file).
+    pub fn file_name(&self) -> String {
+        self.path
+            .as_ref()
+            .and_then(|p| p.file_name())
+            .map_or_else(|| "untitled".into(), |n| n.to_string_lossy().into_owned())
     }
 
     /// Whether the scenario differs from the saved one.
     pub fn dirty(&self) -> bool {
         self.scenario != self.saved
+    }
+
+    /// Ask the unsaved-changes question before `then`: the mode waits for the answer
+    /// and the status line shows the question (returned too).
+    pub fn ask(&mut self, then: Pending) -> String {
+        let q = format!(
+            "unsaved changes to {}: s save and {what}, d discard them and {what}, c / Esc cancel",
+            self.file_name(),
+            what = then.describe()
+        );
+        self.status = q.clone();
+        self.mode = Mode::Confirm { then };
+        q
     }
 
     /// Selected row of a pane.
@@ -503,6 +579,11 @@ impl App {
             Pane::Log => self.log.len(),
         }
     }
+}
+
+/// The embedded default scenario's document (with its comments).
+pub fn default_document() -> Option<Document> {
+    Document::parse(DEFAULT_SCENARIO, "<embedded example3.toml>").ok()
 }
 
 /// The unit of a scenario key in a unit system (the table in [`crate::units`]).

@@ -91,6 +91,14 @@ pub fn render(app: &App, f: &mut Frame) {
     }
     let (line, style) = match &app.mode {
         Mode::Command { buffer } => (format!(":{buffer}_"), Style::new()),
+        // The unsaved-changes question stands out until it is answered.
+        Mode::Confirm { .. } => (
+            app.status.clone(),
+            app_style(
+                app,
+                Style::new().fg(Color::Yellow).add_modifier(Modifier::BOLD),
+            ),
+        ),
         _ if app.status.starts_with("refused") || app.status.starts_with("error") => (
             app.status.clone(),
             app_style(app, Style::new().fg(Color::Red)),

@@ -1,11 +1,11 @@
-//! Commands that read or write files: `export`, `save`, `load`, `snapshot`. Writes are
+//! Commands that read or write files: `export`, `save`, `load`, `new`, `snapshot`. Writes are
 //! atomic ([`crate::io::write_atomic`]); an export is the pane's table rendered as the CLI
 //! renders it (`.json`: [`crate::table::Table::to_json_string`], `.txt`: the aligned text,
 //! else CSV).
 
 use super::{Outcome, transition};
-use crate::scenario::Scenario;
-use crate::tui::app::{App, Pane};
+use crate::scenario::{Document, Scenario};
+use crate::tui::app::{App, Pane, Pending, default_document};
 use crate::tui::error::TuiError;
 use std::path::{Path, PathBuf};
 
@@ -37,29 +37,93 @@ pub fn export(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
     )))
 }
 
-/// `save [PATH]`: to PATH, or to the file the scenario came from.
+/// `save [PATH]`: to PATH, or to the file the scenario came from. Only the values that
+/// changed are rewritten (the file's comments, key order and number formatting stay); an
+/// unchanged scenario is not written to its own file at all; a write is atomic.
 pub fn save(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
     let path = match args.first() {
         Some(p) => PathBuf::from(p),
         None => app.path.clone().ok_or(TuiError::NoFile)?,
     };
-    crate::io::write_atomic(&path, &app.scenario.to_toml_string())?;
+    if !app.dirty() && app.path.as_ref() == Some(&path) {
+        return Ok(Outcome::Done(format!(
+            "{} is unchanged: nothing written",
+            path.display()
+        )));
+    }
+    let (doc, kept) = app.doc.updated(&app.saved, &app.scenario);
+    crate::io::write_atomic(&path, &doc.to_text())?;
+    app.doc = doc;
     app.saved = app.scenario.clone();
     app.path = Some(path.clone());
-    Ok(Outcome::Done(format!("saved {}", path.display())))
+    Ok(Outcome::Done(if kept {
+        format!("saved {}", path.display())
+    } else {
+        format!(
+            "saved {} (written anew: its layout could not be followed)",
+            path.display()
+        )
+    }))
 }
 
-/// `load PATH`: another scenario, as one undoable transition.
+/// `load PATH`: another scenario. The file is read and checked first; with unsaved
+/// changes the question (save, discard, cancel) is asked before anything changes.
 pub fn load(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
     let path = args.first().ok_or(TuiError::Usage {
         command: "load",
         usage: "PATH",
     })?;
-    let s = Scenario::load(Path::new(path))?;
-    transition(app, |_| Ok(s.clone()))?;
-    app.saved = app.scenario.clone();
-    app.path = Some(PathBuf::from(path));
+    if app.dirty() {
+        Document::read(Path::new(path))?.load()?;
+        return Ok(Outcome::Done(app.ask(Pending::Load(path.to_string()))));
+    }
+    open(app, path)?;
     Ok(Outcome::Done(format!("loaded {path}")))
+}
+
+/// `new`: start over on the embedded default scenario, without a file (asks first when
+/// there are unsaved changes).
+pub fn new(app: &mut App) -> Result<Outcome, TuiError> {
+    if app.dirty() {
+        return Ok(Outcome::Done(app.ask(Pending::New)));
+    }
+    start_new(app)?;
+    Ok(Outcome::Done(
+        "new scenario (untitled): :save PATH names it".into(),
+    ))
+}
+
+/// Replace the scenario by the file at `path` without asking: its document, a fresh undo
+/// history, no results of the old scenario. Nothing changes on error.
+pub fn open(app: &mut App, path: &str) -> Result<(), TuiError> {
+    let doc = Document::read(Path::new(path))?;
+    let loaded = doc.load()?;
+    replace(app, loaded.scenario, doc, Some(PathBuf::from(path)))
+}
+
+/// Replace the scenario by the embedded default without asking (no file).
+pub fn start_new(app: &mut App) -> Result<(), TuiError> {
+    let s = Scenario::default_scenario();
+    let doc = default_document().unwrap_or_else(|| Document::of(&s));
+    replace(app, s, doc, None)
+}
+
+fn replace(
+    app: &mut App,
+    s: Scenario,
+    doc: Document,
+    path: Option<PathBuf>,
+) -> Result<(), TuiError> {
+    transition(app, |_| Ok(s.clone()))?;
+    app.doc = doc;
+    app.saved = app.scenario.clone();
+    app.path = path;
+    // Undo must not bring the other file's values back under this file's name.
+    app.undo.clear();
+    app.redo.clear();
+    app.sim = None;
+    app.locus = None;
+    Ok(())
 }
 
 /// `snapshot NAME`: the caller writes the screen as NAME.txt.

@@ -43,15 +43,22 @@ pub const COMMANDS: &[(&str, &str)] = &[
         "export",
         "TABLE PATH: a pane's table to .csv, .json or .txt",
     ),
-    ("save", "[PATH]: save the scenario (atomic)"),
-    ("load", "PATH: open another scenario"),
+    (
+        "save",
+        "[PATH]: save (only changed values rewritten; atomic)",
+    ),
+    ("load", "PATH: open another scenario (asks if unsaved)"),
+    (
+        "new",
+        "start over on the default scenario (asks if unsaved)",
+    ),
     ("undo", "undo the last change"),
     ("redo", "redo"),
     (
         "snapshot",
         "NAME: write the screen as text (scripts: into --snapshots)",
     ),
-    ("quit", "quit without asking"),
+    ("quit", "quit (asks if unsaved; quit! does not ask)"),
 ];
 
 /// What a command asks of its caller beyond the state change.
@@ -132,10 +139,12 @@ pub fn execute(app: &mut App, line: &str) -> Result<Outcome, TuiError> {
         "export" => files::export(app, &args),
         "save" => files::save(app, &args),
         "load" => files::load(app, &args),
+        "new" => files::new(app),
         "undo" => view::undo_redo(app, true),
         "redo" => view::undo_redo(app, false),
         "snapshot" => files::snapshot(&args),
-        "quit" => view::quit(app),
+        "quit" => view::quit(app, false),
+        "quit!" => view::quit(app, true),
         other => Err(TuiError::UnknownCommand {
             word: other.to_string(),
         }),

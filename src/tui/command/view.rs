@@ -2,7 +2,7 @@
 
 use super::Outcome;
 use crate::spectrum::Loop;
-use crate::tui::app::{App, Pane};
+use crate::tui::app::{App, Pane, Pending};
 use crate::tui::error::TuiError;
 
 /// The pane names `pane` and `export` take, as in [`Pane::table_name`].
@@ -57,10 +57,13 @@ pub fn undo_redo(app: &mut App, undo: bool) -> Result<Outcome, TuiError> {
     Ok(Outcome::Done(format!("{action} done")))
 }
 
-/// `quit`.
-pub fn quit(app: &mut App) -> Result<Outcome, TuiError> {
-    app.quit = true;
-    Ok(Outcome::Done("quit".into()))
+/// `quit` (asks first when there are unsaved changes) or `quit!` (`force`: does not).
+pub fn quit(app: &mut App, force: bool) -> Result<Outcome, TuiError> {
+    if force || !app.dirty() {
+        app.quit = true;
+        return Ok(Outcome::Done("quit".into()));
+    }
+    Ok(Outcome::Done(app.ask(Pending::Quit)))
 }
 
 #[cfg(test)]

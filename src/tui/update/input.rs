@@ -1,17 +1,54 @@
 //! Typing: the edit and command buffers, Enter (edit a value, apply it, run a command),
-//! Esc, help, and quitting (asked first when there are unsaved changes).
+//! Esc, help, quitting, and the answer to the unsaved-changes question that quitting,
+//! `:load` and `:new` ask first (s save, d discard, c / Esc cancel).
 
 use super::Effect;
-use crate::tui::app::{App, LogEntry, Mode, Pane};
-use crate::tui::command;
+use crate::tui::app::{App, LogEntry, Mode, Pane, Pending, Reply};
+use crate::tui::command::{self, files};
 
-/// `q`: quit, or ask first when the scenario has unsaved changes.
+/// `q` / Ctrl-C: quit, or ask first when the scenario has unsaved changes.
 pub fn quit(app: &mut App) {
     if app.dirty() {
-        app.mode = Mode::ConfirmQuit;
-        app.status = "unsaved changes: y or q quits without saving, any other key stays".into();
+        app.ask(Pending::Quit);
     } else {
         app.quit = true;
+    }
+}
+
+/// The answer to the unsaved-changes question: save (then go on unless the save failed),
+/// discard (go on), or cancel (nothing changes).
+pub fn reply(app: &mut App, r: Reply) {
+    let Mode::Confirm { then } = std::mem::replace(&mut app.mode, Mode::Normal) else {
+        return;
+    };
+    let what = then.describe();
+    match r {
+        Reply::Cancel => {
+            app.status = format!("{what} cancelled: the changes are kept");
+            return;
+        }
+        Reply::Save => match files::save(app, &[]) {
+            Ok(command::Outcome::Done(msg)) => app.record("save", Ok(msg)),
+            Ok(_) => {}
+            Err(e) => {
+                app.record("save", Err(e));
+                let s = app.status.clone();
+                app.status = format!("{s}; {what} cancelled, the changes are kept");
+                return;
+            }
+        },
+        Reply::Discard => {}
+    }
+    match then {
+        Pending::Quit => app.quit = true,
+        Pending::New => {
+            let r = files::start_new(app).map(|_| "new scenario (untitled)".to_string());
+            app.record("new", r);
+        }
+        Pending::Load(path) => {
+            let r = files::open(app, &path).map(|()| format!("loaded {path}"));
+            app.record(format!("load {path}"), r);
+        }
     }
 }
 
@@ -30,7 +67,9 @@ pub fn cancel(app: &mut App) -> Effect {
     match was {
         Mode::Editing { .. } => app.status = "edit cancelled".into(),
         Mode::Command { .. } => app.status = "command cancelled".into(),
-        Mode::ConfirmQuit => app.status = "quit cancelled".into(),
+        Mode::Confirm { then } => {
+            app.status = format!("{} cancelled: the changes are kept", then.describe())
+        }
         Mode::Normal if app.busy.is_some() => {
             app.status = "cancelling...".into();
             return Effect::Cancel;

@@ -44,6 +44,7 @@ fn apply(app: &mut App, action: Action) -> Effect {
     match action {
         Action::ForceQuit => app.quit = true,
         Action::Quit => input::quit(app),
+        Action::Reply(r) => input::reply(app, r),
         Action::Help => input::help(app),
         Action::Cancel => return input::cancel(app),
         Action::NextPane | Action::PrevPane | Action::FocusPane(_) => navigate::pane(app, &action),
