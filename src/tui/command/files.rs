@@ -73,6 +73,7 @@ pub fn load(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
         command: "load",
         usage: "PATH",
     })?;
+    not_busy(app)?;
     if app.dirty() {
         Document::read(Path::new(path))?.load()?;
         return Ok(Outcome::Done(app.ask(Pending::Load(path.to_string()))));
@@ -84,6 +85,7 @@ pub fn load(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
 /// `new`: start over on the embedded default scenario, without a file (asks first when
 /// there are unsaved changes).
 pub fn new(app: &mut App) -> Result<Outcome, TuiError> {
+    not_busy(app)?;
     if app.dirty() {
         return Ok(Outcome::Done(app.ask(Pending::New)));
     }
@@ -108,12 +110,24 @@ pub fn start_new(app: &mut App) -> Result<(), TuiError> {
     replace(app, s, doc, None)
 }
 
+/// A running job's results belong to the scenario it was started on: no other scenario
+/// replaces it meanwhile (Esc cancels the job).
+fn not_busy(app: &App) -> Result<(), TuiError> {
+    match &app.busy {
+        Some((label, _)) => Err(TuiError::Busy {
+            label: label.clone(),
+        }),
+        None => Ok(()),
+    }
+}
+
 fn replace(
     app: &mut App,
     s: Scenario,
     doc: Document,
     path: Option<PathBuf>,
 ) -> Result<(), TuiError> {
+    not_busy(app)?;
     transition(app, |_| Ok(s.clone()))?;
     app.doc = doc;
     app.saved = app.scenario.clone();
