@@ -10,7 +10,6 @@ use crate::report;
 use crate::scenario::{DEFAULT_SCENARIO, Document, Scenario};
 use crate::spectrum::{self, Loop};
 use crate::table::{Cell, Table};
-use crate::units::UnitSystem;
 use std::path::{Path, PathBuf};
 
 /// The panes, in Tab order (number keys 1..9, 0 for the tenth).
@@ -151,17 +150,6 @@ pub enum Reply {
     Discard,
     /// Do nothing; the changes stay.
     Cancel,
-}
-
-/// One editable scenario value.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Field {
-    /// Key path, as for `--set`.
-    pub key: String,
-    /// Value as TOML text.
-    pub value: String,
-    /// Unit shown beside it.
-    pub unit: String,
 }
 
 /// One line of the log: what was done and how it ended.
@@ -584,51 +572,4 @@ impl App {
 /// The embedded default scenario's document (with its comments).
 pub fn default_document() -> Option<Document> {
     Document::parse(DEFAULT_SCENARIO, "<embedded example3.toml>").ok()
-}
-
-/// The unit of a scenario key in a unit system (the table in [`crate::units`]).
-pub fn unit_of(key: &str, units: UnitSystem) -> String {
-    crate::units::unit_of(key, units).to_string()
-}
-
-/// Flatten a scenario into its leaf values: top-level values first, then the sections.
-pub fn fields(s: &Scenario) -> Vec<Field> {
-    let mut out = Vec::new();
-    let Ok(tree) = toml::from_str::<toml::Value>(&s.to_toml_string()) else {
-        return out;
-    };
-    walk(&tree, "", s.units, &mut out);
-    out.sort_by_key(|f| f.key.contains('.'));
-    out
-}
-
-fn walk(v: &toml::Value, key: &str, units: UnitSystem, out: &mut Vec<Field>) {
-    match v {
-        toml::Value::Table(t) => {
-            for (k, child) in t {
-                let path = if key.is_empty() {
-                    k.clone()
-                } else {
-                    format!("{key}.{k}")
-                };
-                walk(child, &path, units, out);
-            }
-        }
-        toml::Value::Array(a) if a.iter().all(|x| x.is_table()) && !a.is_empty() => {
-            for (i, child) in a.iter().enumerate() {
-                walk(child, &format!("{key}[{i}]"), units, out);
-            }
-        }
-        leaf => {
-            let value = match leaf {
-                toml::Value::String(s) => format!("\"{}\"", s.replace('\n', " ")),
-                other => other.to_string(),
-            };
-            out.push(Field {
-                key: key.to_string(),
-                value,
-                unit: unit_of(key, units),
-            });
-        }
-    }
 }

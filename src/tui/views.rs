@@ -1,6 +1,7 @@
 //! View models the panes draw, computed when the scenario or a job's result changes
 //! (never in render): sensitivities with their finite-difference check, the
-//! mode-controllability and root-locus tables, the beam views, the simulation view. The
+//! mode-controllability and root-locus tables, the beam views, the simulation view, the
+//! flattened parameter list. The
 //! lowest module of the workbench: it imports only the library and [`super::error`].
 
 use super::error::TuiError;
@@ -380,4 +381,62 @@ pub fn beam_elements(b: &crate::scenario::BeamSpec) -> usize {
         .as_ref()
         .map(|t| t.elements)
         .unwrap_or(b.elements.len())
+}
+
+/// One editable scenario value.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Field {
+    /// Key path, as for `--set`.
+    pub key: String,
+    /// Value as TOML text.
+    pub value: String,
+    /// Unit shown beside it.
+    pub unit: String,
+}
+
+/// The unit of a scenario key in a unit system (the table in [`crate::units`]).
+pub fn unit_of(key: &str, units: UnitSystem) -> String {
+    crate::units::unit_of(key, units).to_string()
+}
+
+/// Flatten a scenario into its leaf values: top-level values first, then the sections.
+pub fn fields(s: &Scenario) -> Vec<Field> {
+    let mut out = Vec::new();
+    let Ok(tree) = toml::from_str::<toml::Value>(&s.to_toml_string()) else {
+        return out;
+    };
+    walk(&tree, "", s.units, &mut out);
+    out.sort_by_key(|f| f.key.contains('.'));
+    out
+}
+
+fn walk(v: &toml::Value, key: &str, units: UnitSystem, out: &mut Vec<Field>) {
+    match v {
+        toml::Value::Table(t) => {
+            for (k, child) in t {
+                let path = if key.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{key}.{k}")
+                };
+                walk(child, &path, units, out);
+            }
+        }
+        toml::Value::Array(a) if a.iter().all(|x| x.is_table()) && !a.is_empty() => {
+            for (i, child) in a.iter().enumerate() {
+                walk(child, &format!("{key}[{i}]"), units, out);
+            }
+        }
+        leaf => {
+            let value = match leaf {
+                toml::Value::String(s) => format!("\"{}\"", s.replace('\n', " ")),
+                other => other.to_string(),
+            };
+            out.push(Field {
+                key: key.to_string(),
+                value,
+                unit: unit_of(key, units),
+            });
+        }
+    }
 }
