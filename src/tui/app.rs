@@ -7,10 +7,9 @@ use crate::analysis::{self, ArmAnalysis};
 use crate::design::sensitivity::ClosedLoop;
 use crate::error::ScenarioError;
 use crate::report;
-use crate::scenario::Scenario;
+use crate::scenario::{DEFAULT_SCENARIO, Document, Scenario};
 use crate::spectrum::{self, Loop};
 use crate::table::{Cell, Table};
-use crate::units::UnitSystem;
 use std::path::{Path, PathBuf};
 
 /// The panes, in Tab order (number keys 1..9, 0 for the tenth).
@@ -113,19 +112,44 @@ pub enum Mode {
     },
     /// The help overlay is open.
     Help,
-    /// "Unsaved changes: quit?" is asked.
-    ConfirmQuit,
+    /// "Unsaved changes: save, discard or cancel?" is asked before `then` is done.
+    Confirm {
+        /// What waits for the answer.
+        then: Pending,
+    },
 }
 
-/// One editable scenario value.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Field {
-    /// Key path, as for `--set`.
-    pub key: String,
-    /// Value as TOML text.
-    pub value: String,
-    /// Unit shown beside it.
-    pub unit: String,
+/// What waits for the answer to the unsaved-changes question.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Pending {
+    /// Quit the workbench.
+    Quit,
+    /// Start over on the embedded default scenario (`:new`).
+    New,
+    /// Open another scenario file (`:load PATH`).
+    Load(String),
+}
+
+impl Pending {
+    /// What is done after the answer, in words ("quit", "load B.toml").
+    pub fn describe(&self) -> String {
+        match self {
+            Pending::Quit => "quit".into(),
+            Pending::New => "start a new scenario".into(),
+            Pending::Load(p) => format!("load {p}"),
+        }
+    }
+}
+
+/// The answer to the unsaved-changes question.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reply {
+    /// Save the scenario to its file, then go on.
+    Save,
+    /// Drop the changes and go on.
+    Discard,
+    /// Do nothing; the changes stay.
+    Cancel,
 }
 
 /// One line of the log: what was done and how it ended.
@@ -146,6 +170,9 @@ pub struct App {
     pub path: Option<PathBuf>,
     /// The scenario as last saved or loaded (unsaved changes = differs).
     pub saved: Scenario,
+    /// The file's document as last saved or loaded (holds `saved`): a save rewrites only
+    /// the values that changed and keeps its comments, order and number formatting.
+    pub doc: Document,
     /// The model results, or why they could not be computed.
     pub results: Result<ArmAnalysis, TuiError>,
     /// Flattened scenario values.
@@ -210,20 +237,52 @@ pub struct App {
 }
 
 impl App {
-    /// A workbench on a scenario.
+    /// A workbench on a scenario (the embedded default keeps its file's comments when
+    /// saved; any other scenario is saved as `toml` writes it).
     pub fn new(scenario: Scenario, path: Option<PathBuf>) -> App {
-        App::with_worker_beams(scenario, path, BIG_BEAM)
+        let doc = default_document()
+            .filter(|_| scenario == Scenario::default_scenario())
+            .unwrap_or_else(|| Document::of(&scenario));
+        App::with_document(scenario, doc, path)
     }
 
-    /// The interactive workbench's state: every beam is searched on the worker, so the UI
-    /// thread never waits for a root search (its results arrive as a job).
-    pub fn interactive(scenario: Scenario, path: Option<PathBuf>) -> App {
-        App::with_worker_beams(scenario, path, 0)
+    /// A workbench on a scenario read from `doc` (which holds its values).
+    pub fn with_document(scenario: Scenario, doc: Document, path: Option<PathBuf>) -> App {
+        App::with_worker_beams(scenario, doc, path, BIG_BEAM)
     }
 
-    fn with_worker_beams(scenario: Scenario, path: Option<PathBuf>, above: usize) -> App {
+    /// The interactive workbench on a file (or the embedded default): every beam is
+    /// searched on the worker, so the UI thread never waits for a root search (its results
+    /// arrive as a job).
+    pub fn interactive(path: Option<&Path>) -> Result<App, ScenarioError> {
+        let (scenario, doc) = match path {
+            Some(p) => {
+                let doc = Document::read(p)?;
+                (doc.load()?.scenario, doc)
+            }
+            None => {
+                let s = Scenario::default_scenario();
+                let doc = default_document().unwrap_or_else(|| Document::of(&s));
+                (s, doc)
+            }
+        };
+        Ok(App::with_worker_beams(
+            scenario,
+            doc,
+            path.map(Path::to_path_buf),
+            0,
+        ))
+    }
+
+    fn with_worker_beams(
+        scenario: Scenario,
+        doc: Document,
+        path: Option<PathBuf>,
+        above: usize,
+    ) -> App {
         let mut app = App {
             saved: scenario.clone(),
+            doc,
             scenario,
             path,
             results: Err(TuiError::NotComputed),
@@ -276,12 +335,39 @@ impl App {
 
     /// A workbench on a scenario file.
     pub fn open(path: &Path) -> Result<App, ScenarioError> {
-        Ok(App::new(Scenario::load(path)?, Some(path.to_path_buf())))
+        let doc = Document::read(path)?;
+        let loaded = doc.load()?;
+        Ok(App::with_document(
+            loaded.scenario,
+            doc,
+            Some(path.to_path_buf()),
+        ))
+    }
+
+    /// The file's name for messages (`example3.toml`; `untitled` without a file).
+    pub fn file_name(&self) -> String {
+        self.path
+            .as_ref()
+            .and_then(|p| p.file_name())
+            .map_or_else(|| "untitled".into(), |n| n.to_string_lossy().into_owned())
     }
 
     /// Whether the scenario differs from the saved one.
     pub fn dirty(&self) -> bool {
         self.scenario != self.saved
+    }
+
+    /// Ask the unsaved-changes question before `then`: the mode waits for the answer
+    /// and the status line shows the question (returned too).
+    pub fn ask(&mut self, then: Pending) -> String {
+        let q = format!(
+            "unsaved changes to {}: s save and {what}, d discard them and {what}, c / Esc cancel",
+            self.file_name(),
+            what = then.describe()
+        );
+        self.status = q.clone();
+        self.mode = Mode::Confirm { then };
+        q
     }
 
     /// Selected row of a pane.
@@ -528,49 +614,7 @@ impl App {
     }
 }
 
-/// The unit of a scenario key in a unit system (the table in [`crate::units`]).
-pub fn unit_of(key: &str, units: UnitSystem) -> String {
-    crate::units::unit_of(key, units).to_string()
-}
-
-/// Flatten a scenario into its leaf values: top-level values first, then the sections.
-pub fn fields(s: &Scenario) -> Vec<Field> {
-    let mut out = Vec::new();
-    let Ok(tree) = toml::from_str::<toml::Value>(&s.to_toml_string()) else {
-        return out;
-    };
-    walk(&tree, "", s.units, &mut out);
-    out.sort_by_key(|f| f.key.contains('.'));
-    out
-}
-
-fn walk(v: &toml::Value, key: &str, units: UnitSystem, out: &mut Vec<Field>) {
-    match v {
-        toml::Value::Table(t) => {
-            for (k, child) in t {
-                let path = if key.is_empty() {
-                    k.clone()
-                } else {
-                    format!("{key}.{k}")
-                };
-                walk(child, &path, units, out);
-            }
-        }
-        toml::Value::Array(a) if a.iter().all(|x| x.is_table()) && !a.is_empty() => {
-            for (i, child) in a.iter().enumerate() {
-                walk(child, &format!("{key}[{i}]"), units, out);
-            }
-        }
-        leaf => {
-            let value = match leaf {
-                toml::Value::String(s) => format!("\"{}\"", s.replace('\n', " ")),
-                other => other.to_string(),
-            };
-            out.push(Field {
-                key: key.to_string(),
-                value,
-                unit: unit_of(key, units),
-            });
-        }
-    }
+/// The embedded default scenario's document (with its comments).
+pub fn default_document() -> Option<Document> {
+    Document::parse(DEFAULT_SCENARIO, "<embedded example3.toml>").ok()
 }

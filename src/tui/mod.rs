@@ -59,12 +59,8 @@ pub fn run(path: Option<&Path>, ascii: bool) -> Result<(), TuiError> {
     if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
         return Err(TuiError::NoTerminal);
     }
-    let scenario = match path {
-        Some(p) => crate::scenario::Scenario::load(p)?,
-        None => crate::scenario::Scenario::default_scenario(),
-    };
     // Every beam search goes to the worker: the UI thread never waits for one.
-    let mut app = app::App::interactive(scenario, path.map(Path::to_path_buf));
+    let mut app = app::App::interactive(path)?;
     app.ascii = ascii;
     app.color = std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty());
     let mut terminal = ratatui::try_init()?;
