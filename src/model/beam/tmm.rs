@@ -436,7 +436,7 @@ impl Beam {
             return Err(BeamError::InvalidRange { from, to });
         }
         let work = self.search_work(kind, from, to);
-        if !(work <= crate::limits::MAX_LIMIT as f64) {
+        if work.is_nan() || work > crate::limits::MAX_LIMIT as f64 {
             return Err(BeamError::TooMuchWork {
                 kind,
                 from,
