@@ -329,8 +329,7 @@ fn child_panics_in_a_job() {
 #[test]
 fn the_interactive_workbench_searches_every_beam_on_the_worker() {
     let path = std::path::Path::new("scenarios/girvin_tapb3.toml");
-    let s = flexarm::scenario::Scenario::load(path).unwrap();
-    let mut app = App::interactive(s, None);
+    let mut app = App::interactive(Some(path)).unwrap();
     assert!(app.beam_pending, "the beam was searched on the UI thread");
     assert!(matches!(app.beam, Some(Err(TuiError::BeamSearching))));
     let e = update(&mut app, Action::JobProgress(0.0));

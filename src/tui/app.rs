@@ -401,8 +401,7 @@ impl App {
         match &self.scenario.beam {
             None => self.beam = None,
             Some(b)
-                if beam_elements(b) > self.worker_beam_above
-                    || beam_on_worker(&self.scenario) =>
+                if beam_elements(b) > self.worker_beam_above || beam_on_worker(&self.scenario) =>
             {
                 self.beam_pending = true;
                 if self.beam.is_none() {
