@@ -191,10 +191,13 @@ fn ctrl_c_cancels_a_running_simulation_then_quits() {
     t.writer.write_all(b"?").unwrap();
     assert!(t.wait_for("Help (Esc closes)", Duration::from_secs(10)));
     t.writer.write_all(b"\x1b").unwrap();
-    // The scenario was edited: Ctrl-C asks as q does; Ctrl-C again quits.
+    // The scenario was edited: Ctrl-C asks as q does; Ctrl-C at the question cancels it
+    // (the safe answer: nothing is lost), and `q`, `d` quits without saving.
     t.writer.write_all(b"\x03").unwrap();
     assert!(t.wait_for("unsaved", Duration::from_secs(10)));
     t.writer.write_all(b"\x03").unwrap();
+    assert!(t.wait_for("the changes are kept", Duration::from_secs(10)));
+    t.writer.write_all(b"qd").unwrap();
     assert_eq!(t.exit_code(Duration::from_secs(20)), 0);
     t.assert_restored();
 }

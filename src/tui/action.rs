@@ -69,7 +69,7 @@ pub enum Action {
 pub const KEYS: &[(&str, &str)] = &[
     (
         "q / Ctrl-C",
-        "quit (asks: s save, d discard, c cancel); Ctrl-C stops a job first",
+        "quit, asks if unsaved (s/d/c); Ctrl-C first stops a job",
     ),
     ("?", "this help"),
     ("Tab / Shift-Tab", "next / previous pane"),
