@@ -171,9 +171,10 @@ fn script(
         Ok(a) => a,
         Err(e) => return report(&e.to_string(), 2),
     };
-    let text = match std::fs::read_to_string(file) {
+    // The same bounded read as a scenario: a regular file of at most 16 MiB, UTF-8.
+    let text = match flexarm::scenario::read_text(file) {
         Ok(t) => t,
-        Err(e) => return report(&format!("{}: cannot read: {e}", file.display()), 2),
+        Err(e) => return report(&e.to_string(), 2),
     };
     match script::run_script(
         &mut app,

@@ -82,6 +82,14 @@ pub enum TuiError {
         /// The allowed range.
         range: &'static str,
     },
+    /// A request beyond one of the scenario's `[limits]` (e.g. `:sweep` points).
+    #[error("{what}: {source}")]
+    OverLimit {
+        /// The argument that sets the size.
+        what: &'static str,
+        /// The limit and how to raise it.
+        source: crate::limits::OverLimit,
+    },
     /// Undo or redo with an empty history.
     #[error("nothing to {action}")]
     NothingTo {
@@ -223,6 +231,7 @@ impl TuiError {
             | TuiError::NotANumber { .. }
             | TuiError::NotAWholeNumber { .. }
             | TuiError::OutOfRange { .. }
+            | TuiError::OverLimit { .. }
             | TuiError::UnknownCommand { .. }
             | TuiError::NotASize { .. }
             | TuiError::NotADimension { .. }

@@ -113,7 +113,15 @@ pub fn run_job(
             let (Some(params), Some(plan)) = (r.arm(), r.simulation.as_ref()) else {
                 return Err(TuiError::NothingToSimulate);
             };
-            let main = crate::sim::simulate(params, &r.control, plan, &mut *progress, cancel)?;
+            // Every row is kept for the plot: the scenario's limits.rows bounds them.
+            let main = crate::sim::simulate_within(
+                params,
+                &r.control,
+                plan,
+                &r.limits,
+                &mut *progress,
+                cancel,
+            )?;
             let linear = if *overlay {
                 let lin = crate::sim::SimOptions {
                     model: Some(crate::sim::Model::Linear),
@@ -121,10 +129,11 @@ pub fn run_job(
                     ..Default::default()
                 };
                 let plan = plan.with_options(&lin)?;
-                Some(crate::sim::simulate(
+                Some(crate::sim::simulate_within(
                     params,
                     &r.control,
                     &plan,
+                    &r.limits,
                     &mut |_| {},
                     cancel,
                 )?)

@@ -20,12 +20,18 @@ pub fn sweep(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
         what: "N",
         word: n.to_string(),
     })?;
-    if !(1..=100_000).contains(&n) {
+    if n < 1 {
         return Err(TuiError::OutOfRange {
             what: "N",
-            range: "1..=100000",
+            range: "at least 1",
         });
     }
+    // Each point is one eigen-decomposition: N is bounded by the scenario's
+    // limits.sweep_points (raise it with `:set limits.sweep_points N`).
+    let limits = app.scenario.resolved()?.limits;
+    limits
+        .allow(crate::limits::Limit::SweepPoints, n as f64)
+        .map_err(|source| TuiError::OverLimit { what: "N", source })?;
     // Check the key once before starting: a bad key fails here, not in the worker.
     crate::study::sweep::with_value(&app.scenario, key, a)?;
     app.focus = Pane::RootLocus;
