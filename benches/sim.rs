@@ -26,10 +26,13 @@ fn main() {
 }
 
 /// Example 3 at `n` modes per link with a 10-unit unforced simulation from θ1 = θ2 = 10°,
-/// RK4 step or adaptive output interval `dt` (a `[simulation]` table appended to the file: overrides validate one key at a time).
+/// RK4 step or adaptive output interval `dt` (a `[simulation]` table appended to the file).
 fn scenario(n: usize, integrator: &str, dt: f64) -> Scenario {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/example3.toml");
     let text = std::fs::read_to_string(&path).expect("example3.toml reads");
+    // The mode count is set in the text: the initial state's length depends on it, and
+    // the scenario is checked as a whole when it is read.
+    let text = text.replacen("modes_per_link = 2", &format!("modes_per_link = {n}"), 1);
     let mut state = vec!["0.0"; 4 * n + 4];
     state[0] = "10.0";
     state[1] = "10.0";
@@ -38,9 +41,7 @@ fn scenario(n: usize, integrator: &str, dt: f64) -> Scenario {
          rtol = 1.0e-10\n\n[simulation.input]\nkind = \"initial\"\nstate = [{}]\n",
         state.join(", ")
     );
-    let s = Scenario::from_toml_str(&text, "example3 + [simulation]").expect("scenario parses");
-    s.with_sets(&[format!("arm.modes_per_link={n}")])
-        .expect("modes override is valid")
+    Scenario::from_toml_str(&text, "example3 + [simulation]").expect("scenario parses")
 }
 
 /// One simulation; returns its right-hand-side evaluation count.
