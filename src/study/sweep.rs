@@ -170,20 +170,9 @@ pub fn sweep_key(
     progress: &mut dyn FnMut(usize, usize),
     cancel: &AtomicBool,
 ) -> Result<Vec<SweepPoint>, StudyError> {
-    let mut out = Vec::with_capacity(values.len());
-    sweep_key_each(
-        s,
-        key,
-        values.len(),
-        &|i| values[i],
-        &mut |_, p| {
-            out.push(p);
-            Ok::<(), StudyError>(())
-        },
-        progress,
-        cancel,
-    )?;
-    Ok(out)
+    collect(values, |value, each| {
+        sweep_key_each(s, key, values.len(), value, each, progress, cancel)
+    })
 }
 
 /// [`sweep_key`] point by point: point i of `count` is at `value(i)` and is handed to
@@ -218,19 +207,24 @@ pub fn sweep_control(
     progress: &mut dyn FnMut(usize, usize),
     cancel: &AtomicBool,
 ) -> Result<Vec<SweepPoint>, StudyError> {
+    collect(values, |value, each| {
+        sweep_control_each(r, key, values.len(), value, each, progress, cancel)
+    })
+}
+
+/// The points of a point-by-point sweep over `values`, collected in order.
+fn collect(
+    values: &[f64],
+    run: impl FnOnce(
+        &dyn Fn(usize) -> f64,
+        &mut dyn FnMut(usize, SweepPoint) -> Result<(), StudyError>,
+    ) -> Result<(), StudyError>,
+) -> Result<Vec<SweepPoint>, StudyError> {
     let mut out = Vec::with_capacity(values.len());
-    sweep_control_each(
-        r,
-        key,
-        values.len(),
-        &|i| values[i],
-        &mut |_, p| {
-            out.push(p);
-            Ok::<(), StudyError>(())
-        },
-        progress,
-        cancel,
-    )?;
+    run(&|i| values[i], &mut |_, p| {
+        out.push(p);
+        Ok(())
+    })?;
     Ok(out)
 }
 
