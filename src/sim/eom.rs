@@ -108,6 +108,13 @@ pub struct EomWork {
     m: Vec<f64>,
 }
 
+impl EomWork {
+    /// The mass matrix of the last [`Eom::mass_and_forces_into`] (column-major, (2N+2)²).
+    pub fn mass(&self) -> &[f64] {
+        &self.m
+    }
+}
+
 /// Accelerations and the velocity terms at one state.
 #[derive(Debug, Clone)]
 pub struct Accel {
@@ -208,6 +215,32 @@ impl Eom {
         }
     }
 
+    /// The two sides of the equations of motion at (ξ, ξ̇) without the joint torques: M(ξ)
+    /// into `work.m` (column-major (2N+2)², read it with [`EomWork::mass`]) and the forces
+    /// f = −h − K ξ − g − C ξ̇ into `f` (length 2N + 2) [N m, N], h left in `work.h`; then
+    /// M ξ̈ = f + Q τ. Allocates nothing.
+    pub fn mass_and_forces_into(
+        &self,
+        work: &mut EomWork,
+        xi: &[f64],
+        xi_dot: &[f64],
+        f: &mut [f64],
+    ) {
+        let n = xi.len();
+        let EomWork { h, m } = work;
+        let c = self.velocity_terms_into(xi, xi_dot, h);
+        self.arm.expand_mass(&c, m);
+        for i in 0..n {
+            f[i] = -h[i] - self.stiffness[i] * xi[i] - self.damping[i] * xi_dot[i];
+        }
+        self.arm.gravity_gradient_add(xi, -1.0, f);
+    }
+
+    /// The generalized-force matrix Q, (2N+2) × 2: column j is joint torque j's work row.
+    pub fn input(&self) -> &DMatrix<f64> {
+        &self.input
+    }
+
     /// ξ̈ from M ξ̈ = Q τ − h − K ξ − g − C ξ̇ written into `acc` (length 2N + 2), h left in
     /// `work.h`; false when M is not positive definite. Allocates nothing.
     pub fn accelerations_into(
@@ -219,18 +252,12 @@ impl Eom {
         acc: &mut [f64],
     ) -> bool {
         let n = xi.len();
-        let EomWork { h, m } = work;
-        let c = self.velocity_terms_into(xi, xi_dot, h);
-        self.arm.expand_mass(&c, m);
+        self.mass_and_forces_into(work, xi, xi_dot, acc);
         let q = self.input.as_slice();
         for i in 0..n {
-            acc[i] = q[i] * tau[0] + q[n + i] * tau[1]
-                - h[i]
-                - self.stiffness[i] * xi[i]
-                - self.damping[i] * xi_dot[i];
+            acc[i] += q[i] * tau[0] + q[n + i] * tau[1];
         }
-        self.arm.gravity_gradient_add(xi, -1.0, acc);
-        cholesky_solve(m, n, acc)
+        cholesky_solve(&mut work.m, n, acc)
     }
 
     /// ξ̈ from M ξ̈ = Q τ − h − K ξ − g − C ξ̇; `None` when M is not positive definite.
