@@ -1,7 +1,7 @@
 //! The serde types of a scenario file; field names are the contract of spec/scenario.md.
 
 pub use crate::design::{AngleFeedback, BaseKind, Method};
-pub use crate::model::arm::{KineticEnergy, ModeRoots};
+pub use crate::model::arm::{KineticEnergy, ModeRoots, Potential};
 use crate::model::beam::taper::Discretization;
 use crate::model::beam::tmm::Boundary;
 pub use crate::sim::{InputKind, Integrator, Joint, Model};
@@ -74,6 +74,10 @@ pub struct ArmSpec {
     /// Operating point θ2 [deg] from the root tangent of link 1.
     #[serde(default)]
     pub theta2: f64,
+    /// Operating point joint rates [θ̇1, θ̇2] [deg per time unit] (flexarm extension): the
+    /// steady rotation the linear model is taken about; default at rest.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rate: Option<Vec<f64>>,
     /// Modal damping ratios (flexarm extension): link 1's modes then link 2's; missing
     /// entries are 0.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -104,6 +108,9 @@ pub struct FormulationSpec {
     /// Override: kinetic energy variant.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub kinetic_energy: Option<KineticEnergy>,
+    /// Override: gravity potential variant.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub potential: Option<Potential>,
 }
 
 impl Default for FormulationSpec {
@@ -113,6 +120,7 @@ impl Default for FormulationSpec {
             mode_roots: None,
             elbow_reaction: None,
             kinetic_energy: None,
+            potential: None,
         }
     }
 }
@@ -121,10 +129,10 @@ impl Default for FormulationSpec {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum Preset {
-    /// Thesis roots, no elbow reaction, thesis kinetic energy.
+    /// Thesis roots, no elbow reaction, thesis kinetic energy, thesis potential.
     #[serde(rename = "maizza-neto-1974")]
     MaizzaNeto1974,
-    /// Exact roots, elbow reaction, full kinetic energy.
+    /// Exact roots, elbow reaction, full kinetic energy, consistent potential.
     #[default]
     Consistent,
 }

@@ -156,7 +156,9 @@ impl Eom {
         h: &mut [f64],
     ) -> [[f64; BASIS]; BASIS] {
         match self.arm.params.formulation.kinetic_energy {
-            KineticEnergy::Full => self.velocity_terms_lanes(&[0, 1, 2, 3, 4, 5, 6], xi, xi_dot, h),
+            KineticEnergy::Full | KineticEnergy::NoForeshortening => {
+                self.velocity_terms_lanes(&[0, 1, 2, 3, 4, 5, 6], xi, xi_dot, h)
+            }
             KineticEnergy::Thesis => self.velocity_terms_lanes(&[0, 1, 2, 4], xi, xi_dot, h),
         }
     }
@@ -195,6 +197,9 @@ impl Eom {
                 arm.mass_var_gradient_add(j, -0.5 * g, xi, h);
             }
         }
+        if let Some(f) = &arm.foreshortening {
+            f.add_velocity_terms(xi, xi_dot, h);
+        }
         sink.c
     }
 
@@ -230,6 +235,9 @@ impl Eom {
         let EomWork { h, m } = work;
         let c = self.velocity_terms_into(xi, xi_dot, h);
         self.arm.expand_mass(&c, m);
+        if let Some(fs) = &self.arm.foreshortening {
+            fs.add_mass(xi, m);
+        }
         for i in 0..n {
             f[i] = -h[i] - self.stiffness[i] * xi[i] - self.damping[i] * xi_dot[i];
         }
@@ -367,13 +375,17 @@ mod tests {
     }
 
     /// The in-place Cholesky solve against nalgebra's on the arm's own mass matrix: the same
-    /// factorization, so agreement to 1e-12 relative (M's condition number is ~1e3).
+    /// factorization, so agreement to 1e-12 relative (M's condition number is ~1e3). The
+    /// modal amplitudes are those of [`state`] over 100: with 8 modes, [`state`]'s own give
+    /// tip slopes of order 1 rad, far outside the second-order model, whose M (nearly singular
+    /// at q = 0 with 8 clamped-free modes: λ_min ≈ 2e-4) is then indefinite.
     #[test]
     fn accelerations_match_a_dense_solve() {
         for n in [1, 2, 8] {
             let e = eom(n, true);
             let dof = e.dof();
-            let (xi, v) = state(dof);
+            let (mut xi, v) = state(dof);
+            xi.iter_mut().skip(2).for_each(|q| *q *= 0.01);
             let tau = [0.3, -0.2];
             let a = e.accelerations(&xi, &v, tau).expect("M > 0");
             let m = e.mass_matrix(&xi);

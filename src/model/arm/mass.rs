@@ -286,7 +286,7 @@ impl TwoLink {
         let [l1p, l2p] = p.links;
         let (l1, l2) = (l1p.length, l2p.length);
         let (m1, m2, mj, mp) = (l1p.mass(), l2p.mass(), p.joint_mass, p.payload.mass);
-        let full = p.formulation.kinetic_energy == KineticEnergy::Full;
+        let full = p.formulation.kinetic_energy != KineticEnergy::Thesis;
         let c = T::cst;
         let [theta2, w, u2e, beta, s2int, q1sq, q2sq] = z.0;
         let (s2, c2) = theta2.sin_cos();

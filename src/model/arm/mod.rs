@@ -6,10 +6,12 @@
 //!   here ([`ArmParams`], [`LinkParams`], [`Formulation`], …).
 //! - [`modes`]: clamped-free beam modes, their roots and modal integrals.
 //! - [`modal`]: the [`twolink::TwoLink`] value: parameters, modal constants, gravity terms.
+//! - [`foreshortening`]: the kinetic energy's foreshortening terms (centrifugal stiffening).
 //! - [`mass`]: the mass matrix's assembly in basis form M = R C(z) Rᵀ + D.
 //! - [`twolink`]: mass matrix M(q), stiffness, gravity, input matrix, linearization.
 //! - [`rigid`]: the rigid double pendulum used by the rigid-gain designs.
 
+pub mod foreshortening;
 pub mod mass;
 pub mod modal;
 pub mod modes;

@@ -4,9 +4,10 @@
 //! [`crate::model::arm::mass`], stiffness, gravity and linearization in
 //! [`crate::model::arm::twolink`] — sits above this module. Units: those of the parameters.
 
-use crate::model::arm::ArmParams;
+use crate::model::arm::foreshortening::Foreshortening;
 use crate::model::arm::modes::LinkModes;
-use nalgebra::DVector;
+use crate::model::arm::{ArmParams, KineticEnergy, Potential};
+use nalgebra::{DMatrix, DVector};
 
 /// A two-link arm with its modal constants precomputed.
 #[derive(Debug, Clone, PartialEq)]
@@ -17,14 +18,40 @@ pub struct TwoLink {
     pub links: [LinkModes; 2],
     /// The gravity height function's terms, precomputed (no allocation per evaluation).
     pub(super) gravity: Vec<CosTerm>,
+    /// The kinetic energy's foreshortening terms (the `full` kinetic energy only).
+    pub foreshortening: Option<Foreshortening>,
 }
 
-/// One term A cos φ − F sin φ of the gravity height function, φ = rφ·ξ, F = r_F·ξ.
+/// One term (A − ½ q_bᵀ Q q_b) cos φ − F sin φ of the gravity height function, φ = rφ·ξ,
+/// F = r_F·ξ, q_b the modal block of one link (the foreshortening of that link and of what it
+/// carries, [`Quad`]).
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct CosTerm {
     pub(super) amplitude: f64,
     pub(super) angle_row: DVector<f64>,
     pub(super) force_row: DVector<f64>,
+    pub(super) quad: Option<Quad>,
+}
+
+/// A quadratic form ½ q_bᵀ Q q_b on the block of ξ starting at `offset`.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Quad {
+    pub(super) offset: usize,
+    pub(super) matrix: DMatrix<f64>,
+}
+
+impl Quad {
+    /// (½ q_bᵀ Q q_b, Q q_b) at ξ; Q q_b on the stack (at most 8 modes).
+    pub(super) fn eval(&self, xi: &[f64]) -> (f64, [f64; 8]) {
+        let n = self.matrix.nrows();
+        let q = &xi[self.offset..self.offset + n];
+        let mut v = [0.0; 8];
+        for (i, vi) in v.iter_mut().enumerate().take(n) {
+            *vi = (0..n).map(|j| self.matrix[(i, j)] * q[j]).sum();
+        }
+        let half: f64 = 0.5 * q.iter().zip(&v).map(|(a, b)| a * b).sum::<f64>();
+        (half, v)
+    }
 }
 
 impl TwoLink {
@@ -37,10 +64,13 @@ impl TwoLink {
             LinkModes::new(l.length, l.ei, l.mass_per_length, n, roots)
         };
         let links = [mk(0), mk(1)];
+        let foreshortening = (params.formulation.kinetic_energy == KineticEnergy::Full)
+            .then(|| Foreshortening::new(&params, &links));
         let mut arm = TwoLink {
             params,
             links,
             gravity: Vec::new(),
+            foreshortening,
         };
         arm.gravity = arm.gravity_terms();
         arm
@@ -71,8 +101,13 @@ impl TwoLink {
         r
     }
 
-    /// The height function G(ξ) = Σ m X as a sum of `A cos φ − F sin φ` terms, so that the
-    /// gravity potential is −g G (gravity along inertial +X; θ = 0 hangs down).
+    /// The height function G(ξ) = Σ m X as a sum of [`CosTerm`]s, so that the gravity
+    /// potential is −g G (gravity along inertial +X; θ = 0 hangs down). Thesis potential
+    /// (eq. 2.14): the rigid links with the payload at the tip, A1 cos θ1 + A2 cos ψ. Consistent:
+    /// the exact height of the foreshortened kinematics — link 1 with what it carries at the
+    /// elbow, (A1 − ∫μ1 w1 − m_e w1E) cos θ1 − (∫μ1 u1 + m_e u1E) sin θ1, m_e = mj + m2 + mp;
+    /// link 2 with the payload's mass at its tip, (A2 − ∫μ2 w2 − mp w2E) cos ψ − (∫μ2 u2 +
+    /// mp u2E) sin ψ; the payload's centre-of-mass offset, mp d cos(ψ + u2E').
     fn gravity_terms(&self) -> Vec<CosTerm> {
         let p = &self.params;
         let [k1, k2] = &self.links;
@@ -82,6 +117,24 @@ impl TwoLink {
         let m_elbow = p.joint_mass + l2p.mass() + mp;
         let e1 = self.unit(0);
         let psi = &e1 + self.unit(1);
+        let (a1, a2) = (0.5 * l1p.mass() * l1 + m_elbow * l1, 0.5 * l2p.mass() * l2 + mp * l2);
+        if p.formulation.potential == Potential::Thesis {
+            let zero = DVector::zeros(self.dof());
+            return vec![
+                CosTerm {
+                    amplitude: a1,
+                    angle_row: e1,
+                    force_row: zero.clone(),
+                    quad: None,
+                },
+                CosTerm {
+                    amplitude: a2,
+                    angle_row: psi,
+                    force_row: zero,
+                    quad: None,
+                },
+            ];
+        }
         let f1: Vec<f64> = k1
             .nq
             .iter()
@@ -94,16 +147,25 @@ impl TwoLink {
             .zip(&k2.tip)
             .map(|(nq, t)| nq + mp * t)
             .collect();
+        let n = self.n();
         let mut terms = vec![
             CosTerm {
-                amplitude: 0.5 * l1p.mass() * l1 + m_elbow * l1,
+                amplitude: a1,
                 angle_row: e1,
                 force_row: self.modal_row(0, &f1),
+                quad: Some(Quad {
+                    offset: 2,
+                    matrix: &k1.slopes.weight + &k1.slopes.tip * m_elbow,
+                }),
             },
             CosTerm {
-                amplitude: 0.5 * l2p.mass() * l2 + mp * l2,
+                amplitude: a2,
                 angle_row: psi.clone(),
                 force_row: self.modal_row(1, &f2),
+                quad: Some(Quad {
+                    offset: 2 + n,
+                    matrix: &k2.slopes.weight + &k2.slopes.tip * mp,
+                }),
             },
         ];
         let d = p.payload.offset();
@@ -112,6 +174,7 @@ impl TwoLink {
                 amplitude: mp * d,
                 angle_row: psi + self.modal_row(1, &k2.slope),
                 force_row: DVector::zeros(self.dof()),
+                quad: None,
             });
         }
         terms

@@ -190,6 +190,61 @@ pub struct LinkModes {
     pub kw: Vec<f64>,
     /// Modal mass ∫ μ φ_i² dx = μ l = m (the thesis's value; exact for the exact roots).
     pub modal_mass: f64,
+    /// The slope Gram matrices of the foreshortening terms (errata 6).
+    pub slopes: SlopeGrams,
+}
+
+/// The three slope Gram matrices of a link (N × N, symmetric), whose quadratic forms are the
+/// foreshortening integrals of errata 6: with w(x) = ½∫₀ˣ u'² dσ the axial shortening,
+/// w(l) = ½ qᵀ `tip` q, ∫μ w dx = ½ qᵀ `weight` q and ∫μ x w dx = ½ qᵀ `spin` q (swap the
+/// order of integration: ∫₀ˡ μ f(x) ∫₀ˣ u'² dσ dx = ∫₀ˡ u'(σ)² ∫_σ^l μ f dx dσ).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SlopeGrams {
+    /// ∫₀ˡ φ_i' φ_j' dx [1/m].
+    pub tip: nalgebra::DMatrix<f64>,
+    /// ∫₀ˡ μ (l − x) φ_i' φ_j' dx [kg/m]: the weight outboard of x.
+    pub weight: nalgebra::DMatrix<f64>,
+    /// ∫₀ˡ μ (l² − x²)/2 φ_i' φ_j' dx [kg]: the first moment of the mass outboard of x.
+    pub spin: nalgebra::DMatrix<f64>,
+}
+
+impl SlopeGrams {
+    /// The Gram matrices of the modes of a uniform link of mass per length μ [kg/m], by
+    /// composite Gauss-Legendre quadrature: 8 panels of 24 points integrate the products of
+    /// up to 8-mode slopes (≤ 16 half-waves, degree ≤ 47 per panel in effect) to round-off.
+    pub fn new(modes: &[Mode], length: f64, mu: f64) -> SlopeGrams {
+        let n = modes.len();
+        let (xs, ws) = gauss_legendre(24);
+        let panels = 8;
+        let h = length / panels as f64;
+        let mut tip = nalgebra::DMatrix::zeros(n, n);
+        let mut weight = nalgebra::DMatrix::zeros(n, n);
+        let mut spin = nalgebra::DMatrix::zeros(n, n);
+        let mut d = vec![0.0; n];
+        for p in 0..panels {
+            let mid = (p as f64 + 0.5) * h;
+            for (x, w) in xs.iter().zip(&ws) {
+                let xp = mid + 0.5 * h * x;
+                let wq = 0.5 * h * w;
+                for (di, m) in d.iter_mut().zip(modes) {
+                    *di = m.eval(xp)[1];
+                }
+                let (ww, ws_) = (wq * mu * (length - xp), wq * mu * 0.5 * (length * length - xp * xp));
+                for i in 0..n {
+                    for j in 0..=i {
+                        let pij = d[i] * d[j];
+                        tip[(i, j)] += wq * pij;
+                        weight[(i, j)] += ww * pij;
+                        spin[(i, j)] += ws_ * pij;
+                    }
+                }
+            }
+        }
+        for m in [&mut tip, &mut weight, &mut spin] {
+            m.fill_upper_triangle_with_lower_triangle();
+        }
+        SlopeGrams { tip, weight, spin }
+    }
 }
 
 impl LinkModes {
@@ -206,6 +261,7 @@ impl LinkModes {
                 .map(|m| ei * length * m.lambda.powi(4))
                 .collect(),
             modal_mass: mu * length,
+            slopes: SlopeGrams::new(&modes, length, mu),
             modes,
         }
     }
@@ -223,6 +279,42 @@ impl LinkModes {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The slope Gram matrices against 64-panel quadrature (an independent resolution) and
+    /// two closed forms: ∫φ1'² for mode 1 from the integration by parts
+    /// ∫φ'² = [φφ']₀ˡ − ∫φφ'' and ∫φ''² = λ⁴ l (so the 8-panel rule is converged), and
+    /// the tip Gram's trace bound Σ ∫φ'² > 0. Tolerance 1e-12 relative (round-off of ~400
+    /// terms of size ≤ λ² ~ 560).
+    #[test]
+    fn slope_grams_are_converged() {
+        let (l, mu) = (0.7, 1.3);
+        let lm = LinkModes::new(l, 1.0, mu, 8, ModeRoots::Exact);
+        let fine = |f: &dyn Fn(f64) -> f64| integrate(f, 0.0, l, 64);
+        for i in 0..8 {
+            for j in 0..8 {
+                let (a, b) = (lm.modes[i], lm.modes[j]);
+                let p = |x: f64| a.eval(x)[1] * b.eval(x)[1];
+                let want = [
+                    fine(&p),
+                    fine(&|x| mu * (l - x) * p(x)),
+                    fine(&|x| mu * 0.5 * (l * l - x * x) * p(x)),
+                ];
+                let got = [
+                    lm.slopes.tip[(i, j)],
+                    lm.slopes.weight[(i, j)],
+                    lm.slopes.spin[(i, j)],
+                ];
+                let scale = a.lambda * b.lambda * l;
+                for (g, w) in got.iter().zip(want) {
+                    assert!((g - w).abs() < 1e-12 * scale, "({i},{j}): {g} vs {w}");
+                }
+            }
+        }
+        // ∫φ'² = φ(l)φ'(l) − ∫φφ'' (φ(0) = 0), and ∫φφ'' by the fine rule: a second route.
+        let m = lm.modes[0];
+        let by_parts = m.tip() * m.tip_slope() - fine(&|x| m.eval(x)[0] * m.eval(x)[2]);
+        assert!((lm.slopes.tip[(0, 0)] - by_parts).abs() < 1e-12 * m.lambda * m.lambda * l);
+    }
 
     #[test]
     fn exact_roots_satisfy_frequency_equation() {

@@ -15,17 +15,37 @@ pub enum ModeRoots {
     Thesis,
 }
 
-/// Which kinetic energy the mass matrix is the Hessian of (notes/errata.md item 3).
+/// Which kinetic energy the mass matrix is the Hessian of (notes/errata.md items 3 and 6).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum KineticEnergy {
-    /// The exact kinetic energy of the thesis's kinematics, payload as a rigid body.
+    /// The kinetic energy to second order in the deflections with the links' foreshortening
+    /// (a point at arc length s lies s − ½∫₀ˢ u'² dσ along its link): the exact energy of the
+    /// thesis's kinematics, payload as a rigid body, plus the foreshortening velocity terms
+    /// (centrifugal stiffening, errata 6; [`crate::model::arm::foreshortening`]).
     Full,
     /// Eq. 2.23 as printed: second-order terms and the payload rotary cross term dropped.
     Thesis,
+    /// The exact kinetic energy of the thesis's kinematics without foreshortening: spin
+    /// softening ½ψ̇²∫μu² without the stiffening that balances it — the classic error of
+    /// Kane, Ryan & Banerjee (1987), kept only as a documented variant for comparison.
+    NoForeshortening,
 }
 
-/// The three switches that select the 1974 model or the consistent one.
+/// Which gravity potential the model uses (errata 6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Potential {
+    /// Eq. 2.14: gravity on the rigid angles only, V_g = g[(m1/2 + mj + m2 + mp) l1 (1 − cos θ1)
+    /// + (m2/2 + mp) l2 (1 − cos(θ1 + θ2))], the payload a point mass at the tip.
+    Thesis,
+    /// The exact gravity potential of the foreshortened kinematics, −g Σ∫X dm (X inertial,
+    /// downward), with the payload's centre of mass: to second order in the deflections,
+    /// ½ g cos ψ_k ∫ T_k(σ) u_k'(σ)² dσ per link — tension stiffens a hanging link.
+    Consistent,
+}
+
+/// The four switches that select the 1974 model or the consistent one.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct Formulation {
     /// Source of the mode roots.
@@ -34,22 +54,64 @@ pub struct Formulation {
     pub elbow_reaction: bool,
     /// Kinetic-energy variant.
     pub kinetic_energy: KineticEnergy,
+    /// Gravity potential variant.
+    pub potential: Potential,
 }
 
 impl Formulation {
-    /// The preset that reproduces the thesis's tables: thesis roots, no elbow reaction,
-    /// thesis kinetic energy.
+    /// The preset that reproduces the thesis's tables and its model with gravity: thesis
+    /// roots, no elbow reaction, thesis kinetic energy, thesis potential.
     pub const MAIZZA_NETO_1974: Formulation = Formulation {
         mode_roots: ModeRoots::Thesis,
         elbow_reaction: false,
         kinetic_energy: KineticEnergy::Thesis,
+        potential: Potential::Thesis,
     };
-    /// The physically consistent model: exact roots, elbow reaction, full kinetic energy.
+    /// The physically consistent model: exact roots, elbow reaction, full kinetic energy and
+    /// consistent potential (both with foreshortening).
     pub const CONSISTENT: Formulation = Formulation {
         mode_roots: ModeRoots::Exact,
         elbow_reaction: true,
         kinetic_energy: KineticEnergy::Full,
+        potential: Potential::Consistent,
     };
+
+    /// The formulation's terms in words, one line per switch (for `check` and the
+    /// Parameters pane).
+    pub fn terms(&self) -> [(&'static str, &'static str); 4] {
+        [
+            (
+                "mode_roots",
+                match self.mode_roots {
+                    ModeRoots::Exact => "exact roots of 1 + cos x cosh x = 0",
+                    ModeRoots::Thesis => "the 1974 program's 1.875, 4.694, ...",
+                },
+            ),
+            (
+                "elbow_reaction",
+                if self.elbow_reaction {
+                    "elbow torque also acts on link 1's tip"
+                } else {
+                    "elbow torque on theta2 only (1974)"
+                },
+            ),
+            (
+                "kinetic_energy",
+                match self.kinetic_energy {
+                    KineticEnergy::Full => "2nd order, foreshortening (centrifugal stiffening)",
+                    KineticEnergy::Thesis => "eq. 2.23 as printed",
+                    KineticEnergy::NoForeshortening => "no foreshortening (spin softening only)",
+                },
+            ),
+            (
+                "potential",
+                match self.potential {
+                    Potential::Thesis => "eq. 2.14: gravity on theta1, theta2 only",
+                    Potential::Consistent => "2nd order, foreshortening (tension stiffening)",
+                },
+            ),
+        ]
+    }
 
     /// The preset name this formulation equals, if any.
     pub fn preset_name(&self) -> Option<&'static str> {
@@ -130,6 +192,9 @@ pub struct ArmParams {
     pub theta1: f64,
     /// Operating point θ2 [rad], from the root tangent of link 1.
     pub theta2: f64,
+    /// Operating point joint rates [θ̇1, θ̇2] [rad per time unit]: the steady rotation the
+    /// linear model is taken about (zero: at rest).
+    pub rate: [f64; 2],
     /// Model switches.
     pub formulation: Formulation,
     /// Modal damping ratios ζ per mode (link 1 modes first, then link 2); empty = undamped.

@@ -43,6 +43,9 @@ impl TwoLink {
         let n = self.dof();
         let mut m = DMatrix::zeros(n, n);
         self.expand_mass(&self.mass_coefficients(xi), m.as_mut_slice());
+        if let Some(f) = &self.foreshortening {
+            f.add_mass(xi, m.as_mut_slice());
+        }
         m
     }
 
@@ -75,7 +78,8 @@ impl TwoLink {
             .iter()
             .map(|t| {
                 let (s, c) = t.angle_row.dot(&x).sin_cos();
-                t.amplitude * c - t.force_row.dot(&x) * s
+                let short = t.quad.as_ref().map_or(0.0, |q| q.eval(xi).0);
+                (t.amplitude - short) * c - t.force_row.dot(&x) * s
             })
             .sum();
         elastic - g * height
@@ -98,7 +102,16 @@ impl TwoLink {
         for t in &self.gravity {
             let (s, c) = dot(&t.angle_row).sin_cos();
             let f = dot(&t.force_row);
-            let (ka, kf) = (-t.amplitude * s - f * c, -s);
+            let mut amplitude = t.amplitude;
+            if let Some(q) = &t.quad {
+                let (half, v) = q.eval(xi);
+                amplitude -= half;
+                let n = q.matrix.nrows();
+                for (o, vi) in out[q.offset..q.offset + n].iter_mut().zip(&v) {
+                    *o += -g * scale * (-c * vi);
+                }
+            }
+            let (ka, kf) = (-amplitude * s - f * c, -s);
             for ((o, a), b) in out.iter_mut().zip(&t.angle_row).zip(&t.force_row) {
                 *o += -g * scale * (a * ka + b * kf);
             }
@@ -114,7 +127,20 @@ impl TwoLink {
         for t in &self.gravity {
             let (s, c) = t.angle_row.dot(&x).sin_cos();
             let f = t.force_row.dot(&x);
-            h.ger(-t.amplitude * c + f * s, &t.angle_row, &t.angle_row, 1.0);
+            let mut amplitude = t.amplitude;
+            if let Some(q) = &t.quad {
+                let (half, v) = q.eval(xi);
+                amplitude -= half;
+                let nb = q.matrix.nrows();
+                let mut qv = DVector::zeros(n);
+                qv.rows_mut(q.offset, nb)
+                    .copy_from_slice(&v[..nb]);
+                let mut block = h.view_mut((q.offset, q.offset), (nb, nb));
+                block -= &q.matrix * c;
+                h.ger(s, &t.angle_row, &qv, 1.0);
+                h.ger(s, &qv, &t.angle_row, 1.0);
+            }
+            h.ger(-amplitude * c + f * s, &t.angle_row, &t.angle_row, 1.0);
             h.ger(-c, &t.angle_row, &t.force_row, 1.0);
             h.ger(-c, &t.force_row, &t.angle_row, 1.0);
         }

@@ -29,6 +29,23 @@ pub fn resolve_arm(arm: &ArmSpec, units: UnitSystem) -> Check<ArmParams> {
     let gravity = non_negative("arm.gravity", arm.gravity)?;
     let theta1 = finite("arm.theta1", arm.theta1)?;
     let theta2 = finite("arm.theta2", arm.theta2)?;
+    let rate = match &arm.rate {
+        None => [0.0, 0.0],
+        Some(r) if r.len() == 2 => [
+            finite("arm.rate[0]", r[0])?.to_radians(),
+            finite("arm.rate[1]", r[1])?.to_radians(),
+        ],
+        Some(r) => {
+            return fail(
+                "arm.rate",
+                Problem::Length {
+                    expected: 2,
+                    what: "[shoulder, elbow] rates in degrees per time unit",
+                    got: r.len(),
+                },
+            );
+        }
+    };
     let mut modal_damping = Vec::new();
     if let Some(d) = &arm.modal_damping {
         for (i, z) in d.iter().enumerate() {
@@ -66,6 +83,7 @@ pub fn resolve_arm(arm: &ArmSpec, units: UnitSystem) -> Check<ArmParams> {
         payload,
         theta1: theta1.to_radians(),
         theta2: theta2.to_radians(),
+        rate,
         formulation: formulation(&arm.formulation),
         modal_damping,
     };
@@ -87,6 +105,9 @@ pub fn formulation(spec: &FormulationSpec) -> Formulation {
     }
     if let Some(k) = spec.kinetic_energy {
         f.kinetic_energy = k;
+    }
+    if let Some(p) = spec.potential {
+        f.potential = p;
     }
     f
 }
