@@ -8,7 +8,7 @@
 use flexarm::model::arm::modes::{Mode, THESIS_ROOTS, exact_root, gauss_legendre};
 use flexarm::model::arm::twolink::TwoLink;
 use flexarm::model::arm::{
-    ArmParams, Formulation, KineticEnergy, LinkParams, ModeRoots, PayloadParams,
+    ArmParams, Formulation, KineticEnergy, Potential, LinkParams, ModeRoots, PayloadParams,
 };
 use nalgebra::{Complex, DMatrix, DVector};
 use std::f64::consts::PI;
@@ -56,6 +56,7 @@ fn params(
         payload,
         theta1: 0.0,
         theta2: 0.0,
+        rate: [0.0, 0.0],
         formulation,
         modal_damping: vec![],
     }
@@ -127,6 +128,9 @@ struct Kinematics {
     /// Per link: φ_i(l), φ'_i(l).
     tip: [Vec<f64>; 2],
     slope: [Vec<f64>; 2],
+    /// Per link: the slope Gram ∫₀ˣ φ_i'φ_j' dσ at each quadrature node, then at x = l, by
+    /// its own Gauss rule on [0, x] (the foreshortening w(x) = ½ qᵀ H(x) q).
+    shortening: [Vec<DMatrix<f64>>; 2],
 }
 
 const H: f64 = 1e-30;
@@ -155,11 +159,28 @@ impl Kinematics {
         });
         let tip = [0, 1].map(|k| ms[k].iter().map(|m| m.eval(p.links[k].length)[0]).collect());
         let slope = [0, 1].map(|k| ms[k].iter().map(|m| m.eval(p.links[k].length)[1]).collect());
+        let gram = |k: usize, x: f64| -> DMatrix<f64> {
+            let mut h = DMatrix::zeros(n, n);
+            for (s, w) in nodes(x, 8) {
+                let d: Vec<f64> = ms[k].iter().map(|m| m.eval(s)[1]).collect();
+                h += DMatrix::from_fn(n, n, |i, j| w * d[i] * d[j]);
+            }
+            h
+        };
+        let shortening = [0, 1].map(|k| {
+            let mut v: Vec<DMatrix<f64>> = nodes(p.links[k].length, 16)
+                .into_iter()
+                .map(|(x, _)| gram(k, x))
+                .collect();
+            v.push(gram(k, p.links[k].length));
+            v
+        });
         Kinematics {
             p: p.clone(),
             quad,
             tip,
             slope,
+            shortening,
         }
     }
 
@@ -187,10 +208,28 @@ impl Kinematics {
         let vel = |r: [C; 2]| [r[0].im / H, r[1].im / H];
         let sq = |v: [f64; 2]| v[0] * v[0] + v[1] * v[1];
         let [lk1, lk2] = p.links;
+        // The foreshortening w(x) = ½ qᵀ H(x) q (complex: it moves with the complex step),
+        // only for the `full` kinetic energy.
+        let fore = p.formulation.kinetic_energy == KineticEnergy::Full;
+        let short = |k: usize, i: usize| -> C {
+            if !fore {
+                return C::new(0.0, 0.0);
+            }
+            let q = &z[2 + k * n..2 + (k + 1) * n];
+            let h = &self.shortening[k][i];
+            let mut w = C::new(0.0, 0.0);
+            for a in 0..n {
+                for b in 0..n {
+                    w += q[a] * q[b] * h[(a, b)];
+                }
+            }
+            w * 0.5
+        };
+        let last = |k: usize| self.shortening[k].len() - 1;
         let mut t = 0.0;
         // Link 1: ½∫μ1|v|² dx and the section's rotary term ½ m1 (ri²+re²)/4 θ̇1².
-        for (x, w, phi) in &self.quad[0] {
-            let r = Self::rot(th1, C::new(*x, 0.0), Self::comb(phi, q1));
+        for (i, (x, w, phi)) in self.quad[0].iter().enumerate() {
+            let r = Self::rot(th1, C::new(*x, 0.0) - short(0, i), Self::comb(phi, q1));
             t += 0.5 * w * lk1.mass_per_length * sq(vel(r));
         }
         let rate = |a: C| a.im / H;
@@ -198,16 +237,24 @@ impl Kinematics {
         // Shoulder motor rotor.
         t += 0.5 * p.motor_inertia * rate(th1).powi(2);
         // Elbow point mass.
-        let e = Self::rot(th1, C::new(lk1.length, 0.0), Self::comb(&self.tip[0], q1));
+        let e = Self::rot(
+            th1,
+            C::new(lk1.length, 0.0) - short(0, last(0)),
+            Self::comb(&self.tip[0], q1),
+        );
         t += 0.5 * p.joint_mass * sq(vel(e));
         // Link 2.
-        for (x, w, phi) in &self.quad[1] {
-            let r = Self::rot(psi, C::new(*x, 0.0), Self::comb(phi, q2));
+        for (i, (x, w, phi)) in self.quad[1].iter().enumerate() {
+            let r = Self::rot(psi, C::new(*x, 0.0) - short(1, i), Self::comb(phi, q2));
             t += 0.5 * w * lk2.mass_per_length * sq(vel([e[0] + r[0], e[1] + r[1]]));
         }
         t += 0.5 * lk2.mass() * lk2.section_radius2 * rate(psi).powi(2);
         // Payload: rigid body, centre of mass d beyond the tip along the tip tangent.
-        let r = Self::rot(psi, C::new(lk2.length, 0.0), Self::comb(&self.tip[1], q2));
+        let r = Self::rot(
+            psi,
+            C::new(lk2.length, 0.0) - short(1, last(1)),
+            Self::comb(&self.tip[1], q2),
+        );
         let tip = [e[0] + r[0], e[1] + r[1]];
         let ang = psi + Self::comb(&self.slope[1], q2);
         let d = 0.5 * p.payload.length;
@@ -239,26 +286,48 @@ impl Kinematics {
     }
 
     /// Gravity potential −g ∫ X dm (gravity along inertial +X) by quadrature.
+    /// −g ∫ X dm of the foreshortened kinematics (a point at arc length x lies x − w(x)
+    /// along its link, errata 6) for the consistent potential; the rigid double pendulum's
+    /// eq. 2.14, payload at the tip, for the thesis's.
     fn gravity_potential(&self, xi: &[f64]) -> f64 {
         let p = &self.p;
         let n = p.modes_per_link;
+        let [lk1, lk2] = p.links;
+        if p.formulation.potential == Potential::Thesis {
+            let (m1, m2, mp) = (lk1.mass(), lk2.mass(), p.payload.mass);
+            let a1 = (0.5 * m1 + p.joint_mass + m2 + mp) * lk1.length;
+            let a2 = (0.5 * m2 + mp) * lk2.length;
+            return -p.gravity * (a1 * xi[0].cos() + a2 * (xi[0] + xi[1]).cos());
+        }
         let z: Vec<C> = xi.iter().map(|a| C::new(*a, 0.0)).collect();
         let (th1, psi) = (z[0], z[0] + z[1]);
         let (q1, q2) = (&z[2..2 + n], &z[2 + n..2 + 2 * n]);
-        let [lk1, lk2] = p.links;
+        let short = |k: usize, i: usize| -> C {
+            let q = DVector::from_column_slice(&xi[2 + k * n..2 + (k + 1) * n]);
+            C::new(0.5 * q.dot(&(&self.shortening[k][i] * &q)), 0.0)
+        };
+        let tip_short = |k: usize| short(k, self.shortening[k].len() - 1);
         let mut gx = 0.0;
-        for (x, w, phi) in &self.quad[0] {
+        for (i, (x, w, phi)) in self.quad[0].iter().enumerate() {
             gx += w
                 * lk1.mass_per_length
-                * Self::rot(th1, C::new(*x, 0.0), Self::comb(phi, q1))[0].re;
+                * Self::rot(th1, C::new(*x, 0.0) - short(0, i), Self::comb(phi, q1))[0].re;
         }
-        let e = Self::rot(th1, C::new(lk1.length, 0.0), Self::comb(&self.tip[0], q1));
+        let e = Self::rot(
+            th1,
+            C::new(lk1.length, 0.0) - tip_short(0),
+            Self::comb(&self.tip[0], q1),
+        );
         gx += p.joint_mass * e[0].re;
-        for (x, w, phi) in &self.quad[1] {
-            let r = Self::rot(psi, C::new(*x, 0.0), Self::comb(phi, q2));
+        for (i, (x, w, phi)) in self.quad[1].iter().enumerate() {
+            let r = Self::rot(psi, C::new(*x, 0.0) - short(1, i), Self::comb(phi, q2));
             gx += w * lk2.mass_per_length * (e[0] + r[0]).re;
         }
-        let r = Self::rot(psi, C::new(lk2.length, 0.0), Self::comb(&self.tip[1], q2));
+        let r = Self::rot(
+            psi,
+            C::new(lk2.length, 0.0) - tip_short(1),
+            Self::comb(&self.tip[1], q2),
+        );
         let ang = psi + Self::comb(&self.slope[1], q2);
         gx += p.payload.mass * (e[0] + r[0] + ang.cos() * (0.5 * p.payload.length)).re;
         -p.gravity * gx
@@ -271,18 +340,26 @@ impl Kinematics {
 
 /// M(ξ) is symmetric and positive definite on a grid θ2 ∈ {0, 30°, 90°, 150°, 180°} with
 /// modal coordinates of random sign up to 0.05 l (0.025, tip deflection up to 0.1 l per
-/// mode), both formulations, 1-3 modes per link, payload and joint mass. Symmetry is exact
+/// mode), the 1974 formulation and the consistent one without foreshortening, 1-3 modes per
+/// link, payload and joint mass; and with the foreshortening (`full`), whose M is the Gram
+/// matrix of the foreshortened velocities, positive definite for any deflection (a second-order
+/// truncation of it was indefinite at 0.004 with two modes, measured). Symmetry is exact
 /// by construction (Σ c r rᵀ), asserted to 1e-15 relative; λmin > 1e-9 λmax is well above
 /// the round-off floor of the eigen-solver (~1e-16 λmax) and far below the observed ratios.
 #[test]
 fn mass_matrix_is_symmetric_positive_definite() {
     let mut rng = Lcg(0x5eed_1974);
     let mut worst = f64::INFINITY;
-    for formulation in [Formulation::MAIZZA_NETO_1974, Formulation::CONSISTENT] {
+    let no_fore = Formulation {
+        kinetic_energy: KineticEnergy::NoForeshortening,
+        ..Formulation::CONSISTENT
+    };
+    for formulation in [Formulation::MAIZZA_NETO_1974, no_fore, Formulation::CONSISTENT] {
+        let amps = [0.0, 0.01, 0.025];
         for n in 1..=3 {
             let arm = TwoLink::new(params(n, formulation, payload(), 0.15, 0.01));
             for deg in [0.0, 30.0, 90.0, 150.0, 180.0f64] {
-                for amp in [0.0, 0.01, 0.025] {
+                for amp in amps {
                     for _ in 0..4 {
                         let xi = xi_with(0.7, deg.to_radians(), n, amp, &mut rng);
                         let m = arm.mass_matrix(&xi);
@@ -306,9 +383,11 @@ fn mass_matrix_is_symmetric_positive_definite() {
 // 2. M is the Hessian of the full kinetic energy
 // ---------------------------------------------------------------------------------------
 
-/// `TwoLink::mass_matrix` with the full kinetic energy (consistent formulation, exact roots,
-/// so ∫μφrφs = m δrs holds) equals the rate Hessian of the kinetic energy of the material
-/// points computed here independently. Tolerance 1e-10 of the largest entry: the quadrature
+/// `TwoLink::mass_matrix` with the kinetic energy of the thesis's kinematics, without
+/// foreshortening (`no-foreshortening`) and with it (`full`: a point at arc length x lies
+/// x − ½∫₀ˣu'² along its link), exact roots (so ∫μφrφs = m δrs holds), equals the rate
+/// Hessian of the kinetic energy of the material points computed here independently (the
+/// shortening by its own nested quadrature). Tolerance 1e-10 of the largest entry: the quadrature
 /// (16 × 24-point Gauss on products of at most 3-half-wave modes) is exact to ~1e-15, the
 /// complex-step velocities to round-off, and the polarization subtracts numbers of the size
 /// of the largest entry, so the agreement is expected at ~1e-14; 1e-10 leaves margin.
@@ -317,8 +396,12 @@ fn mass_matrix_is_symmetric_positive_definite() {
 fn mass_matrix_is_hessian_of_full_kinetic_energy() {
     let mut rng = Lcg(42);
     let mut worst: f64 = 0.0;
-    for n in 1..=3 {
-        let p = params(n, Formulation::CONSISTENT, payload(), 0.15, 0.01);
+    let no_fore = Formulation {
+        kinetic_energy: KineticEnergy::NoForeshortening,
+        ..Formulation::CONSISTENT
+    };
+    for (n, formulation) in (1..=3).flat_map(|n| [(n, no_fore), (n, Formulation::CONSISTENT)]) {
+        let p = params(n, formulation, payload(), 0.15, 0.01);
         let arm = TwoLink::new(p.clone());
         let kin = Kinematics::new(&p);
         for (th1, th2) in [(0.0, 0.0), (0.4, 0.3), (-1.1, 1.2), (2.0, 2.5), (0.3, PI)] {
@@ -597,8 +680,9 @@ fn printed_m12_makes_mass_matrix_indefinite() {
 // 5. Potential energy: gradient, Hessian, and an independent potential
 // ---------------------------------------------------------------------------------------
 
-/// `potential_energy` − ½ ξᵀKξ equals −g ∫ X dm computed here from the material points
-/// (quadrature, 1e-12 of the potential's scale m g l), and the elastic part ½ Σ kw q² equals
+/// `potential_energy` − ½ ξᵀKξ equals −g ∫ X dm computed here from the foreshortened
+/// material points (consistent potential; quadrature, 1e-12 of the potential's scale m g l),
+/// or eq. 2.14 exactly (thesis potential), and the elastic part ½ Σ kw q² equals
 /// ½ ∫ EI u''² by quadrature for the exact roots (1e-10 relative: the quadrature of an
 /// 8-half-wave-squared integrand is exact to ~1e-13). `gravity_gradient` equals a central
 /// difference of the gravity potential with step h = 1e-5: truncation ~h² |V'''|/6 ≈ 1e-10

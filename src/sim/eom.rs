@@ -375,17 +375,13 @@ mod tests {
     }
 
     /// The in-place Cholesky solve against nalgebra's on the arm's own mass matrix: the same
-    /// factorization, so agreement to 1e-12 relative (M's condition number is ~1e3). The
-    /// modal amplitudes are those of [`state`] over 100: with 8 modes, [`state`]'s own give
-    /// tip slopes of order 1 rad, far outside the second-order model, whose M (nearly singular
-    /// at q = 0 with 8 clamped-free modes: λ_min ≈ 2e-4) is then indefinite.
+    /// factorization, so agreement to 1e-12 relative (M's condition number is ~1e3).
     #[test]
     fn accelerations_match_a_dense_solve() {
         for n in [1, 2, 8] {
             let e = eom(n, true);
             let dof = e.dof();
-            let (mut xi, v) = state(dof);
-            xi.iter_mut().skip(2).for_each(|q| *q *= 0.01);
+            let (xi, v) = state(dof);
             let tau = [0.3, -0.2];
             let a = e.accelerations(&xi, &v, tau).expect("M > 0");
             let m = e.mass_matrix(&xi);

@@ -9,6 +9,7 @@
 //! - [`foreshortening`]: the kinetic energy's foreshortening terms (centrifugal stiffening).
 //! - [`mass`]: the mass matrix's assembly in basis form M = R C(z) Rᵀ + D.
 //! - [`twolink`]: mass matrix M(q), stiffness, gravity, input matrix, linearization.
+//! - [`rotating`]: linearization about a steady rotation, and with joints held (prescribed).
 //! - [`rigid`]: the rigid double pendulum used by the rigid-gain designs.
 
 pub mod foreshortening;
@@ -17,6 +18,7 @@ pub mod modal;
 pub mod modes;
 pub mod params;
 pub mod rigid;
+pub mod rotating;
 pub mod twolink;
 
 pub use params::*;

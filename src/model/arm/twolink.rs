@@ -231,9 +231,11 @@ impl TwoLink {
         })
     }
 
-    /// Linearization at the scenario's operating point.
+    /// Linearization at the scenario's operating point: (θ1, θ2) at rest, or about the steady
+    /// rotation `arm.rate` ([`crate::model::arm::rotating`]).
     pub fn linearize_at_operating_point(&self) -> Result<Linear, ModelError> {
-        self.linearize(self.params.theta1, self.params.theta2)
+        let p = &self.params;
+        self.linearize_moving([p.theta1, p.theta2], p.rate)
     }
 
     /// Undamped natural frequencies sqrt(eig(K, M)) at (θ1, θ2) [rad/s], ascending; rigid
