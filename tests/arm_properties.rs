@@ -8,7 +8,7 @@
 use flexarm::model::arm::modes::{Mode, THESIS_ROOTS, exact_root, gauss_legendre};
 use flexarm::model::arm::twolink::TwoLink;
 use flexarm::model::arm::{
-    ArmParams, Formulation, KineticEnergy, Potential, LinkParams, ModeRoots, PayloadParams,
+    ArmParams, Formulation, KineticEnergy, LinkParams, ModeRoots, PayloadParams, Potential,
 };
 use nalgebra::{Complex, DMatrix, DVector};
 use std::f64::consts::PI;
@@ -354,7 +354,11 @@ fn mass_matrix_is_symmetric_positive_definite() {
         kinetic_energy: KineticEnergy::NoForeshortening,
         ..Formulation::CONSISTENT
     };
-    for formulation in [Formulation::MAIZZA_NETO_1974, no_fore, Formulation::CONSISTENT] {
+    for formulation in [
+        Formulation::MAIZZA_NETO_1974,
+        no_fore,
+        Formulation::CONSISTENT,
+    ] {
         let amps = [0.0, 0.01, 0.025];
         for n in 1..=3 {
             let arm = TwoLink::new(params(n, formulation, payload(), 0.15, 0.01));

@@ -391,6 +391,18 @@ pub fn generalized_eigenvalues(
     if n == 0 {
         return Ok(Vec::new());
     }
+    if n == 1 {
+        // faer 0.24's QZ panics on a 1 x 1 pencil (its work buffer is sized for n ≥ 2).
+        let (x, y) = (a[(0, 0)], b[(0, 0)]);
+        if !(x.is_finite() && y.is_finite()) {
+            return Err(LinalgError::NoConvergence);
+        }
+        return Ok(if y.abs() <= 1e-13 * x.abs() || y == 0.0 {
+            Vec::new()
+        } else {
+            vec![C64::new(x / y, 0.0)]
+        });
+    }
     let (fa, fb) = (to_faer(a), to_faer(b));
     let g = fa
         .generalized_eigen(&fb)

@@ -155,6 +155,20 @@ impl Eom {
         xi_dot: &[f64],
         h: &mut [f64],
     ) -> [[f64; BASIS]; BASIS] {
+        let c = self.basis_velocity_terms_into(xi, xi_dot, h);
+        if let Some(f) = &self.arm.foreshortening {
+            f.add_velocity_terms(xi, xi_dot, h);
+        }
+        c
+    }
+
+    /// [`Eom::velocity_terms_into`] without the foreshortening's part (the basis form only).
+    fn basis_velocity_terms_into(
+        &self,
+        xi: &[f64],
+        xi_dot: &[f64],
+        h: &mut [f64],
+    ) -> [[f64; BASIS]; BASIS] {
         match self.arm.params.formulation.kinetic_energy {
             KineticEnergy::Full | KineticEnergy::NoForeshortening => {
                 self.velocity_terms_lanes(&[0, 1, 2, 3, 4, 5, 6], xi, xi_dot, h)
@@ -197,9 +211,6 @@ impl Eom {
                 arm.mass_var_gradient_add(j, -0.5 * g, xi, h);
             }
         }
-        if let Some(f) = &arm.foreshortening {
-            f.add_velocity_terms(xi, xi_dot, h);
-        }
         sink.c
     }
 
@@ -233,10 +244,10 @@ impl Eom {
     ) {
         let n = xi.len();
         let EomWork { h, m } = work;
-        let c = self.velocity_terms_into(xi, xi_dot, h);
+        let c = self.basis_velocity_terms_into(xi, xi_dot, h);
         self.arm.expand_mass(&c, m);
         if let Some(fs) = &self.arm.foreshortening {
-            fs.add_mass(xi, m);
+            fs.add_mass_and_velocity_terms(xi, xi_dot, m, h);
         }
         for i in 0..n {
             f[i] = -h[i] - self.stiffness[i] * xi[i] - self.damping[i] * xi_dot[i];

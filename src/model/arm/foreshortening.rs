@@ -201,15 +201,28 @@ impl Foreshortening {
     /// m += M_f(ξ) (column-major, (2N+2)², `xi` of length 2N + 2): the shortening's part of
     /// the mass matrix.
     pub fn add_mass(&self, xi: &[f64], m: &mut [f64]) {
-        let zero = vec![0.0; xi.len()];
-        self.sums(xi, &zero, true, 1.0, m, None);
-        self.sums(xi, &zero, false, -1.0, m, None);
+        let zero = [0.0; 18];
+        let zero = &zero[..xi.len().min(18)];
+        self.sums(xi, zero, true, 1.0, m, None);
+        self.sums(xi, zero, false, -1.0, m, None);
     }
 
     /// h += h_f(ξ, ξ̇): the shortening's part of the velocity terms [N m, N].
     pub fn add_velocity_terms(&self, xi: &[f64], xi_dot: &[f64], h: &mut [f64]) {
         self.sums(xi, xi_dot, true, 1.0, &mut [], Some(&mut *h));
         self.sums(xi, xi_dot, false, -1.0, &mut [], Some(h));
+    }
+
+    /// Both at once (one pass over the points): m += M_f(ξ), h += h_f(ξ, ξ̇).
+    pub fn add_mass_and_velocity_terms(
+        &self,
+        xi: &[f64],
+        xi_dot: &[f64],
+        m: &mut [f64],
+        h: &mut [f64],
+    ) {
+        self.sums(xi, xi_dot, true, 1.0, m, Some(&mut *h));
+        self.sums(xi, xi_dot, false, -1.0, m, Some(h));
     }
 
     /// sign × (Σ m JᵀJ into `m` when it is not empty, Σ m Jᵀ J̇ξ̇ into `h` when given) over
@@ -267,7 +280,16 @@ impl Foreshortening {
             );
             link1(&pt, l1pts.mass[k], m, &mut h);
         }
-        let elbow = point(self.l1, &self.tip[0], &self.tip_gram[0], q1, v1, w1, shorten, None);
+        let elbow = point(
+            self.l1,
+            &self.tip[0],
+            &self.tip_gram[0],
+            q1,
+            v1,
+            w1,
+            shorten,
+            None,
+        );
         if self.joint_mass != 0.0 {
             link1(&elbow, self.joint_mass, m, &mut h);
         }

@@ -177,28 +177,45 @@ impl TwoLink {
         rate: [f64; 2],
         held: [bool; 2],
     ) -> Result<Vec<f64>, ModelError> {
-        let lin = self.held_second_order(theta, rate, held).state_space(theta[1])?;
+        let lin = self
+            .held_second_order(theta, rate, held)
+            .state_space(theta[1])?;
         let vals = crate::linalg::eigenvalues(&lin.a)?;
-        let mut w: Vec<f64> = vals
-            .iter()
-            .filter(|v| v.im >= 0.0)
-            .map(|v| v.im)
-            .collect();
+        let mut w: Vec<f64> = vals.iter().filter(|v| v.im >= 0.0).map(|v| v.im).collect();
         w.sort_by(f64::total_cmp);
         Ok(w)
     }
 
     /// Signed squared natural frequencies ω² [rad² per time unit²], ascending, of the model
-    /// with the joints `held` at θ at rest: eig(K, M) of the reduced model; negative when
-    /// the configuration is statically unstable (buckled).
+    /// with the joints `held` at θ at rest: the eigenvalues of L⁻¹ K L⁻ᵀ (M = L Lᵀ, both
+    /// symmetric), not rounded to zero, so that a sign change (buckling) is seen however
+    /// small; absolute accuracy ~1e-16 of the largest.
     pub fn held_squared_frequencies(
         &self,
         theta: [f64; 2],
         held: [bool; 2],
     ) -> Result<Vec<f64>, ModelError> {
         let s = self.held_second_order(theta, [0.0, 0.0], held);
-        let vals = crate::linalg::generalized_eigenvalues(&s.stiffness, &s.mass)?;
-        let mut w: Vec<f64> = vals.iter().map(|v| v.re).collect();
+        let n = s.mass.nrows();
+        let chol = s.mass.clone().cholesky().ok_or(ModelError::SingularMass {
+            size: n,
+            theta2: theta[1],
+        })?;
+        let l = chol.l();
+        let x = l
+            .solve_lower_triangular(&s.stiffness)
+            .ok_or(ModelError::SingularMass {
+                size: n,
+                theta2: theta[1],
+            })?;
+        let c = l
+            .solve_lower_triangular(&x.transpose())
+            .ok_or(ModelError::SingularMass {
+                size: n,
+                theta2: theta[1],
+            })?;
+        let c = (&c + c.transpose()) * 0.5;
+        let mut w: Vec<f64> = c.symmetric_eigenvalues().iter().copied().collect();
         w.sort_by(f64::total_cmp);
         Ok(w)
     }
