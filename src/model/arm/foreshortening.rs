@@ -20,6 +20,11 @@
 //! tip tangent. Rotations (payload, rotor, section) do not see the shortening. Units: those of
 //! the parameters.
 
+#![allow(
+    clippy::needless_range_loop,
+    reason = "index loops over modes mirror the sums Σ_j of the formulas, on fixed-size arrays"
+)]
+
 use crate::model::arm::ArmParams;
 use crate::model::arm::modes::{LinkModes, gauss_legendre};
 
