@@ -269,30 +269,36 @@ pub fn failures_table(of: Of, cases: &[FailureCase]) -> Table {
     t
 }
 
-/// The same controller in the 1974 and the consistent formulation: every pole side by
-/// side. JSON: `{"formulations": [{"formulation", "dominant", "max_re", "poles"}, …]}`.
-pub fn compare_table(of: Of, results: &[FormulationResult; 2]) -> Table {
+/// The same controller in the 1974 formulation, the consistent one, and the consistent one
+/// with the thesis's potential: every pole side by side. JSON: `{"formulations":
+/// [{"formulation", "kinetic_energy", "potential", "dominant", "max_re", "poles"}, …]}`.
+pub fn compare_table(of: Of, results: &[FormulationResult; 3]) -> Table {
     let rows = |r: &FormulationResult| -> Value {
-        json!({"formulation": r.formulation, "dominant": r.dominant, "max_re": r.max_re,
+        json!({"formulation": r.formulation, "kinetic_energy": r.kinetic_energy,
+               "potential": r.potential, "dominant": r.dominant, "max_re": r.max_re,
                "poles": crate::spectrum::pole_rows(&r.poles)})
     };
-    let [old, new] = results;
-    let mut t = Table::new(
-        of.title("formulations compared"),
-        &[("pole", ""), ("maizza-neto-1974", ""), ("consistent", "")],
-    )
-    .with_layout(JsonLayout::Value(
-        json!({"formulations": [rows(old), rows(new)]}),
-    ));
-    let n = old.poles.len().max(new.poles.len());
+    let mut heads: Vec<(&str, &str)> = vec![("pole", "")];
+    heads.extend(results.iter().map(|r| (r.formulation, "")));
+    let mut t = Table::new(of.title("formulations compared"), &heads).with_layout(
+        JsonLayout::Value(json!({"formulations": results.iter().map(rows).collect::<Vec<_>>()})),
+    );
+    let n = results.iter().map(|r| r.poles.len()).max().unwrap_or(0);
     for i in 0..n {
-        let c = |v: &Vec<C64>| {
-            v.get(i)
+        let mut row = vec![Cell::Int(i as i64 + 1)];
+        row.extend(results.iter().map(|r| {
+            r.poles
+                .get(i)
                 .map(|z| Cell::Text(linalg::fmt_c(*z)))
                 .unwrap_or(Cell::Empty)
-        };
-        t.rows
-            .push(vec![Cell::Int(i as i64 + 1), c(&old.poles), c(&new.poles)]);
+        }));
+        t.rows.push(row);
+    }
+    for r in results {
+        t.notes.push(format!(
+            "{}: kinetic energy {}, potential {}",
+            r.formulation, r.kinetic_energy, r.potential
+        ));
     }
     t
 }

@@ -404,7 +404,7 @@ fn bandwidth_grg_example3() {
 /// 2.9569j). Tolerance 1e-4 / 5e-4: the digits given.
 #[test]
 fn formulation_comparison() {
-    let [old, new] = compare_formulations(&example3()).unwrap();
+    let [old, new, thesis_potential] = compare_formulations(&example3()).unwrap();
     println!("1974: {:?}\nconsistent: {:?}", old.dominant, new.dominant);
     assert!(
         old.dominant
@@ -416,6 +416,9 @@ fn formulation_comparison() {
             .iter()
             .any(|p| (p.re + 0.971).abs() < 5e-4 && (p.im - 3.484).abs() < 5e-4)
     );
+    // Example 3 has no gravity: the potential column equals the consistent one.
+    assert_eq!(thesis_potential.poles, new.poles);
+    assert_eq!(thesis_potential.potential, "thesis");
 }
 
 /// Failure analysis of GRG at ω = 4 (end of sec. 4.11: "stable even when the cross joint

@@ -35,7 +35,7 @@ pub fn check(input: &Input, format: Format) -> Result<String, CliError> {
         row(
             &mut t,
             "mode_roots",
-            Cell::Text(format!("{:?}", f.mode_roots).to_lowercase()),
+            Cell::Text(f.mode_roots.name().into()),
             "",
         );
         row(
@@ -47,9 +47,26 @@ pub fn check(input: &Input, format: Format) -> Result<String, CliError> {
         row(
             &mut t,
             "kinetic_energy",
-            Cell::Text(format!("{:?}", f.kinetic_energy).to_lowercase()),
+            Cell::Text(f.kinetic_energy.name().into()),
             "",
         );
+        row(
+            &mut t,
+            "potential",
+            Cell::Text(f.potential.name().into()),
+            "",
+        );
+        for (j, joint) in ["shoulder", "elbow"].iter().enumerate() {
+            row(
+                &mut t,
+                &format!("rate {joint}"),
+                Cell::Num(p.rate[j].to_degrees()),
+                "deg/t",
+            );
+        }
+        for (key, what) in f.terms() {
+            t.notes.push(format!("{key}: {what}"));
+        }
         row(
             &mut t,
             "modes_per_link",

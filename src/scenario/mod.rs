@@ -15,7 +15,7 @@ mod types;
 
 pub use document::{Document, read_text};
 pub use overrides::{Override, apply_override};
-pub use resolve::{Resolved, System, resolve};
+pub use resolve::{Resolved, System, formulation, resolve};
 pub use types::*;
 
 use crate::error::{Problem, ScenarioError};

@@ -9,6 +9,7 @@ use super::StudyError;
 use crate::analysis::ArmAnalysis;
 use crate::design::{self, ControllerSpec};
 use crate::linalg::{C64, EigenWorkspace, eigenvalues_in};
+use crate::model::arm::{Formulation, Potential};
 use crate::scenario::{Loaded, Override, Resolved, Scenario, rules};
 use crate::spectrum::{Pole, dominant_rows, max_re};
 use nalgebra::DMatrix;
@@ -281,8 +282,12 @@ fn sweep_control_each<E: From<StudyError>>(
 /// The scenario's loop in one formulation.
 #[derive(Debug, Clone)]
 pub struct FormulationResult {
-    /// "maizza-neto-1974" or "consistent".
+    /// "maizza-neto-1974", "consistent" or "consistent, thesis potential".
     pub formulation: &'static str,
+    /// Its gravity potential ("thesis" or "consistent").
+    pub potential: &'static str,
+    /// Its kinetic energy ("thesis" or "full").
+    pub kinetic_energy: &'static str,
     /// Gains designed in this formulation (None without a controller).
     pub gains: Option<DMatrix<f64>>,
     /// All poles, sorted.
@@ -293,27 +298,18 @@ pub struct FormulationResult {
     pub max_re: f64,
 }
 
-/// The scenario under a formulation preset, with the three switches set explicitly so that
-/// no per-key override in the file survives.
-fn in_formulation(s: &Scenario, consistent: bool) -> Result<Loaded, StudyError> {
-    let sets: Vec<Override> = if consistent {
-        [
-            "preset=consistent",
-            "mode_roots=exact",
-            "elbow_reaction=true",
-            "kinetic_energy=full",
-        ]
-    } else {
-        [
-            "preset=maizza-neto-1974",
-            "mode_roots=thesis",
-            "elbow_reaction=false",
-            "kinetic_energy=thesis",
-        ]
-    }
+/// The scenario under a formulation, with the four switches set explicitly so that no
+/// per-key override in the file survives.
+fn in_formulation(s: &Scenario, f: Formulation) -> Result<Loaded, StudyError> {
+    let sets: Vec<Override> = [
+        ("preset", "consistent".to_string()),
+        ("mode_roots", f.mode_roots.name().to_string()),
+        ("elbow_reaction", f.elbow_reaction.to_string()),
+        ("kinetic_energy", f.kinetic_energy.name().to_string()),
+        ("potential", f.potential.name().to_string()),
+    ]
     .iter()
-    .map(|kv| {
-        let (k, v) = kv.split_once('=').unwrap_or((kv, ""));
+    .map(|(k, v)| {
         let key = format!("arm.formulation.{k}");
         Override::new(&key, v, format!("--set {key}={v}"))
     })
@@ -321,25 +317,38 @@ fn in_formulation(s: &Scenario, consistent: bool) -> Result<Loaded, StudyError> 
     Ok(s.with_overrides(&sets)?)
 }
 
-/// The same controller spec designed and evaluated in the 1974 and in the consistent
-/// formulation: `[1974, consistent]`.
-pub fn compare_formulations(s: &Scenario) -> Result<[FormulationResult; 2], StudyError> {
-    let one = |consistent: bool| -> Result<FormulationResult, StudyError> {
-        let a = analysis(&in_formulation(s, consistent)?.resolved)?;
+/// The formulations `compare` sets side by side: the 1974 model, the consistent one, and the
+/// consistent one with the thesis's gravity potential (eq. 2.14) — the potential as a column
+/// of its own, so that with gravity its effect is seen apart from the kinetic energy's.
+pub const COMPARED: [(&str, Formulation); 3] = [
+    ("maizza-neto-1974", Formulation::MAIZZA_NETO_1974),
+    ("consistent", Formulation::CONSISTENT),
+    (
+        "consistent, thesis potential",
+        Formulation {
+            potential: Potential::Thesis,
+            ..Formulation::CONSISTENT
+        },
+    ),
+];
+
+/// The same controller spec designed and evaluated in each formulation of [`COMPARED`]:
+/// `[1974, consistent, consistent with the thesis potential]`.
+pub fn compare_formulations(s: &Scenario) -> Result<[FormulationResult; 3], StudyError> {
+    let one = |(label, f): (&'static str, Formulation)| -> Result<FormulationResult, StudyError> {
+        let a = analysis(&in_formulation(s, f)?.resolved)?;
         let poles = a.closed.clone().unwrap_or_else(|| a.open.clone());
         Ok(FormulationResult {
-            formulation: if consistent {
-                "consistent"
-            } else {
-                "maizza-neto-1974"
-            },
+            formulation: label,
+            potential: f.potential.name(),
+            kinetic_energy: f.kinetic_energy.name(),
             gains: a.gains,
             dominant: dominant_rows(&poles),
             max_re: max_re(&poles),
             poles,
         })
     };
-    Ok([one(false)?, one(true)?])
+    Ok([one(COMPARED[0])?, one(COMPARED[1])?, one(COMPARED[2])?])
 }
 
 #[cfg(test)]

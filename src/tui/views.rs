@@ -437,6 +437,27 @@ pub fn fields(s: &Scenario) -> Vec<Field> {
         return out;
     };
     walk(&tree, "", s.units, &mut out);
+    // The formulation switches the file leaves to its preset, shown with their effective
+    // value (unit column "preset"): which terms are on is always visible, and editable.
+    if let Some(arm) = &s.arm {
+        let f = crate::scenario::formulation(&arm.formulation);
+        let effective = [
+            ("mode_roots", format!("\"{}\"", f.mode_roots.name())),
+            ("elbow_reaction", f.elbow_reaction.to_string()),
+            ("kinetic_energy", format!("\"{}\"", f.kinetic_energy.name())),
+            ("potential", format!("\"{}\"", f.potential.name())),
+        ];
+        for (k, value) in effective {
+            let key = format!("arm.formulation.{k}");
+            if !out.iter().any(|x| x.key == key) {
+                out.push(Field {
+                    key,
+                    value,
+                    unit: "preset".into(),
+                });
+            }
+        }
+    }
     out.sort_by_key(|f| f.key.contains('.'));
     out
 }

@@ -375,10 +375,8 @@ impl Foreshortening {
                 }
             }
             // Aᵀ S_B + S_Bᵀ A: A columns (θ1, q1) against B columns (θ1, θ2, q2).
-            let a_cols: Vec<(usize, [f64; 2])> = std::iter::once((0, a_th))
-                .chain((0..n).map(|j| (2 + j, a_q[j])))
-                .collect();
-            for &(ia, av) in &a_cols {
+            let a_cols = std::iter::once((0, a_th)).chain((0..n).map(|j| (2 + j, a_q[j])));
+            for (ia, av) in a_cols {
                 for ib in [0, 1] {
                     let v = dot2(av, sg);
                     if ia == ib {

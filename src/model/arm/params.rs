@@ -15,6 +15,37 @@ pub enum ModeRoots {
     Thesis,
 }
 
+impl ModeRoots {
+    /// The scenario file's name of the variant.
+    pub fn name(&self) -> &'static str {
+        match self {
+            ModeRoots::Exact => "exact",
+            ModeRoots::Thesis => "thesis",
+        }
+    }
+}
+
+impl KineticEnergy {
+    /// The scenario file's name of the variant.
+    pub fn name(&self) -> &'static str {
+        match self {
+            KineticEnergy::Full => "full",
+            KineticEnergy::Thesis => "thesis",
+            KineticEnergy::NoForeshortening => "no-foreshortening",
+        }
+    }
+}
+
+impl Potential {
+    /// The scenario file's name of the variant.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Potential::Thesis => "thesis",
+            Potential::Consistent => "consistent",
+        }
+    }
+}
+
 /// Which kinetic energy the mass matrix is the Hessian of (notes/errata.md items 3 and 6).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]

@@ -7,6 +7,7 @@
 //! it catches everything any command would reject.
 
 mod arm;
+pub use arm::formulation;
 mod beam;
 mod control;
 mod sim;
