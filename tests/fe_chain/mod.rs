@@ -175,7 +175,12 @@ impl Chain {
             let h = link.length / self.elements as f64;
             let out = self.outboard(k);
             for e in 0..self.elements {
-                let loc = [map[k][e][0], map[k][e][1], map[k][e + 1][0], map[k][e + 1][1]];
+                let loc = [
+                    map[k][e][0],
+                    map[k][e][1],
+                    map[k][e + 1][0],
+                    map[k][e + 1][1],
+                ];
                 let mut ke = [[0.0; 4]; 4];
                 let mut me = [[0.0; 4]; 4];
                 for &(xi, wq) in &gauss {
