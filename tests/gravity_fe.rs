@@ -450,6 +450,36 @@ fn fe_stiff_arm_is_the_rigid_double_pendulum() {
     }
 }
 
+/// The FE's locked elbow: two equal links with the elbow locked (one slope DOF) and no joint
+/// mass are one link of twice the length, meshed the same way — hanging under gravity, the
+/// tension of the lower link carried through. Identical pencils up to round-off: 1e-9.
+#[test]
+fn fe_locked_elbow_is_one_link() {
+    let half = Link {
+        length: 0.5,
+        ei: 1.2,
+        mu: 0.7,
+    };
+    let mut two = Chain::new(vec![half, half], 16);
+    two.elbow_locked = true;
+    two.gravity = 9.81;
+    two.payload_mass = 0.1;
+    let mut one = Chain::new(
+        vec![Link {
+            length: 1.0,
+            ..half
+        }],
+        32,
+    );
+    one.gravity = 9.81;
+    one.payload_mass = 0.1;
+    let (a, b) = (two.frequencies(), one.frequencies());
+    assert_eq!(a.len(), b.len());
+    for i in 0..6 {
+        assert!(rel(a[i], b[i]) < 1e-9, "{i}: {} vs {}", a[i], b[i]);
+    }
+}
+
 // ---------------------------------------------------------------------------------------
 // flexarm against the FE
 // ---------------------------------------------------------------------------------------
