@@ -143,16 +143,21 @@ impl Lcg {
     }
 }
 
-/// A random modal direction: q_ki = l_k r / i, r uniform in [-1, 1), so every mode bends the
-/// link by a slope u' of order |r| π/2 (φ_i' ~ λ_i ~ (i − ½)π / l).
-fn modal_direction(s: &Spec, rng: &mut Lcg) -> Vec<f64> {
+/// A random modal direction: q_ki = l_k r / i, r uniform in [-1, 1), scaled so that the
+/// largest slope |u'| on either link is 1 (so that ε below is the size of the slopes, the
+/// small parameter of the expansion, whatever the number of modes).
+fn modal_direction(s: &Spec, arm: &Arm, rng: &mut Lcg) -> Vec<f64> {
     let mut q = Vec::with_capacity(2 * s.modes);
     for k in 0..2 {
         for i in 1..=s.modes {
             q.push(s.length[k] * rng.next() / i as f64);
         }
     }
-    q
+    let n = s.modes;
+    let slope = arm.links[0]
+        .max_slope(&q[..n])
+        .max(arm.links[1].max_slope(&q[n..]));
+    q.iter().map(|v| v / slope).collect()
 }
 
 fn xi_of(theta: [f64; 2], q: &[f64], scale: f64) -> Vec<f64> {
@@ -211,13 +216,13 @@ fn independent_model_rigid_limit_and_modes() {
             let sq = |a: f64, b: f64| (b.powi(3) - a.powi(3)) / 3.0; // ∫ρ² from a to b
             let t_link2 = 0.5
                 * s.mu[1]
-                * (l1 * l1 * w1 * w1 * l2 + sq(0.0, l2) * wp * wp
+                * (l1 * l1 * w1 * w1 * l2
+                    + sq(0.0, l2) * wp * wp
                     + 2.0 * l1 * w1 * wp * c2 * mom(0.0, l2));
             let rp = l2 + d;
-            let t_pay = 0.5
-                * mp
-                * (l1 * l1 * w1 * w1 + rp * rp * wp * wp + 2.0 * l1 * rp * w1 * wp * c2)
-                + 0.5 * jp * wp * wp;
+            let t_pay =
+                0.5 * mp * (l1 * l1 * w1 * w1 + rp * rp * wp * wp + 2.0 * l1 * rp * w1 * wp * c2)
+                    + 0.5 * jp * wp * wp;
             let t_want = 0.5 * (m1 * l1 * l1 / 3.0 + s.motor_inertia + mj * l1 * l1) * w1 * w1
                 + t_link2
                 + t_pay;
@@ -248,9 +253,9 @@ fn independent_model_rigid_limit_and_modes() {
 // ---------------------------------------------------------------------------------------
 
 /// `potential = "consistent"`: V_model(ξ) − V_model(0) = V_quad(ξ) − V_quad(0) at random
-/// angles (hanging, horizontal, upright and in between) and deflection amplitudes from 1e-3
-/// to 0.3 of the link length per mode (slopes up to ~0.5 rad). Tolerance 1e-11 of the scale
-/// g M (l1 + l2 + lp/2) + ½∫EIu''²: both sides sum ~10³ terms of that size each in double
+/// angles (hanging, horizontal, upright and in between) and deflections whose largest slope
+/// is 1e-3 to 1 rad (large: the identity is exact, not asymptotic). Tolerance 1e-11 of the scale
+/// g M (l1 + l2) + ½∫EIu''²: both sides sum ~10³ terms of that size each in double
 /// precision (~1e-14 of it), so the agreement is round-off; any missing second-order term
 /// would show at ~amp² (1e-6 at the smallest amplitude).
 #[test]
@@ -270,13 +275,13 @@ fn consistent_potential_is_exact_for_any_deflection() {
             [PI * rng.next(), PI * rng.next()],
         ];
         for th in angles {
-            for amp in [1e-3, 1e-2, 0.1, 0.3] {
-                let q = modal_direction(s, &mut rng);
+            for amp in [1e-3, 1e-2, 0.1, 0.5, 1.0] {
+                let q = modal_direction(s, &quad, &mut rng);
                 let xi = xi_of(th, &q, amp);
                 let dm = model.potential_energy(&xi) - vm0;
                 let dq = quad.potential(&xi) - vq0;
-                let scale = s.gravity * quad.total_mass() * (s.length[0] + s.length[1])
-                    + quad.elastic(&xi);
+                let scale =
+                    s.gravity * quad.total_mass() * (s.length[0] + s.length[1]) + quad.elastic(&xi);
                 let err = (dm - dq).abs() / scale;
                 assert!(
                     err < 1e-11,
@@ -292,8 +297,8 @@ fn consistent_potential_is_exact_for_any_deflection() {
 
 /// `potential = "thesis"` (eq. 2.14): V_model(ξ) − V_model(0) = g[(m1/2 + mj + m2 + mp) l1
 /// (1 − cos θ1) + (m2/2 + mp) l2 (1 − cos ψ)] + ½Σ∫EI u''² exactly (no deflection
-/// dependence in the gravity part), the elastic energy by quadrature here. Same tolerance
-/// and argument as above.
+/// dependence in the gravity part; the payload at l2 as eq. 2.14 has it, whatever l_p), the
+/// elastic energy by quadrature here. Same deflections, tolerance and argument as above.
 #[test]
 fn thesis_potential_is_rigid_pendulum_plus_elastic() {
     let mut rng = Lcg(0x51ed_2701);
@@ -307,8 +312,8 @@ fn thesis_potential_is_rigid_pendulum_plus_elastic() {
         let (mj, mp) = (s.joint_mass, s.payload[0]);
         for _ in 0..6 {
             let th = [PI * rng.next(), PI * rng.next()];
-            for amp in [0.0, 1e-3, 1e-2, 0.1, 0.3] {
-                let q = modal_direction(s, &mut rng);
+            for amp in [0.0, 1e-3, 1e-2, 0.1, 0.5, 1.0] {
+                let q = modal_direction(s, &quad, &mut rng);
                 let xi = xi_of(th, &q, amp);
                 let psi = th[0] + th[1];
                 let want = s.gravity
@@ -343,12 +348,12 @@ struct Point {
 }
 
 impl Point {
-    fn random(s: &Spec, rng: &mut Lcg) -> Point {
+    fn random(s: &Spec, arm: &Arm, rng: &mut Lcg) -> Point {
         Point {
             theta: [PI * rng.next(), PI * rng.next()],
             rate: [2.0 * rng.next(), 2.0 * rng.next()],
-            q: modal_direction(s, rng),
-            q_dot: modal_direction(s, rng),
+            q: modal_direction(s, arm, rng),
+            q_dot: modal_direction(s, arm, rng),
         }
     }
 
@@ -375,28 +380,38 @@ fn error_ratios(model: &TwoLink, quad: &Arm, p: &Point, eps0: f64) -> (Vec<f64>,
 fn list(v: &[f64], exp: bool) -> String {
     let items: Vec<String> = v
         .iter()
-        .map(|x| if exp { format!("{x:.3e}") } else { format!("{x:.3}") })
+        .map(|x| {
+            if exp {
+                format!("{x:.3e}")
+            } else {
+                format!("{x:.3}")
+            }
+        })
         .collect();
     format!("[{}]", items.join(", "))
 }
 
-/// `kinetic_energy = "full"`: T_model − T_quad = O(ε³). At ε0 = 1e-2 .. 1.25e-3 the error
-/// ratio between ε and ε/2 must be 8 or more (third order: 8 (1 + O(ε)); the quartic terms
-/// move it by ~ε, a few percent at most, so [7, 17] — 16 would be fourth order), and at
-/// ε = 1e-3 the error must be below 1e-6 of T: the neglected terms are cubic products of
-/// slopes u' ~ ε π/2, deflections and rates, bounded by ~(πε)³ × 10 relative with a safety
-/// factor. The no-foreshortening variant at the same points is asserted to be second order
-/// (ratio in [3.5, 4.6]), so the test tells the two apart.
+/// `kinetic_energy = "full"`: T_model − T_quad = O(ε³), ε the largest slope |u'| of the
+/// deflection (and of its rate, per time unit), joint rates up to 2 per time unit, six random
+/// points per arm. At ε = 2e-3, 1e-3, 5e-4, 2.5e-4 the error ratio between ε and ε/2 must be
+/// 7.2 or more: third order gives 8 (1 + O(ε)), the quartic terms moving it by ~ε (a few
+/// 1e-3 here) and round-off (~1e-15 T against errors ≥ 1e-13 T) by less than 10 %; a
+/// second-order error gives 4. At ε = 1e-3 the error must be below 1e-8 of T: the neglected
+/// terms are cubic in the slopes, the deflections over l and the elastic rates over the joint
+/// rates (each ≤ ε), with coefficients of the size of T, so |error| ≲ K ε³ T with K of order
+/// one; 1e-8 allows K = 10. The no-foreshortening variant at the same points must be second
+/// order (ratio in [3.5, 4.6]) and, at ε = 1e-3, at least 10 times further off than full, so
+/// the test tells the two apart.
 #[test]
 fn full_kinetic_energy_is_second_order_accurate() {
     let mut rng = Lcg(0x7a5e_0003);
     for s in &ARMS {
         let (full, quad) = build(s, FULL_T);
         let (nofs, _) = build(s, NO_FS_T);
-        for k in 0..4 {
-            let p = Point::random(s, &mut rng);
-            let (ef, rf) = error_ratios(&full, &quad, &p, 1e-2);
-            let (en, rn) = error_ratios(&nofs, &quad, &p, 1e-2);
+        for k in 0..6 {
+            let p = Point::random(s, &quad, &mut rng);
+            let (ef, rf) = error_ratios(&full, &quad, &p, 2e-3);
+            let (en, rn) = error_ratios(&nofs, &quad, &p, 2e-3);
             let (e3, t3) = p.error(&full, &quad, 1e-3);
             let (n3, _) = p.error(&nofs, &quad, 1e-3);
             eprintln!(
@@ -413,7 +428,7 @@ fn full_kinetic_energy_is_second_order_accurate() {
             );
             for r in &rf {
                 assert!(
-                    (7.0..=17.0).contains(r),
+                    *r >= 7.2,
                     "{} point {k}: full T error ratios {rf:?} (errors {ef:?})",
                     s.name
                 );
@@ -426,11 +441,43 @@ fn full_kinetic_energy_is_second_order_accurate() {
                 );
             }
             assert!(
-                (e3 / t3).abs() < 1e-6,
+                (e3 / t3).abs() < 1e-8,
                 "{} point {k}: full T error at ε = 1e-3 is {:.3e} of T",
                 s.name,
                 e3 / t3
             );
+            assert!(
+                n3.abs() > 10.0 * e3.abs(),
+                "{} point {k}: at ε = 1e-3 no-foreshortening {n3:.3e} vs full {e3:.3e}",
+                s.name
+            );
         }
     }
+}
+
+/// `kinetic_energy = "no-foreshortening"` is the exact kinetic energy of the kinematics
+/// without foreshortening (x = s): against the quadrature of those kinematics it agrees to
+/// round-off (1e-11 of T: sums of ~10³ terms of size ≤ T) at every deflection size (largest
+/// slope 1e-3 to 1 rad), so its O(ε²) error above is the foreshortening and nothing else.
+#[test]
+fn no_foreshortening_is_exact_for_unshortened_kinematics() {
+    let mut rng = Lcg(0x0f5e_7777);
+    let mut worst: f64 = 0.0;
+    for s in &ARMS {
+        let (nofs, mut quad) = build(s, NO_FS_T);
+        quad.foreshortening = false;
+        for _ in 0..3 {
+            let p = Point::random(s, &quad, &mut rng);
+            for amp in [1e-3, 1e-2, 0.1, 0.5, 1.0] {
+                let (err, t) = p.error(&nofs, &quad, amp);
+                assert!(
+                    (err / t).abs() < 1e-11,
+                    "{} amp {amp}: error {err:.3e} of T = {t}",
+                    s.name
+                );
+                worst = worst.max((err / t).abs());
+            }
+        }
+    }
+    eprintln!("no-foreshortening vs unshortened kinematics: worst relative {worst:.2e}");
 }

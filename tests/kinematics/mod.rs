@@ -268,6 +268,15 @@ impl Link {
             .sum()
     }
 
+    /// max |u'| over the quadrature nodes and the tip [rad].
+    pub fn max_slope(&self, q: &[f64]) -> f64 {
+        let at = |d: &[f64]| d.iter().zip(q).map(|(a, b)| a * b).sum::<f64>().abs();
+        self.nodes
+            .iter()
+            .map(|n| at(&n.dphi))
+            .fold(at(&self.tip_slope), f64::max)
+    }
+
     /// Mass μ l [kg].
     pub fn mass(&self) -> f64 {
         self.mu * self.length
@@ -335,10 +344,7 @@ impl Arm {
         let tip = add(elbow, rot(psi, end2[0], end2[1]));
         let ang = psi + dot(&l2.tip_slope, q2);
         let d = 0.5 * self.payload_length;
-        points.push((
-            self.payload_mass,
-            add(tip, [ang.cos() * d, ang.sin() * d]),
-        ));
+        points.push((self.payload_mass, add(tip, [ang.cos() * d, ang.sin() * d])));
         Material {
             points,
             bodies: vec![(self.motor_inertia, th1), (self.payload_inertia, ang)],
