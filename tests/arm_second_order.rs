@@ -481,3 +481,82 @@ fn no_foreshortening_is_exact_for_unshortened_kinematics() {
     }
     eprintln!("no-foreshortening vs unshortened kinematics: worst relative {worst:.2e}");
 }
+
+// ---------------------------------------------------------------------------------------
+// 3. The linearization's stiffness
+// ---------------------------------------------------------------------------------------
+
+/// The stiffness of every linearization, K = elastic + gravity Hessian (what `linearize`
+/// uses), against the Hessian of the independent potential (complex-step gradient, 4th-order
+/// central difference of it with steps that turn every angle by ≤ 1e-3 rad: ~1e-13 of the
+/// largest entry), at q = 0 (hanging, horizontal,
+/// upright, random) and at deflected states (slopes 0.1 rad, where the Hessian depends on q):
+/// - `potential = "consistent"`: equal to 1e-10 of the largest entry (the potential is exact,
+///   so its Hessian is, at any state);
+/// - `potential = "thesis"`: the rigid double pendulum's gravity stiffness g[[a c1 + b cψ,
+///   b cψ], [b cψ, b cψ]] (a = (m1/2 + mj + m2 + mp) l1, b = (m2/2 + mp) l2) on θ1, θ2, zero
+///   between the angles and the modes, and EI ∫φ_i''φ_j'' (quadrature here) in the modal
+///   block, to 1e-10 of the largest entry (eq. 2.14 written out, not differentiated).
+#[test]
+fn linearization_stiffness_is_hessian_of_potential() {
+    let mut rng = Lcg(0x4e55_1a11);
+    let (mut worst_c, mut worst_t): (f64, f64) = (0.0, 0.0);
+    let max_abs = |m: &nalgebra::DMatrix<f64>| m.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    for s in &ARMS {
+        let (consistent, quad) = build(s, CONSISTENT_V);
+        let (thesis, _) = build(s, THESIS_V);
+        let n = s.modes;
+        let [l1, l2] = s.length;
+        let (m1, m2) = (s.mu[0] * l1, s.mu[1] * l2);
+        let a = (m1 / 2.0 + s.joint_mass + m2 + s.payload[0]) * l1;
+        let b = (m2 / 2.0 + s.payload[0]) * l2;
+        let angles = [
+            [0.0, 0.0],
+            [PI / 2.0, 0.0],
+            [PI, 0.0],
+            [PI * rng.next(), PI * rng.next()],
+        ];
+        for th in angles {
+            for amp in [0.0, 0.1] {
+                let q = modal_direction(s, &quad, &mut rng);
+                let xi = xi_of(th, &q, amp);
+                let want = quad.potential_hessian(&xi);
+                let got = consistent.stiffness() + consistent.gravity_hessian(&xi);
+                let err = max_abs(&(&got - &want)) / max_abs(&want);
+                assert!(
+                    err < 1e-10,
+                    "{} θ = {th:?} amp {amp}: consistent K off by {err:.2e}\n{got}\n{want}",
+                    s.name
+                );
+                worst_c = worst_c.max(err);
+                // Thesis: eq. 2.14's Hessian, typed out.
+                let (c1, cp) = (th[0].cos(), (th[0] + th[1]).cos());
+                let mut k = nalgebra::DMatrix::zeros(2 * n + 2, 2 * n + 2);
+                k[(0, 0)] = s.gravity * (a * c1 + b * cp);
+                for (i, j) in [(0, 1), (1, 0), (1, 1)] {
+                    k[(i, j)] = s.gravity * b * cp;
+                }
+                for link in 0..2 {
+                    for i in 0..n {
+                        for j in 0..n {
+                            k[(2 + link * n + i, 2 + link * n + j)] =
+                                quad.links[link].elastic_matrix(i, j);
+                        }
+                    }
+                }
+                let got = thesis.stiffness() + thesis.gravity_hessian(&xi);
+                let err = max_abs(&(&got - &k)) / max_abs(&k);
+                assert!(
+                    err < 1e-10,
+                    "{} θ = {th:?} amp {amp}: thesis K off by {err:.2e}\n{got}\n{k}",
+                    s.name
+                );
+                worst_t = worst_t.max(err);
+            }
+        }
+    }
+    eprintln!(
+        "linearization stiffness: consistent vs Hessian of V_quad {worst_c:.2e}, thesis vs \
+         eq. 2.14 {worst_t:.2e}"
+    );
+}

@@ -257,6 +257,25 @@ impl Link {
             .sum()
     }
 
+    /// Elastic energy ½ ∫ EI u''² dx at complex modal coordinates [J].
+    pub fn elastic_c(&self, q: &[C]) -> C {
+        self.nodes
+            .iter()
+            .map(|n| {
+                let d2 = dot(&n.ddphi, q);
+                d2 * d2 * (0.5 * self.ei * n.w)
+            })
+            .sum()
+    }
+
+    /// EI ∫ φ_i'' φ_j'' dx, the elastic stiffness matrix [N/m].
+    pub fn elastic_matrix(&self, i: usize, j: usize) -> f64 {
+        self.nodes
+            .iter()
+            .map(|n| self.ei * n.w * n.ddphi[i] * n.ddphi[j])
+            .sum()
+    }
+
     /// ∫₀ˡ u'² dx, the total foreshortening ×2 [m].
     pub fn stretch(&self, q: &[f64]) -> f64 {
         self.nodes
@@ -383,6 +402,19 @@ impl Arm {
         -self.gravity * m.points.iter().map(|(mass, r)| mass * r[0].re).sum::<f64>()
     }
 
+    /// Total potential at a complex configuration (for complex-step derivatives): gravity
+    /// −g ∫ X dm plus ½ Σ_k ∫ EI_k u_k''² [J].
+    pub fn potential_c(&self, z: &[C]) -> C {
+        let m = self.material(z);
+        let gravity: C = m.points.iter().map(|(mass, r)| r[0] * *mass).sum();
+        let n = self.n;
+        let elastic: C = [(0, &z[2..2 + n]), (1, &z[2 + n..2 + 2 * n])]
+            .iter()
+            .map(|(k, q)| self.links[*k].elastic_c(q))
+            .sum();
+        elastic - gravity * self.gravity
+    }
+
     /// Elastic energy ½ Σ_k ∫ EI_k u_k''² [J].
     pub fn elastic(&self, xi: &[f64]) -> f64 {
         let n = self.n;
@@ -392,6 +424,51 @@ impl Arm {
     /// Total potential: gravity plus elastic [J].
     pub fn potential(&self, xi: &[f64]) -> f64 {
         self.gravity_potential(xi) + self.elastic(xi)
+    }
+
+    /// Hessian of the total potential at ξ: Im V(ξ + i h e_i + δ e_j)/h is ∂V/∂ξ_i exactly
+    /// (complex step); its derivative along e_j by the 4th-order central difference with a
+    /// step δ_j that turns every angle of the configuration by at most 1e-3 rad: 1e-3 for θ,
+    /// 1e-3 / max(|φ_j'|) for q_j (so the payload's cos(ψ + u2'(l2)) and the slopes move by
+    /// 1e-3): truncation δ⁴ V⁽⁵⁾/30 ~ 1e-13 of the entries, round-off ~1e-16/1e-3 of the
+    /// gradient.
+    pub fn potential_hessian(&self, xi: &[f64]) -> nalgebra::DMatrix<f64> {
+        let n = xi.len();
+        let m = self.n;
+        let steps: Vec<f64> = (0..n)
+            .map(|j| {
+                if j < 2 {
+                    return 1e-3;
+                }
+                let (k, i) = ((j - 2) / m, (j - 2) % m);
+                let link = &self.links[k];
+                let slope = link
+                    .nodes
+                    .iter()
+                    .map(|nd| nd.dphi[i].abs())
+                    .fold(link.tip_slope[i].abs(), f64::max);
+                1e-3 / slope.max(1.0)
+            })
+            .collect();
+        let grad_i = |i: usize, j: usize, t: f64| {
+            let z: Vec<C> = (0..n)
+                .map(|k| {
+                    let re = xi[k] + if k == j { t } else { 0.0 };
+                    C::new(re, if k == i { H } else { 0.0 })
+                })
+                .collect();
+            self.potential_c(&z).im / H
+        };
+        let mut h = nalgebra::DMatrix::zeros(n, n);
+        for i in 0..n {
+            for (j, &delta) in steps.iter().enumerate() {
+                h[(i, j)] = (-grad_i(i, j, 2.0 * delta) + 8.0 * grad_i(i, j, delta)
+                    - 8.0 * grad_i(i, j, -delta)
+                    + grad_i(i, j, -2.0 * delta))
+                    / (12.0 * delta);
+            }
+        }
+        h
     }
 
     /// Total mass [kg].
