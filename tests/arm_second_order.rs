@@ -560,3 +560,84 @@ fn linearization_stiffness_is_hessian_of_potential() {
          eq. 2.14 {worst_t:.2e}"
     );
 }
+
+// ---------------------------------------------------------------------------------------
+// 4. The velocity terms of the equations of motion
+// ---------------------------------------------------------------------------------------
+
+/// `sim::eom::Eom::velocity_terms` (h = Ṁξ̇ − ∂T/∂ξ, with the closed-form foreshortening
+/// terms) against Lagrange's equations applied to the quadrature's T (finite differences of
+/// the independent kinetic energy, ~1e-13). T_model − T_quad = E = O(ε³) with E carrying
+/// q, q̇ cubically, so h_model − h_quad = d/dt ∂E/∂ξ̇ − ∂E/∂ξ is O(ε³) in the joint rows and
+/// O(ε²) in the modal rows for `full`, O(ε²) and O(ε) for `no-foreshortening` (ε the largest
+/// slope as above, ε = 1.6e-2 .. 2e-3: larger than for T, since the differences' round-off,
+/// ~1e-12 of T, must stay far below the joint rows' ~ε³ error). Asserted from the error ratios between ε and ε/2:
+/// joint rows ≥ 7.2 (full) and in [3.5, 4.6] (no-foreshortening); modal rows in [3.5, 4.6]
+/// (full) and in [1.7, 2.3] (no-foreshortening); and the full modal rows are at least 10x
+/// closer than the no-foreshortening ones at ε = 2e-3.
+#[test]
+fn velocity_terms_follow_from_the_kinetic_energy() {
+    use flexarm::sim::eom::Eom;
+    let mut rng = Lcg(0x5e1f_0c17);
+    for s in &ARMS {
+        let (full, quad) = build(s, FULL_T);
+        let (nofs, _) = build(s, NO_FS_T);
+        let (full, nofs) = (Eom::new(full), Eom::new(nofs));
+        for k in 0..3 {
+            let p = Point::random(s, &quad, &mut rng);
+            // Per ε: (joint-row error, modal-row error) for full and no-foreshortening.
+            let mut errs = Vec::new();
+            for j in 0..4 {
+                let eps = 1.6e-2 / f64::powi(2.0, j);
+                let xi = xi_of(p.theta, &p.q, eps);
+                let mut rate = p.rate.to_vec();
+                rate.extend(p.q_dot.iter().map(|v| v * eps));
+                let want = quad.velocity_terms(&xi, &rate);
+                let norms = |h: &[f64]| {
+                    let d: Vec<f64> = h.iter().zip(&want).map(|(a, b)| a - b).collect();
+                    let joint = d[..2].iter().fold(0.0f64, |a, b| a.max(b.abs()));
+                    let modal = d[2..].iter().fold(0.0f64, |a, b| a.max(b.abs()));
+                    (joint, modal)
+                };
+                let f = norms(full.velocity_terms(&xi, &rate).as_slice());
+                let n = norms(nofs.velocity_terms(&xi, &rate).as_slice());
+                errs.push((f, n));
+            }
+            let ratio = |sel: &dyn Fn(&((f64, f64), (f64, f64))) -> f64| -> Vec<f64> {
+                errs.windows(2).map(|w| sel(&w[0]) / sel(&w[1])).collect()
+            };
+            let fj = ratio(&|e| e.0.0);
+            let fm = ratio(&|e| e.0.1);
+            let nj = ratio(&|e| e.1.0);
+            let nm = ratio(&|e| e.1.1);
+            eprintln!(
+                "{} point {k}: h error ratios full joint {} modal {}, no-foreshortening joint \
+                 {} modal {}; at ε = 2e-3: full {:.2e} / {:.2e}, no-foreshortening {:.2e} / \
+                 {:.2e} (joint / modal rows)",
+                s.name,
+                list(&fj, false),
+                list(&fm, false),
+                list(&nj, false),
+                list(&nm, false),
+                errs[3].0.0,
+                errs[3].0.1,
+                errs[3].1.0,
+                errs[3].1.1,
+            );
+            let check = |r: &[f64], lo: f64, hi: f64, what: &str| {
+                for x in r {
+                    assert!(
+                        (lo..=hi).contains(x),
+                        "{} point {k}: {what} ratios {r:?}\n{errs:?}",
+                        s.name
+                    );
+                }
+            };
+            check(&fj, 7.2, f64::INFINITY, "full joint-row");
+            check(&fm, 3.5, 4.6, "full modal-row");
+            check(&nj, 3.5, 4.6, "no-foreshortening joint-row");
+            check(&nm, 1.7, 2.3, "no-foreshortening modal-row");
+            assert!(errs[3].1.1 > 10.0 * errs[3].0.1, "{errs:?}");
+        }
+    }
+}

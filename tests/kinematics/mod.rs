@@ -426,16 +426,11 @@ impl Arm {
         self.gravity_potential(xi) + self.elastic(xi)
     }
 
-    /// Hessian of the total potential at ξ: Im V(ξ + i h e_i + δ e_j)/h is ∂V/∂ξ_i exactly
-    /// (complex step); its derivative along e_j by the 4th-order central difference with a
-    /// step δ_j that turns every angle of the configuration by at most 1e-3 rad: 1e-3 for θ,
-    /// 1e-3 / max(|φ_j'|) for q_j (so the payload's cos(ψ + u2'(l2)) and the slopes move by
-    /// 1e-3): truncation δ⁴ V⁽⁵⁾/30 ~ 1e-13 of the entries, round-off ~1e-16/1e-3 of the
-    /// gradient.
-    pub fn potential_hessian(&self, xi: &[f64]) -> nalgebra::DMatrix<f64> {
-        let n = xi.len();
+    /// Finite-difference steps per coordinate that turn every angle of the configuration by
+    /// at most 1e-3 rad: 1e-3 for θ, 1e-3 / max(1, max|φ_j'|) for q_j.
+    fn steps(&self) -> Vec<f64> {
         let m = self.n;
-        let steps: Vec<f64> = (0..n)
+        (0..2 + 2 * m)
             .map(|j| {
                 if j < 2 {
                     return 1e-3;
@@ -449,7 +444,69 @@ impl Arm {
                     .fold(link.tip_slope[i].abs(), f64::max);
                 1e-3 / slope.max(1.0)
             })
-            .collect();
+            .collect()
+    }
+
+    /// The velocity terms h = d/dt(∂T/∂ξ̇) − ∂T/∂ξ at ξ̈ = 0 (Lagrange's equations without the
+    /// M ξ̈ part) from the quadrature's T: ∂T/∂ξ̇_i = [T(ξ̇ + e_i) − T(ξ̇ − e_i)]/2 (exact, T is
+    /// quadratic in the rates); its rate of change along ξ + t ξ̇ and ∂T/∂ξ_i by 4th-order
+    /// central differences with steps that move every angle by ≤ 1e-3 rad ([`Arm::steps`]):
+    /// truncation ~1e-13, round-off ~1e-13 of T per unit rate.
+    pub fn velocity_terms(&self, xi: &[f64], xi_dot: &[f64]) -> Vec<f64> {
+        let n = xi.len();
+        let steps = self.steps();
+        let d4 = |f: &dyn Fn(f64) -> f64, d: f64| {
+            (-f(2.0 * d) + 8.0 * f(d) - 8.0 * f(-d) + f(-2.0 * d)) / (12.0 * d)
+        };
+        let momentum = |x: &[f64], i: usize| {
+            let mut up = xi_dot.to_vec();
+            let mut dn = xi_dot.to_vec();
+            up[i] += 1.0;
+            dn[i] -= 1.0;
+            0.5 * (self.kinetic(x, &up) - self.kinetic(x, &dn))
+        };
+        // Time step: no coordinate moves by more than its step.
+        let tau = steps
+            .iter()
+            .zip(xi_dot)
+            .map(|(s, v)| {
+                if *v == 0.0 {
+                    f64::INFINITY
+                } else {
+                    s / v.abs()
+                }
+            })
+            .fold(f64::INFINITY, f64::min);
+        (0..n)
+            .map(|i| {
+                let along = |t: f64| {
+                    let x: Vec<f64> = xi.iter().zip(xi_dot).map(|(a, v)| a + t * v).collect();
+                    momentum(&x, i)
+                };
+                let pdot = if tau.is_finite() {
+                    d4(&along, tau)
+                } else {
+                    0.0
+                };
+                let shift = |t: f64| {
+                    let mut x = xi.to_vec();
+                    x[i] += t;
+                    self.kinetic(&x, xi_dot)
+                };
+                pdot - d4(&shift, steps[i])
+            })
+            .collect()
+    }
+
+    /// Hessian of the total potential at ξ: Im V(ξ + i h e_i + δ e_j)/h is ∂V/∂ξ_i exactly
+    /// (complex step); its derivative along e_j by the 4th-order central difference with a
+    /// step δ_j that turns every angle of the configuration by at most 1e-3 rad: 1e-3 for θ,
+    /// 1e-3 / max(|φ_j'|) for q_j (so the payload's cos(ψ + u2'(l2)) and the slopes move by
+    /// 1e-3): truncation δ⁴ V⁽⁵⁾/30 ~ 1e-13 of the entries, round-off ~1e-16/1e-3 of the
+    /// gradient.
+    pub fn potential_hessian(&self, xi: &[f64]) -> nalgebra::DMatrix<f64> {
+        let n = xi.len();
+        let steps = self.steps();
         let grad_i = |i: usize, j: usize, t: f64| {
             let z: Vec<C> = (0..n)
                 .map(|k| {
