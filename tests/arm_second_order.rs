@@ -20,7 +20,7 @@ mod kinematics;
 
 use flexarm::model::arm::twolink::TwoLink;
 use flexarm::scenario::Scenario;
-use kinematics::Arm;
+use kinematics::{Arm, Lcg, list};
 use std::f64::consts::PI;
 
 // ---------------------------------------------------------------------------------------
@@ -128,19 +128,6 @@ fn build(s: &Spec, formulation: &str) -> (TwoLink, Arm) {
         foreshortening: true,
     };
     (TwoLink::new(p), arm)
-}
-
-/// Simple 64-bit LCG (Knuth's MMIX constants), fixed seed: uniform in [-1, 1).
-struct Lcg(u64);
-
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
 }
 
 /// A random modal direction: q_ki = l_k r / i, r uniform in [-1, 1), scaled so that the
@@ -376,21 +363,6 @@ fn error_ratios(model: &TwoLink, quad: &Arm, p: &Point, eps0: f64) -> (Vec<f64>,
     (errs, ratios)
 }
 
-/// Numbers for the log: `[a, b, ..]` in exponent or fixed format.
-fn list(v: &[f64], exp: bool) -> String {
-    let items: Vec<String> = v
-        .iter()
-        .map(|x| {
-            if exp {
-                format!("{x:.3e}")
-            } else {
-                format!("{x:.3}")
-            }
-        })
-        .collect();
-    format!("[{}]", items.join(", "))
-}
-
 /// `kinetic_energy = "full"`: T_model − T_quad = O(ε³), ε the largest slope |u'| of the
 /// deflection (and of its rate, per time unit), joint rates up to 2 per time unit, six random
 /// points per arm. At ε = 2e-3, 1e-3, 5e-4, 2.5e-4 the error ratio between ε and ε/2 must be
@@ -570,9 +542,9 @@ fn linearization_stiffness_is_hessian_of_potential() {
 /// the independent kinetic energy, ~1e-13). T_model − T_quad = E = O(ε³) with E carrying
 /// q, q̇ cubically, so h_model − h_quad = d/dt ∂E/∂ξ̇ − ∂E/∂ξ is O(ε³) in the joint rows and
 /// O(ε²) in the modal rows for `full`, O(ε²) and O(ε) for `no-foreshortening` (ε the largest
-/// slope as above, ε = 1.6e-2 .. 2e-3: larger than for T, since the differences' round-off,
-/// ~1e-12 of T, must stay far below the joint rows' ~ε³ error). Asserted from the error ratios between ε and ε/2:
-/// joint rows ≥ 7.2 (full) and in [3.5, 4.6] (no-foreshortening); modal rows in [3.5, 4.6]
+/// slope as above, ε = 1.6e-2 .. 2e-3: larger than for T, since the differences'
+/// round-off, ~1e-12 of T, must stay far below the joint rows' ~ε³ error). Asserted from the
+/// error ratios between ε and ε/2: joint rows ≥ 7.2 (full) and in [3.5, 4.6] (no-foreshortening); modal rows in [3.5, 4.6]
 /// (full) and in [1.7, 2.3] (no-foreshortening); and the full modal rows are at least 10x
 /// closer than the no-foreshortening ones at ε = 2e-3.
 #[test]
@@ -585,7 +557,7 @@ fn velocity_terms_follow_from_the_kinetic_energy() {
         let (full, nofs) = (Eom::new(full), Eom::new(nofs));
         for k in 0..3 {
             let p = Point::random(s, &quad, &mut rng);
-            // Per ε: (joint-row error, modal-row error) for full and no-foreshortening.
+            // Per ε: [joint-row, modal-row] error of full, then of no-foreshortening.
             let mut errs = Vec::new();
             for j in 0..4 {
                 let eps = 1.6e-2 / f64::powi(2.0, j);
@@ -597,19 +569,15 @@ fn velocity_terms_follow_from_the_kinetic_energy() {
                     let d: Vec<f64> = h.iter().zip(&want).map(|(a, b)| a - b).collect();
                     let joint = d[..2].iter().fold(0.0f64, |a, b| a.max(b.abs()));
                     let modal = d[2..].iter().fold(0.0f64, |a, b| a.max(b.abs()));
-                    (joint, modal)
+                    [joint, modal]
                 };
-                let f = norms(full.velocity_terms(&xi, &rate).as_slice());
-                let n = norms(nofs.velocity_terms(&xi, &rate).as_slice());
-                errs.push((f, n));
+                let [fj, fm] = norms(full.velocity_terms(&xi, &rate).as_slice());
+                let [nj, nm] = norms(nofs.velocity_terms(&xi, &rate).as_slice());
+                errs.push([fj, fm, nj, nm]);
             }
-            let ratio = |sel: &dyn Fn(&((f64, f64), (f64, f64))) -> f64| -> Vec<f64> {
-                errs.windows(2).map(|w| sel(&w[0]) / sel(&w[1])).collect()
-            };
-            let fj = ratio(&|e| e.0.0);
-            let fm = ratio(&|e| e.0.1);
-            let nj = ratio(&|e| e.1.0);
-            let nm = ratio(&|e| e.1.1);
+            let ratio =
+                |c: usize| -> Vec<f64> { errs.windows(2).map(|w| w[0][c] / w[1][c]).collect() };
+            let (fj, fm, nj, nm) = (ratio(0), ratio(1), ratio(2), ratio(3));
             eprintln!(
                 "{} point {k}: h error ratios full joint {} modal {}, no-foreshortening joint \
                  {} modal {}; at ε = 2e-3: full {:.2e} / {:.2e}, no-foreshortening {:.2e} / \
@@ -619,10 +587,10 @@ fn velocity_terms_follow_from_the_kinetic_energy() {
                 list(&fm, false),
                 list(&nj, false),
                 list(&nm, false),
-                errs[3].0.0,
-                errs[3].0.1,
-                errs[3].1.0,
-                errs[3].1.1,
+                errs[3][0],
+                errs[3][1],
+                errs[3][2],
+                errs[3][3],
             );
             let check = |r: &[f64], lo: f64, hi: f64, what: &str| {
                 for x in r {
@@ -637,7 +605,7 @@ fn velocity_terms_follow_from_the_kinetic_energy() {
             check(&fm, 3.5, 4.6, "full modal-row");
             check(&nj, 3.5, 4.6, "no-foreshortening joint-row");
             check(&nm, 1.7, 2.3, "no-foreshortening modal-row");
-            assert!(errs[3].1.1 > 10.0 * errs[3].0.1, "{errs:?}");
+            assert!(errs[3][3] > 10.0 * errs[3][1], "{errs:?}");
         }
     }
 }

@@ -533,3 +533,32 @@ impl Arm {
         self.links[0].mass() + self.links[1].mass() + self.joint_mass + self.payload_mass
     }
 }
+
+/// Simple 64-bit LCG (Knuth's MMIX constants), fixed seed: uniform in [-1, 1).
+pub struct Lcg(pub u64);
+
+impl Lcg {
+    /// The next number, uniform in [-1, 1).
+    pub fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+}
+
+/// Numbers for the log: `[a, b, ..]` in exponent or fixed format.
+pub fn list(v: &[f64], exp: bool) -> String {
+    let items: Vec<String> = v
+        .iter()
+        .map(|x| {
+            if exp {
+                format!("{x:.3e}")
+            } else {
+                format!("{x:.3}")
+            }
+        })
+        .collect();
+    format!("[{}]", items.join(", "))
+}
