@@ -11,10 +11,13 @@
 //!   V_quad − V_quad(0) to round-off for any deflection size.
 //! - `potential = "thesis"` (eq. 2.14): the rigid double pendulum's gravity on θ1, ψ plus the
 //!   elastic energy, exactly.
-//! - `kinetic_energy = "full"` is the kinetic energy to second order: with q → εq, q̇ → εq̇
-//!   and joint rates O(1), T_model − T_quad = O(ε³); `"no-foreshortening"` misses the
-//!   −½ψ̇²∫μ s∫u'²-type terms and is off at O(ε²). Both orders are asserted from the ratio of
-//!   the errors at ε and ε/2 (8 and 4).
+//! - `kinetic_energy = "full"` is the exact kinetic energy of the foreshortened kinematics
+//!   (main 9e7a079; the issue asks for second order, T_model − T_quad = O(ε³) with q → εq,
+//!   q̇ → εq̇ and joint rates O(1): exactness is stronger), so T_model = T_quad to round-off
+//!   at any deflection size, and so are the velocity terms h of the equations of motion;
+//!   `"no-foreshortening"` misses the −½ψ̇²∫μ s∫u'²-type terms and is off at O(ε²) (h: O(ε²)
+//!   in the joint rows, O(ε) in the modal rows), asserted from the ratio of the errors at ε
+//!   and ε/2 (4, and 2 for the modal rows of h).
 
 mod kinematics;
 
@@ -363,48 +366,44 @@ fn error_ratios(model: &TwoLink, quad: &Arm, p: &Point, eps0: f64) -> (Vec<f64>,
     (errs, ratios)
 }
 
-/// `kinetic_energy = "full"`: T_model − T_quad = O(ε³), ε the largest slope |u'| of the
-/// deflection (and of its rate, per time unit), joint rates up to 2 per time unit, six random
-/// points per arm. At ε = 2e-3, 1e-3, 5e-4, 2.5e-4 the error ratio between ε and ε/2 must be
-/// 7.2 or more: third order gives 8 (1 + O(ε)), the quartic terms moving it by ~ε (a few
-/// 1e-3 here) and round-off (~1e-15 T against errors ≥ 1e-13 T) by less than 10 %; a
-/// second-order error gives 4. At ε = 1e-3 the error must be below 1e-8 of T: the neglected
-/// terms are cubic in the slopes, the deflections over l and the elastic rates over the joint
-/// rates (each ≤ ε), with coefficients of the size of T, so |error| ≲ K ε³ T with K of order
-/// one; 1e-8 allows K = 10. The no-foreshortening variant at the same points must be second
-/// order (ratio in [3.5, 4.6]) and, at ε = 1e-3, at least 10 times further off than full, so
-/// the test tells the two apart.
+/// `kinetic_energy = "full"` is the kinetic energy of the foreshortened kinematics, exactly:
+/// T_model = T_quad to 1e-11 of T (sums of ~10³ terms of size ≤ T: round-off is ~1e-15) at
+/// six random points per arm (joint rates up to 2 per time unit) and deflections whose
+/// largest slope ε (and slope rate per time unit) is 1e-3 to 1 rad. This is stronger than
+/// the second-order accuracy the issue asks for (an O(ε³) error would show as 1e-9 T at
+/// ε = 1e-3 and as O(T) at ε = 1).
+/// `"no-foreshortening"` at the same points is second order: at ε = 2e-3, 1e-3, 5e-4, 2.5e-4
+/// the error ratio between ε and ε/2 lies in [3.5, 4.6] (4 (1 + O(ε))), and at ε = 1e-3 its
+/// error is above 1e-9 of T, 100 times the tolerance of the full one, so the test tells the
+/// two apart.
 #[test]
-fn full_kinetic_energy_is_second_order_accurate() {
+fn full_kinetic_energy_is_exact_no_foreshortening_second_order() {
     let mut rng = Lcg(0x7a5e_0003);
+    let mut worst: f64 = 0.0;
     for s in &ARMS {
         let (full, quad) = build(s, FULL_T);
         let (nofs, _) = build(s, NO_FS_T);
         for k in 0..6 {
             let p = Point::random(s, &quad, &mut rng);
-            let (ef, rf) = error_ratios(&full, &quad, &p, 2e-3);
-            let (en, rn) = error_ratios(&nofs, &quad, &p, 2e-3);
-            let (e3, t3) = p.error(&full, &quad, 1e-3);
-            let (n3, _) = p.error(&nofs, &quad, 1e-3);
-            eprintln!(
-                "{} point {k}: full errors {} ratios {}; no-foreshortening \
-                 errors {} ratios {}; at ε = 1e-3: full {:.2e}, \
-                 no-foreshortening {:.2e} of T = {t3:.3e}",
-                s.name,
-                list(&ef, true),
-                list(&rf, false),
-                list(&en, true),
-                list(&rn, false),
-                e3 / t3,
-                n3 / t3,
-            );
-            for r in &rf {
+            for eps in [1e-3, 1e-2, 0.1, 0.5, 1.0] {
+                let (e, t) = p.error(&full, &quad, eps);
                 assert!(
-                    *r >= 7.2,
-                    "{} point {k}: full T error ratios {rf:?} (errors {ef:?})",
+                    (e / t).abs() < 1e-11,
+                    "{} point {k} ε = {eps}: full T off by {e:.3e} of T = {t}",
                     s.name
                 );
+                worst = worst.max((e / t).abs());
             }
+            let (en, rn) = error_ratios(&nofs, &quad, &p, 2e-3);
+            let (n3, t3) = p.error(&nofs, &quad, 1e-3);
+            eprintln!(
+                "{} point {k}: no-foreshortening errors {} ratios {}; at ε = 1e-3: {:.2e} of \
+                 T = {t3:.3e}",
+                s.name,
+                list(&en, true),
+                list(&rn, false),
+                n3 / t3,
+            );
             for r in &rn {
                 assert!(
                     (3.5..=4.6).contains(r),
@@ -413,18 +412,13 @@ fn full_kinetic_energy_is_second_order_accurate() {
                 );
             }
             assert!(
-                (e3 / t3).abs() < 1e-8,
-                "{} point {k}: full T error at ε = 1e-3 is {:.3e} of T",
-                s.name,
-                e3 / t3
-            );
-            assert!(
-                n3.abs() > 10.0 * e3.abs(),
-                "{} point {k}: at ε = 1e-3 no-foreshortening {n3:.3e} vs full {e3:.3e}",
+                (n3 / t3).abs() > 1e-9,
+                "{} point {k}: no-foreshortening error at ε = 1e-3 only {n3:.3e}",
                 s.name
             );
         }
     }
+    eprintln!("full kinetic energy vs foreshortened kinematics: worst relative {worst:.2e}");
 }
 
 /// `kinetic_energy = "no-foreshortening"` is the exact kinetic energy of the kinematics
@@ -537,60 +531,73 @@ fn linearization_stiffness_is_hessian_of_potential() {
 // 4. The velocity terms of the equations of motion
 // ---------------------------------------------------------------------------------------
 
-/// `sim::eom::Eom::velocity_terms` (h = Ṁξ̇ − ∂T/∂ξ, with the closed-form foreshortening
-/// terms) against Lagrange's equations applied to the quadrature's T (finite differences of
-/// the independent kinetic energy, ~1e-13). T_model − T_quad = E = O(ε³) with E carrying
-/// q, q̇ cubically, so h_model − h_quad = d/dt ∂E/∂ξ̇ − ∂E/∂ξ is O(ε³) in the joint rows and
-/// O(ε²) in the modal rows for `full`, O(ε²) and O(ε) for `no-foreshortening` (ε the largest
-/// slope as above, ε = 1.6e-2 .. 2e-3: larger than for T, since the differences'
-/// round-off, ~1e-12 of T, must stay far below the joint rows' ~ε³ error). Asserted from the
-/// error ratios between ε and ε/2: joint rows ≥ 7.2 (full) and in [3.5, 4.6] (no-foreshortening); modal rows in [3.5, 4.6]
-/// (full) and in [1.7, 2.3] (no-foreshortening); and the full modal rows are at least 10x
-/// closer than the no-foreshortening ones at ε = 2e-3.
+/// `sim::eom::Eom::velocity_terms` (h = Ṁξ̇ − ∂T/∂ξ) against Lagrange's equations applied
+/// to the quadrature's T (finite differences of the independent kinetic energy, accurate to
+/// ~1e-12 of T per unit rate, [`kinematics::Arm::velocity_terms`]), three random points per
+/// arm. `full`: T is exact, so h must be too: max |h_model − h_quad| < 1e-9 (T + max|h_quad|)
+/// at largest slopes ε = 1e-3 to 0.5 rad. `no-foreshortening`: its T error E = O(ε²) makes
+/// h_model − h_quad = d/dt ∂E/∂ξ̇ − ∂E/∂ξ O(ε²) in the joint rows and O(ε) in the modal rows;
+/// at ε = 1.6e-2 .. 2e-3 (larger than for T so that the differences' round-off stays far
+/// below the errors) the error ratios between ε and ε/2 must lie in [3.5, 4.6] (joint rows)
+/// and [1.7, 2.3] (modal rows).
 #[test]
 fn velocity_terms_follow_from_the_kinetic_energy() {
     use flexarm::sim::eom::Eom;
     let mut rng = Lcg(0x5e1f_0c17);
+    let mut worst: f64 = 0.0;
     for s in &ARMS {
         let (full, quad) = build(s, FULL_T);
         let (nofs, _) = build(s, NO_FS_T);
         let (full, nofs) = (Eom::new(full), Eom::new(nofs));
         for k in 0..3 {
             let p = Point::random(s, &quad, &mut rng);
-            // Per ε: [joint-row, modal-row] error of full, then of no-foreshortening.
-            let mut errs = Vec::new();
-            for j in 0..4 {
-                let eps = 1.6e-2 / f64::powi(2.0, j);
+            let state = |eps: f64| {
                 let xi = xi_of(p.theta, &p.q, eps);
                 let mut rate = p.rate.to_vec();
                 rate.extend(p.q_dot.iter().map(|v| v * eps));
+                (xi, rate)
+            };
+            // [joint-row, modal-row] max error of h against the quadrature's.
+            let rows = |h: &[f64], want: &[f64]| {
+                let d: Vec<f64> = h.iter().zip(want).map(|(a, b)| (a - b).abs()).collect();
+                [
+                    d[..2].iter().fold(0.0f64, |a, b| a.max(*b)),
+                    d[2..].iter().fold(0.0f64, |a, b| a.max(*b)),
+                ]
+            };
+            for eps in [1e-3, 1e-2, 0.1, 0.5] {
+                let (xi, rate) = state(eps);
                 let want = quad.velocity_terms(&xi, &rate);
-                let norms = |h: &[f64]| {
-                    let d: Vec<f64> = h.iter().zip(&want).map(|(a, b)| a - b).collect();
-                    let joint = d[..2].iter().fold(0.0f64, |a, b| a.max(b.abs()));
-                    let modal = d[2..].iter().fold(0.0f64, |a, b| a.max(b.abs()));
-                    [joint, modal]
-                };
-                let [fj, fm] = norms(full.velocity_terms(&xi, &rate).as_slice());
-                let [nj, nm] = norms(nofs.velocity_terms(&xi, &rate).as_slice());
-                errs.push([fj, fm, nj, nm]);
+                let got = full.velocity_terms(&xi, &rate);
+                let scale =
+                    quad.kinetic(&xi, &rate) + want.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+                let [ej, em] = rows(got.as_slice(), &want);
+                let err = ej.max(em) / scale;
+                assert!(
+                    err < 1e-9,
+                    "{} point {k} ε = {eps}: full h off by {err:.3e}\n{got}\n{want:?}",
+                    s.name
+                );
+                worst = worst.max(err);
             }
+            let errs: Vec<[f64; 2]> = (0..4)
+                .map(|j| {
+                    let (xi, rate) = state(1.6e-2 / f64::powi(2.0, j));
+                    let want = quad.velocity_terms(&xi, &rate);
+                    rows(nofs.velocity_terms(&xi, &rate).as_slice(), &want)
+                })
+                .collect();
             let ratio =
                 |c: usize| -> Vec<f64> { errs.windows(2).map(|w| w[0][c] / w[1][c]).collect() };
-            let (fj, fm, nj, nm) = (ratio(0), ratio(1), ratio(2), ratio(3));
+            let (nj, nm) = (ratio(0), ratio(1));
             eprintln!(
-                "{} point {k}: h error ratios full joint {} modal {}, no-foreshortening joint \
-                 {} modal {}; at ε = 2e-3: full {:.2e} / {:.2e}, no-foreshortening {:.2e} / \
-                 {:.2e} (joint / modal rows)",
+                "{} point {k}: no-foreshortening h error ratios joint {} modal {}; at ε = \
+                 2e-3: {:.2e} / {:.2e} (joint / modal rows)",
                 s.name,
-                list(&fj, false),
-                list(&fm, false),
                 list(&nj, false),
                 list(&nm, false),
                 errs[3][0],
                 errs[3][1],
-                errs[3][2],
-                errs[3][3],
             );
             let check = |r: &[f64], lo: f64, hi: f64, what: &str| {
                 for x in r {
@@ -601,11 +608,9 @@ fn velocity_terms_follow_from_the_kinetic_energy() {
                     );
                 }
             };
-            check(&fj, 7.2, f64::INFINITY, "full joint-row");
-            check(&fm, 3.5, 4.6, "full modal-row");
             check(&nj, 3.5, 4.6, "no-foreshortening joint-row");
             check(&nm, 1.7, 2.3, "no-foreshortening modal-row");
-            assert!(errs[3][3] > 10.0 * errs[3][1], "{errs:?}");
         }
     }
+    eprintln!("full h vs Lagrange on the foreshortened kinematics: worst relative {worst:.2e}");
 }
