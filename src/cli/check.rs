@@ -200,5 +200,6 @@ fn input_name(i: &crate::sim::Input) -> &'static str {
         Input::Step { .. } => "step",
         Input::DoubleParabola(_) => "double-parabola",
         Input::Initial(_) => "initial",
+        Input::Prescribed(_) => "prescribed",
     }
 }

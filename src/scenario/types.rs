@@ -4,7 +4,7 @@ pub use crate::design::{AngleFeedback, BaseKind, Method};
 pub use crate::model::arm::{KineticEnergy, ModeRoots};
 use crate::model::beam::taper::Discretization;
 use crate::model::beam::tmm::Boundary;
-pub use crate::sim::{InputKind, Integrator, Joint, Model};
+pub use crate::sim::{InputKind, Integrator, Joint, Model, ProfileKind};
 use crate::units::UnitSystem;
 use serde::{Deserialize, Serialize};
 
@@ -274,13 +274,20 @@ pub struct SimulationSpec {
 pub struct InputSpec {
     /// What drives the arm.
     pub kind: InputKind,
-    /// Which joint (impulse, step; the double parabola drives the elbow).
+    /// Which joint (impulse, step, the driven joint of a prescribed input; the double
+    /// parabola drives the elbow).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub joint: Option<Joint>,
+    /// Prescribed input: the driven joint's profile.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub profile: Option<ProfileKind>,
+    /// Prescribed spin-up: the steady rate Ωs [deg per time unit].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rate: Option<f64>,
     /// Impulse angular momentum, step torque, or final angle [deg].
     #[serde(default, skip_serializing_if = "is_zero")]
     pub magnitude: f64,
-    /// Double parabola: manoeuvre time.
+    /// Double parabola: manoeuvre time; prescribed spin-up: the spin-up time T.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub duration: Option<f64>,
     /// Double parabola: start angle [deg].

@@ -113,6 +113,11 @@ impl EomWork {
     pub fn mass(&self) -> &[f64] {
         &self.m
     }
+
+    /// The mass matrix buffer, writable (a constrained solve factors it in place).
+    pub(crate) fn mass_mut(&mut self) -> &mut [f64] {
+        &mut self.m
+    }
 }
 
 /// Accelerations and the velocity terms at one state.

@@ -1,6 +1,7 @@
 //! Simulation inputs (Maizza-Neto 1974, ch. V and EQSIM's switches): a torque impulse at a
 //! joint (a jump in the rates at t = 0, Δξ̇ = M⁻¹ Q e_joint · magnitude), a step torque, an
-//! initial state, and the double parabola that moves θ2 from a start to a final angle in a
+//! initial state, prescribed joint motion ([`super::prescribed`]), and the double parabola
+//! that moves θ2 from a start to a final angle in a
 //! given time with constant +a then −a acceleration (the reference state x_ref carries the
 //! angle and its rate).
 //!
@@ -24,6 +25,8 @@ pub enum InputKind {
     DoubleParabola,
     /// The arm starts from a given state.
     Initial,
+    /// One joint follows a profile, the other is held ([`super::prescribed`]).
+    Prescribed,
 }
 
 /// A joint of the arm (`simulation.input.joint`).
@@ -104,4 +107,6 @@ pub enum Input {
     DoubleParabola(DoubleParabola),
     /// An absolute initial state, 4N + 4 values [rad, m, rad/s, m/s].
     Initial(Vec<f64>),
+    /// Prescribed joint motion: the torques are the constraints' multipliers.
+    Prescribed(super::prescribed::Prescribed),
 }

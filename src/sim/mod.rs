@@ -13,6 +13,8 @@
 //! - [`inputs`]: impulses, step torques, initial states, the double parabola.
 //! - [`outputs`]: the output columns (tip position, end-point deflection, energy, the
 //!   nonlinear share of the joint forces), settling time and overshoot.
+//! - [`prescribed`]: prescribed joint motion (a profile on one joint, the other held),
+//!   the joint torques as Lagrange multipliers of the constraints.
 //! - [`plan`]: the resolved [`SimPlan`] (model, integrator, times, input) and options.
 //! - [`trajectory`]: how the integrators hand over states (one at a time), work counts.
 //! - [`run`](mod@run): [`simulate`] a scenario (or a [`SimPlan`]) with progress and
@@ -34,6 +36,7 @@ pub mod inputs;
 pub mod linear;
 pub mod outputs;
 pub mod plan;
+pub mod prescribed;
 pub mod rk4;
 pub mod run;
 mod scratch;
@@ -43,6 +46,7 @@ pub use eom::Eom;
 pub use inputs::{DoubleParabola, Input, InputKind, Joint};
 pub use outputs::{Column, SimResult, overshoot, settling_time};
 pub use plan::{Grid, Integrator, Model, SimOptions, SimPlan};
+pub use prescribed::{Prescribed, Profile, ProfileKind};
 pub use run::{Prepared, RowSink, run, run_within, simulate, simulate_within};
 pub use trajectory::SimStats;
 
@@ -93,6 +97,21 @@ pub enum SimError {
         /// Time of the failure.
         t: f64,
     },
+    /// The constraints of a prescribed motion cannot be solved: Qᵀ M⁻¹ Q is singular.
+    #[error(
+        "the prescribed motion's constraint system is singular at t = {t} (Q' M^-1 Q has no \
+         inverse)"
+    )]
+    SingularConstraint {
+        /// Time of the failure.
+        t: f64,
+    },
+    /// A prescribed motion was asked of the linear model.
+    #[error(
+        "a prescribed input (simulation.input.kind = \"prescribed\") needs model = \
+         \"nonlinear\""
+    )]
+    PrescribedNeedsNonlinear,
     /// The state became non-finite.
     #[error(
         "the state diverged (non-finite values) at t = {t}: reduce dt or use dopri5, or check \

@@ -13,7 +13,10 @@
 //!   T + V, or the linear model's quadratic forms about the operating point);
 //! - h1, h2: the velocity (Coriolis/centrifugal) generalized forces on θ1, θ2, the thesis's
 //!   nonlinear components F of eq. 2.36 (Fig. 5.8d), evaluated along the trajectory;
-//! - nonlinear_share = |h_θ| / (|h_θ| + |τ|) (Euclidean norms over the two joints).
+//! - nonlinear_share = |h_θ| / (|h_θ| + |τ|) (Euclidean norms over the two joints);
+//! - tau1, tau2: the torques applied, from the torque law, or with a prescribed input the
+//!   torques the prescribed motion needs (the constraints' Lagrange multipliers,
+//!   [`super::prescribed`]).
 //!
 //! Units: time in the scenario's time unit; angles in degrees and angular rates in degrees
 //! per time unit; lengths, torques and energies in the scenario's units (SI for `si`,
@@ -221,7 +224,8 @@ pub(crate) fn label(plan: &SimPlan) -> String {
 }
 
 /// One output row from the integrated state `s` (absolute, or deviations for the linear
-/// model) at time t, into `row` (cleared first); a value that is not finite is an error
+/// model) at time t, into `row` (cleared first), with the joint torques `tau` when given
+/// (a prescribed run's constraint torques), else those of the torque law; a value that is not finite is an error
 /// naming its column, so no run ever reports NaN or inf.
 #[allow(
     clippy::too_many_arguments,
@@ -232,6 +236,7 @@ pub(crate) fn row_into(
     analysis: &ArmAnalysis,
     plan: &SimPlan,
     control: &Control,
+    tau: Option<[f64; 2]>,
     columns: &[Column],
     t: f64,
     s: &[f64],
@@ -250,7 +255,7 @@ pub(crate) fn row_into(
                 .map(|(i, v)| if i < dof { v + control.op[i] } else { *v }),
         ),
     }
-    let tau = control.torque(&eom.arm, t, x);
+    let tau = tau.unwrap_or_else(|| control.torque(&eom.arm, t, x));
     let (xi, v) = x.split_at(dof);
     let energy = match plan.model {
         Model::Nonlinear => eom.energy(xi, v),

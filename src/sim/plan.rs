@@ -90,7 +90,7 @@ pub struct SimPlan {
 
 impl SimPlan {
     /// The plan with the caller's options applied; the matrix exponential is refused for
-    /// the nonlinear model.
+    /// the nonlinear model, and the linear model for a prescribed input.
     pub fn with_options(&self, options: &SimOptions) -> Result<SimPlan, SimError> {
         let mut p = self.clone();
         if let Some(m) = options.model {
@@ -102,6 +102,9 @@ impl SimPlan {
         p.gravity_feedforward |= options.gravity_feedforward;
         if !p.integrator.supports(p.model) {
             return Err(SimError::ExactNeedsLinear);
+        }
+        if p.model == Model::Linear && matches!(p.input, Input::Prescribed(_)) {
+            return Err(SimError::PrescribedNeedsNonlinear);
         }
         Ok(p)
     }

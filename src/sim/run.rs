@@ -21,6 +21,7 @@ use super::inputs::Input;
 use super::linear;
 use super::outputs::{self, Column, SimResult};
 use super::plan::{Grid, Integrator, Model, SimPlan};
+use super::prescribed::{Constraint, ConstraintWork};
 use super::rk4::{self, Rk4Work};
 use super::trajectory::{Emit, SimStats, report};
 use crate::analysis::ArmAnalysis;
@@ -92,6 +93,8 @@ pub struct Prepared<'a> {
     max_steps: u64,
     eom: Eom,
     control: Control,
+    /// The constraints of a prescribed input (nonlinear model only).
+    constraint: Option<Constraint>,
     start: Vec<f64>,
     columns: Vec<Column>,
 }
@@ -108,6 +111,13 @@ impl<'a> Prepared<'a> {
         if !plan.integrator.supports(plan.model) {
             return Err(SimError::ExactNeedsLinear);
         }
+        let prescribed = match &plan.input {
+            Input::Prescribed(_) if plan.model == Model::Linear => {
+                return Err(SimError::PrescribedNeedsNonlinear);
+            }
+            Input::Prescribed(p) => Some(Constraint::new(*p)),
+            _ => None,
+        };
         let grid = plan.grid(limits)?;
         let eom = Eom::new(analysis.arm.clone());
         let dof = eom.dof();
@@ -159,9 +169,15 @@ impl<'a> Prepared<'a> {
                 }
                 x0.clone_from(x);
             }
+            Input::Prescribed(p) => x0 = Constraint::new(*p).initial_state(&eom),
         }
         if plan.integrator == Integrator::Rk4 {
-            let poles = analysis.closed.as_deref().unwrap_or(&analysis.open);
+            // A prescribed run has no feedback: the open-loop (free-joint) poles bound its
+            // fastest modes.
+            let poles = match (&prescribed, analysis.closed.as_deref()) {
+                (None, Some(closed)) => closed,
+                _ => &analysis.open,
+            };
             rk4::check_stability(plan.dt, poles)?;
         }
         // Nonlinear on absolute states, linear on deviations.
@@ -181,6 +197,7 @@ impl<'a> Prepared<'a> {
             max_steps: limits.get(Limit::Steps),
             eom,
             control,
+            constraint: prescribed,
             start,
             columns,
         })
@@ -220,6 +237,7 @@ impl<'a> Prepared<'a> {
             held: vec![0.0; self.start.len()],
             x: Vec::with_capacity(self.start.len()),
             row: Vec::with_capacity(self.columns.len()),
+            cwork: self.constraint.as_ref().map(|c| c.work(&self.eom)),
             sink,
         };
         let stats = self.integrate(&mut |t, s| keep.offer(t, s), progress, cancel)?;
@@ -271,7 +289,14 @@ impl<'a> Prepared<'a> {
         let ns = 2 * dof;
         let plan = &self.plan;
         let work = std::cell::RefCell::new(eom.work());
+        let cwork = std::cell::RefCell::new(self.constraint.as_ref().map(|c| c.work(eom)));
         let rhs_nl = |t: f64, x: &[f64], dx: &mut [f64]| -> Result<(), SimError> {
+            if let (Some(c), Some(w)) = (&self.constraint, cwork.borrow_mut().as_mut()) {
+                let (pos, vel) = x.split_at(dof);
+                let (dpos, dvel) = dx.split_at_mut(dof);
+                dpos.copy_from_slice(vel);
+                return c.accelerations_into(eom, w, t, pos, vel, dvel).map(|_| ());
+            }
             let tau = control.torque(arm, t, x);
             let (pos, vel) = x.split_at(dof);
             let (dpos, dvel) = dx.split_at_mut(dof);
@@ -331,6 +356,8 @@ struct Decimate<'p, 's, 'r, 'a> {
     held: Vec<f64>,
     x: Vec<f64>,
     row: Vec<f64>,
+    /// The constrained solve's buffers of a prescribed run (its torques are the row's).
+    cwork: Option<ConstraintWork>,
     sink: &'s mut RowSink<'r>,
 }
 
@@ -354,11 +381,16 @@ impl Decimate<'_, '_, '_, '_> {
 
     fn emit(&mut self, t: f64, s: &[f64]) -> Result<(), SimError> {
         let p = self.prepared;
+        let tau = match (&p.constraint, self.cwork.as_mut()) {
+            (Some(c), Some(w)) => Some(c.torques(&p.eom, w, t, s)?),
+            _ => None,
+        };
         outputs::row_into(
             &p.eom,
             p.analysis,
             &p.plan,
             &p.control,
+            tau,
             &p.columns,
             t,
             s,

@@ -12,7 +12,10 @@ use crate::scenario::rules::{
     Check, all_finite, conflict, fail, finite, length, missing, positive,
 };
 use crate::scenario::types::{InputSpec, SimulationSpec};
-use crate::sim::{DoubleParabola, Grid, Input, InputKind, Joint, SimPlan};
+use crate::sim::{
+    DoubleParabola, Grid, Input, InputKind, Joint, Model, Prescribed, Profile, ProfileKind,
+    SimPlan,
+};
 use crate::units::{Dim, UnitSystem};
 
 /// Check `[simulation]` against the arm and build the plan. The run's cost is known here:
@@ -61,6 +64,22 @@ pub fn resolve_sim(
         Some(i) => input(i, arm, units)?,
         None => Input::None,
     };
+    if let Input::Prescribed(_) = input {
+        if model == Model::Linear {
+            return conflict(
+                "simulation.model",
+                "a prescribed input (simulation.input.kind = \"prescribed\") is simulated \
+                 with the nonlinear model only: use model = \"nonlinear\"",
+            );
+        }
+        if torque_limit.is_some() {
+            return conflict(
+                "simulation.torque_limit",
+                "a prescribed motion takes whatever joint torques it needs; remove the \
+                 torque limit (or use another input kind)",
+            );
+        }
+    }
     Ok(SimPlan {
         model,
         integrator,
@@ -80,7 +99,7 @@ fn joint(s: &InputSpec, kind: &str) -> Check<Joint> {
         Some(j) => Ok(j),
         None => missing(
             "simulation.input.joint",
-            format!("an {kind} input needs joint = \"shoulder\" or \"elbow\""),
+            format!("{kind} input needs joint = \"shoulder\" or \"elbow\""),
         ),
     }
 }
@@ -89,23 +108,30 @@ fn joint(s: &InputSpec, kind: &str) -> Check<Joint> {
 fn input(s: &InputSpec, arm: &ArmParams, units: UnitSystem) -> Check<Input> {
     let torque = units.to_internal(Dim::Torque);
     let magnitude = finite("simulation.input.magnitude", s.magnitude)?;
+    if s.kind != InputKind::Prescribed {
+        if s.profile.is_some() {
+            return conflict(
+                "simulation.input.profile",
+                "a profile is only for kind = \"prescribed\"",
+            );
+        }
+        if s.rate.is_some() {
+            return conflict(
+                "simulation.input.rate",
+                "a rate is only for kind = \"prescribed\" with profile = \"spin-up\"",
+            );
+        }
+    }
     Ok(match s.kind {
         InputKind::Impulse => Input::Impulse {
-            joint: joint(s, "impulse")?,
+            joint: joint(s, "an impulse")?,
             magnitude: magnitude * torque,
         },
         InputKind::Step => Input::Step {
-            joint: joint(s, "step")?,
+            joint: joint(s, "a step")?,
             torque: magnitude * torque,
         },
         InputKind::DoubleParabola => {
-            let duration = match s.duration {
-                Some(d) => positive("simulation.input.duration", d)?,
-                None => missing(
-                    "simulation.input.duration",
-                    "the double parabola needs the time of the manoeuvre",
-                )?,
-            };
             if s.joint == Some(Joint::Shoulder) {
                 return fail(
                     "simulation.input.joint",
@@ -115,16 +141,9 @@ fn input(s: &InputSpec, arm: &ArmParams, units: UnitSystem) -> Check<Input> {
                     },
                 );
             }
-            let start = match s.start {
-                Some(a) => finite("simulation.input.start", a)?,
-                None => 0.0,
-            };
-            Input::DoubleParabola(DoubleParabola {
-                start: start.to_radians(),
-                end: magnitude.to_radians(),
-                duration,
-            })
+            Input::DoubleParabola(parabola(s, magnitude)?)
         }
+        InputKind::Prescribed => Input::Prescribed(prescribed(s, arm, magnitude)?),
         InputKind::Initial => {
             let dof = arm.dof();
             let Some(st) = &s.state else {
@@ -148,5 +167,83 @@ fn input(s: &InputSpec, arm: &ArmParams, units: UnitSystem) -> Check<Input> {
                     .collect(),
             )
         }
+    })
+}
+
+/// The double parabola of `[simulation.input]` (elbow input or prescribed profile): start
+/// (default 0) and final angle `magnitude` [deg] → rad, duration > 0 required.
+fn parabola(s: &InputSpec, magnitude: f64) -> Check<DoubleParabola> {
+    let duration = match s.duration {
+        Some(d) => positive("simulation.input.duration", d)?,
+        None => missing(
+            "simulation.input.duration",
+            "the double parabola needs the time of the manoeuvre",
+        )?,
+    };
+    let start = match s.start {
+        Some(a) => finite("simulation.input.start", a)?,
+        None => 0.0,
+    };
+    Ok(DoubleParabola {
+        start: start.to_radians(),
+        end: magnitude.to_radians(),
+        duration,
+    })
+}
+
+/// A prescribed input: the driven joint (required), its profile (required: spin-up with
+/// rate [deg per time unit] and duration > 0, starting from the joint's `arm.theta`; or the
+/// double parabola), the other joint held at its `arm.theta`.
+fn prescribed(s: &InputSpec, arm: &ArmParams, magnitude: f64) -> Check<Prescribed> {
+    let joint = joint(s, "a prescribed")?;
+    let Some(kind) = s.profile else {
+        return missing(
+            "simulation.input.profile",
+            "a prescribed input needs profile = \"spin-up\" or \"double-parabola\"",
+        );
+    };
+    let theta = [arm.theta1, arm.theta2];
+    let profile = match kind {
+        ProfileKind::SpinUp => {
+            let rate = match s.rate {
+                Some(r) => finite("simulation.input.rate", r)?,
+                None => missing(
+                    "simulation.input.rate",
+                    "the spin-up needs its steady rate (degrees per time unit)",
+                )?,
+            };
+            let duration = match s.duration {
+                Some(d) => positive("simulation.input.duration", d)?,
+                None => missing(
+                    "simulation.input.duration",
+                    "the spin-up needs its duration T",
+                )?,
+            };
+            if s.start.is_some() {
+                return conflict(
+                    "simulation.input.start",
+                    "the spin-up starts from the joint's arm.theta1 / arm.theta2; set that",
+                );
+            }
+            Profile::SpinUp {
+                start: theta[joint.index()],
+                rate: rate.to_radians(),
+                duration,
+            }
+        }
+        ProfileKind::DoubleParabola => {
+            if s.rate.is_some() {
+                return conflict(
+                    "simulation.input.rate",
+                    "the double parabola takes start, magnitude and duration, not a rate",
+                );
+            }
+            Profile::DoubleParabola(parabola(s, magnitude)?)
+        }
+    };
+    Ok(Prescribed {
+        joint,
+        profile,
+        held: theta[1 - joint.index()],
     })
 }
