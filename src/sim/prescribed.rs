@@ -181,10 +181,7 @@ impl Constraint {
         let (y0, y1) = yq.split_at(n);
         let s = [[dot(q0, y0), dot(q0, y1)], [dot(q1, y0), dot(q1, y1)]];
         let targets = self.input.targets(t);
-        let r = [
-            targets[0].2 - dot(q0, yf),
-            targets[1].2 - dot(q1, yf),
-        ];
+        let r = [targets[0].2 - dot(q0, yf), targets[1].2 - dot(q1, yf)];
         let det = s[0][0] * s[1][1] - s[0][1] * s[1][0];
         let scale = (s[0][0] * s[1][1]).abs().max((s[0][1] * s[1][0]).abs());
         if !(det.is_finite() && det.abs() > 1e-13 * scale && scale > 0.0) {

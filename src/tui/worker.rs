@@ -122,7 +122,9 @@ pub fn run_job(
                 &mut *progress,
                 cancel,
             )?;
-            let linear = if *overlay {
+            // A prescribed motion has no linear counterpart (the linear model refuses it).
+            let prescribed = matches!(plan.input, crate::sim::Input::Prescribed(_));
+            let linear = if *overlay && !prescribed {
                 let lin = crate::sim::SimOptions {
                     model: Some(crate::sim::Model::Linear),
                     integrator: Some(crate::sim::Integrator::Exact),

@@ -44,7 +44,11 @@ pub struct Foreshortening {
 fn mat_vec(a: &[f64], x: &[f64], n: usize) -> [f64; MAX_MODES] {
     let mut y = [0.0; MAX_MODES];
     for (i, yi) in y.iter_mut().enumerate().take(n) {
-        *yi = a[i * n..(i + 1) * n].iter().zip(x).map(|(p, q)| p * q).sum();
+        *yi = a[i * n..(i + 1) * n]
+            .iter()
+            .zip(x)
+            .map(|(p, q)| p * q)
+            .sum();
     }
     y
 }
@@ -159,11 +163,11 @@ impl Foreshortening {
         out[1] += p2 - dt_dth2;
         for i in 0..n {
             // ṗ_q1 − ∂T_f/∂q1 (the ω2 s2 κ G1 q̇1 parts cancel).
-            out[2 + i] += w2 * k * s2d * st.g[i] + w1 * w1 * st.a[i] + w1 * w2 * st.c2 * k * st.g[i];
+            out[2 + i] +=
+                w2 * k * s2d * st.g[i] + w1 * w1 * st.a[i] + w1 * w2 * st.c2 * k * st.g[i];
             // ṗ_q2 − ∂T_f/∂q2 (the ω1 s2 l1 H2 q̇2 parts cancel).
-            out[2 + n + i] += -w1 * l1 * s2d * st.h[i]
-                + w1 * w2 * st.c2 * l1 * st.h[i]
-                + w2 * w2 * st.b[i];
+            out[2 + n + i] +=
+                -w1 * l1 * s2d * st.h[i] + w1 * w2 * st.c2 * l1 * st.h[i] + w2 * w2 * st.b[i];
         }
     }
 }

@@ -117,7 +117,10 @@ impl TwoLink {
         let m_elbow = p.joint_mass + l2p.mass() + mp;
         let e1 = self.unit(0);
         let psi = &e1 + self.unit(1);
-        let (a1, a2) = (0.5 * l1p.mass() * l1 + m_elbow * l1, 0.5 * l2p.mass() * l2 + mp * l2);
+        let (a1, a2) = (
+            0.5 * l1p.mass() * l1 + m_elbow * l1,
+            0.5 * l2p.mass() * l2 + mp * l2,
+        );
         if p.formulation.potential == Potential::Thesis {
             let zero = DVector::zeros(self.dof());
             return vec![

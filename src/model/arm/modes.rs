@@ -229,7 +229,10 @@ impl SlopeGrams {
                 for (di, m) in d.iter_mut().zip(modes) {
                     *di = m.eval(xp)[1];
                 }
-                let (ww, ws_) = (wq * mu * (length - xp), wq * mu * 0.5 * (length * length - xp * xp));
+                let (ww, ws_) = (
+                    wq * mu * (length - xp),
+                    wq * mu * 0.5 * (length * length - xp * xp),
+                );
                 for i in 0..n {
                     for j in 0..=i {
                         let pij = d[i] * d[j];

@@ -133,8 +133,7 @@ impl TwoLink {
                 amplitude -= half;
                 let nb = q.matrix.nrows();
                 let mut qv = DVector::zeros(n);
-                qv.rows_mut(q.offset, nb)
-                    .copy_from_slice(&v[..nb]);
+                qv.rows_mut(q.offset, nb).copy_from_slice(&v[..nb]);
                 let mut block = h.view_mut((q.offset, q.offset), (nb, nb));
                 block -= &q.matrix * c;
                 h.ger(s, &t.angle_row, &qv, 1.0);

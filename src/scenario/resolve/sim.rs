@@ -13,8 +13,7 @@ use crate::scenario::rules::{
 };
 use crate::scenario::types::{InputSpec, SimulationSpec};
 use crate::sim::{
-    DoubleParabola, Grid, Input, InputKind, Joint, Model, Prescribed, Profile, ProfileKind,
-    SimPlan,
+    DoubleParabola, Grid, Input, InputKind, Joint, Model, Prescribed, Profile, ProfileKind, SimPlan,
 };
 use crate::units::{Dim, UnitSystem};
 
