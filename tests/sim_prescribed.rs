@@ -168,6 +168,7 @@ duration = 2.0
         let w2 = j21 * acc + m * l * (l / 2.0) * th2.sin() * rate * rate;
         worst = worst.max((t1[k] - w1).abs()).max((t2[k] - w2).abs());
     }
+    eprintln!("stiff arm: largest torque error {worst:.3e} of peak {peak:.4}");
     assert!(peak > 0.1, "peak torque {peak}");
     assert!(
         worst < 0.01 * peak,
