@@ -160,6 +160,20 @@ impl Eom {
         xi_dot: &[f64],
         h: &mut [f64],
     ) -> [[f64; BASIS]; BASIS] {
+        let c = self.basis_velocity_terms_into(xi, xi_dot, h);
+        if let Some(f) = &self.arm.foreshortening {
+            f.add_velocity_terms(xi, xi_dot, h);
+        }
+        c
+    }
+
+    /// [`Eom::velocity_terms_into`] without the foreshortening's part (the basis form only).
+    fn basis_velocity_terms_into(
+        &self,
+        xi: &[f64],
+        xi_dot: &[f64],
+        h: &mut [f64],
+    ) -> [[f64; BASIS]; BASIS] {
         match self.arm.params.formulation.kinetic_energy {
             KineticEnergy::Full | KineticEnergy::NoForeshortening => {
                 self.velocity_terms_lanes(&[0, 1, 2, 3, 4, 5, 6], xi, xi_dot, h)
@@ -202,9 +216,6 @@ impl Eom {
                 arm.mass_var_gradient_add(j, -0.5 * g, xi, h);
             }
         }
-        if let Some(f) = &arm.foreshortening {
-            f.add_velocity_terms(xi, xi_dot, h);
-        }
         sink.c
     }
 
@@ -238,10 +249,10 @@ impl Eom {
     ) {
         let n = xi.len();
         let EomWork { h, m } = work;
-        let c = self.velocity_terms_into(xi, xi_dot, h);
+        let c = self.basis_velocity_terms_into(xi, xi_dot, h);
         self.arm.expand_mass(&c, m);
         if let Some(fs) = &self.arm.foreshortening {
-            fs.add_mass(xi, m);
+            fs.add_mass_and_velocity_terms(xi, xi_dot, m, h);
         }
         for i in 0..n {
             f[i] = -h[i] - self.stiffness[i] * xi[i] - self.damping[i] * xi_dot[i];
@@ -380,17 +391,13 @@ mod tests {
     }
 
     /// The in-place Cholesky solve against nalgebra's on the arm's own mass matrix: the same
-    /// factorization, so agreement to 1e-12 relative (M's condition number is ~1e3). The
-    /// modal amplitudes are those of [`state`] over 100: with 8 modes, [`state`]'s own give
-    /// tip slopes of order 1 rad, far outside the second-order model, whose M (nearly singular
-    /// at q = 0 with 8 clamped-free modes: λ_min ≈ 2e-4) is then indefinite.
+    /// factorization, so agreement to 1e-12 relative (M's condition number is ~1e3).
     #[test]
     fn accelerations_match_a_dense_solve() {
         for n in [1, 2, 8] {
             let e = eom(n, true);
             let dof = e.dof();
-            let (mut xi, v) = state(dof);
-            xi.iter_mut().skip(2).for_each(|q| *q *= 0.01);
+            let (xi, v) = state(dof);
             let tau = [0.3, -0.2];
             let a = e.accelerations(&xi, &v, tau).expect("M > 0");
             let m = e.mass_matrix(&xi);
