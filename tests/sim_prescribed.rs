@@ -4,7 +4,8 @@
 //! inverse dynamics written out by hand; Kane, Ryan & Banerjee's (1987) spin-up of a
 //! cantilever (scenarios/kane_spinup.toml): bounded and settling with the foreshortening,
 //! oscillating after the spin-up at the frequency of a Rayleigh-Ritz model of the steadily
-//! rotating beam (written here, with the centrifugal tension), and diverging without the
+//! rotating beam (written here, with the centrifugal tension) and of the model's
+//! linearization about the steady rotation (`held_frequencies`), and diverging without the
 //! foreshortening (spin softening without stiffening, the classic error).
 
 use flexarm::model::arm::twolink::TwoLink;
@@ -249,7 +250,9 @@ fn rotating_beam_frequency(l: f64, ei: f64, mu: f64, omega: f64, n: usize) -> f6
 /// rotating shape (the straight beam: the centrifugal load is axial) with an amplitude
 /// below 5 % of the peak and a mean below 20 % of that amplitude. At Ωs = 10 the
 /// oscillation's frequency (from the zero crossings of u1E over 18-30 s, ~11 periods) agrees
-/// with the Rayleigh-Ritz rotating beam on the same three modes to 1 % (the measurement's
+/// with the Rayleigh-Ritz rotating beam on the same three modes, and with the model's
+/// steady-rotation linearization `TwoLink::held_frequencies` (both joints held), to 1 %
+/// (the measurement's
 /// own error, sampling at dt = 0.05 with linear interpolation of the crossings and a little
 /// second-mode content, is ~1e-3; link 2 adds 1e-4 of link 1's mass).
 #[test]
@@ -300,6 +303,15 @@ fn kane_spin_up_is_bounded_and_stiffened() {
             assert!(
                 (measured - ritz).abs() < 0.01 * ritz,
                 "{measured} vs {ritz}"
+            );
+            // The model's own steady-rotation linearization with both joints held.
+            let held = arm
+                .held_frequencies([0.0, 0.0], [ws, 0.0], [true, true])
+                .unwrap()[0];
+            eprintln!("Ωs = 10: held_frequencies first entry {held:.5}");
+            assert!(
+                (measured - held).abs() < 0.01 * held,
+                "{measured} vs {held}"
             );
             // Stiffened: well above the non-rotating 3.80 rad/s.
             assert!(measured > 1.4 * still);
