@@ -447,16 +447,24 @@ pub fn fields(s: &Scenario) -> Vec<Field> {
             ("kinetic_energy", format!("\"{}\"", f.kinetic_energy.name())),
             ("potential", format!("\"{}\"", f.potential.name())),
         ];
+        out.sort_by_key(|f| f.key.contains('.'));
+        let mut at = out
+            .iter()
+            .rposition(|x| x.key.starts_with("arm.formulation."))
+            .map_or(out.len(), |i| i + 1);
         for (k, value) in effective {
             let key = format!("arm.formulation.{k}");
             if !out.iter().any(|x| x.key == key) {
-                out.push(Field {
+                let field = Field {
                     key,
                     value,
                     unit: "preset".into(),
-                });
+                };
+                out.insert(at, field);
+                at += 1;
             }
         }
+        return out;
     }
     out.sort_by_key(|f| f.key.contains('.'));
     out
