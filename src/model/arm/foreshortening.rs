@@ -46,7 +46,7 @@ impl LinkPoints {
         let n = lm.modes.len();
         let panels = n.div_ceil(2).max(1);
         let (xs, ws) = gauss_legendre(24);
-        let (sub_x, sub_w) = gauss_legendre(16);
+        let (sub_x, sub_w) = gauss_legendre(8);
         let hp = length / panels as f64;
         let mut nodes: Vec<(f64, f64)> = Vec::with_capacity(24 * panels);
         for p in 0..panels {
@@ -61,7 +61,8 @@ impl LinkPoints {
             phi: Vec::with_capacity(nodes.len() * n),
             gram: Vec::with_capacity(nodes.len() * n * n),
         };
-        // H at successive nodes: integrate φ'φ'ᵀ from the previous node (16-point Gauss).
+        // H at successive nodes: integrate φ'φ'ᵀ from the previous node (8-point Gauss on
+        // intervals of at most 1/12 of a panel: degree 15, far below round-off).
         let mut h = vec![0.0; n * n];
         let mut prev = 0.0;
         let mut d = vec![0.0; n];

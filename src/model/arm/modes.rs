@@ -210,12 +210,12 @@ pub struct SlopeGrams {
 
 impl SlopeGrams {
     /// The Gram matrices of the modes of a uniform link of mass per length μ [kg/m], by
-    /// composite Gauss-Legendre quadrature: 8 panels of 24 points integrate the products of
-    /// up to 8-mode slopes (≤ 16 half-waves, degree ≤ 47 per panel in effect) to round-off.
+    /// composite Gauss-Legendre quadrature: ⌈N/2⌉ panels of 24 points integrate the products
+    /// of N-mode slopes (≤ 2N half-waves, at most 4 per panel, degree 47) to round-off.
     pub fn new(modes: &[Mode], length: f64, mu: f64) -> SlopeGrams {
         let n = modes.len();
         let (xs, ws) = gauss_legendre(24);
-        let panels = 8;
+        let panels = n.div_ceil(2).max(1);
         let h = length / panels as f64;
         let mut tip = nalgebra::DMatrix::zeros(n, n);
         let mut weight = nalgebra::DMatrix::zeros(n, n);
