@@ -129,7 +129,7 @@ impl Formulation {
             (
                 "kinetic_energy",
                 match self.kinetic_energy {
-                    KineticEnergy::Full => "2nd order, foreshortening (centrifugal stiffening)",
+                    KineticEnergy::Full => "exact, foreshortening (centrifugal stiffening)",
                     KineticEnergy::Thesis => "eq. 2.23 as printed",
                     KineticEnergy::NoForeshortening => "no foreshortening (spin softening only)",
                 },
@@ -138,7 +138,7 @@ impl Formulation {
                 "potential",
                 match self.potential {
                     Potential::Thesis => "eq. 2.14: gravity on theta1, theta2 only",
-                    Potential::Consistent => "2nd order, foreshortening (tension stiffening)",
+                    Potential::Consistent => "exact, foreshortening (tension stiffening)",
                 },
             ),
         ]
