@@ -47,10 +47,9 @@ impl<const K: usize> MassSink<DualV<K>> for RhsSink<K> {
     }
 }
 
-/// Solve M x = b in place for symmetric positive definite M (column-major n × n, its lower
-/// triangle overwritten by the Cholesky factor L, M = L Lᵀ); false when M is not positive
-/// definite (a pivot ≤ 0 or not finite).
-fn cholesky_solve(m: &mut [f64], n: usize, b: &mut [f64]) -> bool {
+/// Cholesky factor in place (column-major n × n, lower triangle overwritten by L, M = L
+/// Lᵀ); false when M is not positive definite (a pivot ≤ 0 or not finite). Allocates nothing.
+pub(crate) fn cholesky_factor(m: &mut [f64], n: usize) -> bool {
     for j in 0..n {
         let mut d = m[j * n + j];
         for k in 0..j {
@@ -69,7 +68,11 @@ fn cholesky_solve(m: &mut [f64], n: usize, b: &mut [f64]) -> bool {
             m[j * n + i] = s / d;
         }
     }
-    // L y = b, then Lᵀ x = y.
+    true
+}
+
+/// Solve L Lᵀ x = b in place with the factor of [`cholesky_factor`]: L y = b, then Lᵀ x = y.
+pub(crate) fn cholesky_substitute(m: &[f64], n: usize, b: &mut [f64]) {
     for i in 0..n {
         let mut s = b[i];
         for k in 0..i {
@@ -84,6 +87,15 @@ fn cholesky_solve(m: &mut [f64], n: usize, b: &mut [f64]) -> bool {
         }
         b[i] = s / m[i * n + i];
     }
+}
+
+/// Solve M x = b in place for symmetric positive definite M (its lower triangle overwritten by
+/// the Cholesky factor); false when M is not positive definite.
+fn cholesky_solve(m: &mut [f64], n: usize, b: &mut [f64]) -> bool {
+    if !cholesky_factor(m, n) {
+        return false;
+    }
+    cholesky_substitute(m, n, b);
     true
 }
 

@@ -22,7 +22,7 @@
 //! Units: radians, radians per time unit, the arm's torque unit (internal).
 
 use super::SimError;
-use super::eom::{Eom, EomWork};
+use super::eom::{Eom, EomWork, cholesky_factor, cholesky_substitute};
 use super::inputs::{DoubleParabola, Joint};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
@@ -173,7 +173,7 @@ impl Constraint {
             return Err(SimError::SingularMass { t });
         }
         for col in y.chunks_exact_mut(n) {
-            cholesky_solve(m, n, col);
+            cholesky_substitute(m, n, col);
         }
         let (yq, yf) = y.split_at(2 * n);
         let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
@@ -217,48 +217,6 @@ impl Constraint {
     }
 }
 
-/// Cholesky factor in place (column-major n × n, lower triangle overwritten by L, M = L
-/// Lᵀ); false when M is not positive definite (a pivot ≤ 0 or not finite).
-fn cholesky_factor(m: &mut [f64], n: usize) -> bool {
-    for j in 0..n {
-        let mut d = m[j * n + j];
-        for k in 0..j {
-            d -= m[k * n + j] * m[k * n + j];
-        }
-        if !(d > 0.0 && d.is_finite()) {
-            return false;
-        }
-        let d = d.sqrt();
-        m[j * n + j] = d;
-        for i in j + 1..n {
-            let mut s = m[j * n + i];
-            for k in 0..j {
-                s -= m[k * n + i] * m[k * n + j];
-            }
-            m[j * n + i] = s / d;
-        }
-    }
-    true
-}
-
-/// Solve L Lᵀ x = b in place with the factor of [`cholesky_factor`].
-fn cholesky_solve(m: &[f64], n: usize, b: &mut [f64]) {
-    for i in 0..n {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= m[k * n + i] * b[k];
-        }
-        b[i] = s / m[i * n + i];
-    }
-    for i in (0..n).rev() {
-        let mut s = b[i];
-        for k in i + 1..n {
-            s -= m[i * n + k] * b[k];
-        }
-        b[i] = s / m[i * n + i];
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -270,7 +228,7 @@ mod tests {
         let mut m = vec![4.0, 2.0, 2.0, 3.0];
         assert!(cholesky_factor(&mut m, 2));
         let mut b = vec![2.0, 1.0];
-        cholesky_solve(&m, 2, &mut b);
+        cholesky_substitute(&m, 2, &mut b);
         assert!((b[0] - 0.5).abs() < 1e-15 && b[1].abs() < 1e-15, "{b:?}");
         let mut bad = vec![1.0, 2.0, 2.0, 1.0];
         assert!(!cholesky_factor(&mut bad, 2));
