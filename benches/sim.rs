@@ -227,3 +227,45 @@ fn torque(bencher: Bencher, n: usize) {
     let x: Vec<f64> = xi.iter().chain(&xi_dot).copied().collect();
     bencher.bench_local(|| control.torque(&eom.arm, 0.0, black_box(&x)));
 }
+
+/// Example 3 under the consistent preset with the kinetic energy `ke` at `n` modes, unforced.
+fn consistent_eom(n: usize, ke: &str) -> Eom {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/example3.toml");
+    let s = Scenario::load(&path)
+        .and_then(|s| {
+            s.with_sets(&[
+                format!("arm.modes_per_link={n}"),
+                "arm.formulation.preset=consistent".into(),
+                format!("arm.formulation.kinetic_energy={ke}"),
+            ])
+        })
+        .expect("scenario");
+    Eom::new(flexarm::model::arm::twolink::TwoLink::new(
+        s.arm_params().expect("arm"),
+    ))
+}
+
+/// One unforced RHS evaluation (`Eom::accelerations_into`) with the exact foreshortened
+/// kinetic energy (`full`, Kane's method over the links' Gauss points on top of the basis form).
+#[divan::bench(args = [2, 8])]
+fn rhs_full(bencher: Bencher, n: usize) {
+    let eom = consistent_eom(n, "full");
+    let (xi, xi_dot) = state(n);
+    let mut acc = vec![0.0; xi.len()];
+    let mut work = eom.work();
+    bencher.bench_local(|| {
+        assert!(eom.accelerations_into(&mut work, black_box(&xi), &xi_dot, [0.0; 2], &mut acc));
+    });
+}
+
+/// The same without the foreshortening (`no-foreshortening`: the basis form alone).
+#[divan::bench(args = [2, 8])]
+fn rhs_no_foreshortening(bencher: Bencher, n: usize) {
+    let eom = consistent_eom(n, "no-foreshortening");
+    let (xi, xi_dot) = state(n);
+    let mut acc = vec![0.0; xi.len()];
+    let mut work = eom.work();
+    bencher.bench_local(|| {
+        assert!(eom.accelerations_into(&mut work, black_box(&xi), &xi_dot, [0.0; 2], &mut acc));
+    });
+}
