@@ -199,7 +199,10 @@ impl Foreshortening {
                 LinkPoints::new(&links[1], l2p.length, l2p.mass_per_length),
             ],
             tip: [links[0].tip.clone(), links[1].tip.clone()],
-            tip_gram: [flat(&links[0].slopes.tip), flat(&links[1].slopes.tip)],
+            tip_gram: [
+                flat(&links[0].slope_grams().tip),
+                flat(&links[1].slope_grams().tip),
+            ],
             slope2: links[1].slope.clone(),
         }
     }

@@ -151,23 +151,29 @@ impl TwoLink {
             .map(|(nq, t)| nq + mp * t)
             .collect();
         let n = self.n();
+        // The shortening's quadratic forms (only needed, and only computed, with gravity).
+        let (g1, g2) = if p.gravity != 0.0 {
+            (Some(k1.slope_grams()), Some(k2.slope_grams()))
+        } else {
+            (None, None)
+        };
         let mut terms = vec![
             CosTerm {
                 amplitude: a1,
                 angle_row: e1,
                 force_row: self.modal_row(0, &f1),
-                quad: Some(Quad {
+                quad: g1.map(|g| Quad {
                     offset: 2,
-                    matrix: &k1.slopes.weight + &k1.slopes.tip * m_elbow,
+                    matrix: &g.weight + &g.tip * m_elbow,
                 }),
             },
             CosTerm {
                 amplitude: a2,
                 angle_row: psi.clone(),
                 force_row: self.modal_row(1, &f2),
-                quad: Some(Quad {
+                quad: g2.map(|g| Quad {
                     offset: 2 + n,
-                    matrix: &k2.slopes.weight + &k2.slopes.tip * mp,
+                    matrix: &g.weight + &g.tip * mp,
                 }),
             },
         ];

@@ -190,8 +190,6 @@ pub struct LinkModes {
     pub kw: Vec<f64>,
     /// Modal mass ∫ μ φ_i² dx = μ l = m (the thesis's value; exact for the exact roots).
     pub modal_mass: f64,
-    /// The slope Gram matrices of the foreshortening terms (errata 6).
-    pub slopes: SlopeGrams,
 }
 
 /// The three slope Gram matrices of a link (N × N, symmetric), whose quadratic forms are the
@@ -264,9 +262,20 @@ impl LinkModes {
                 .map(|m| ei * length * m.lambda.powi(4))
                 .collect(),
             modal_mass: mu * length,
-            slopes: SlopeGrams::new(&modes, length, mu),
             modes,
         }
+    }
+
+    /// The slope Gram matrices of the foreshortening terms (errata 6), computed on demand
+    /// (only gravity with the consistent potential and the full kinetic energy need them).
+    pub fn slope_grams(&self) -> SlopeGrams {
+        let length = self.modes.first().map_or(0.0, |m| m.length);
+        let mu = if length > 0.0 {
+            self.modal_mass / length
+        } else {
+            0.0
+        };
+        SlopeGrams::new(&self.modes, length, mu)
     }
 
     /// Deflection u(x) = Σ φ_i(x) q_i at a point of the link [m].
@@ -292,6 +301,7 @@ mod tests {
     fn slope_grams_are_converged() {
         let (l, mu) = (0.7, 1.3);
         let lm = LinkModes::new(l, 1.0, mu, 8, ModeRoots::Exact);
+        let grams = lm.slope_grams();
         let fine = |f: &dyn Fn(f64) -> f64| integrate(f, 0.0, l, 64);
         for i in 0..8 {
             for j in 0..8 {
@@ -302,11 +312,7 @@ mod tests {
                     fine(&|x| mu * (l - x) * p(x)),
                     fine(&|x| mu * 0.5 * (l * l - x * x) * p(x)),
                 ];
-                let got = [
-                    lm.slopes.tip[(i, j)],
-                    lm.slopes.weight[(i, j)],
-                    lm.slopes.spin[(i, j)],
-                ];
+                let got = [grams.tip[(i, j)], grams.weight[(i, j)], grams.spin[(i, j)]];
                 let scale = a.lambda * b.lambda * l;
                 for (g, w) in got.iter().zip(want) {
                     assert!((g - w).abs() < 1e-12 * scale, "({i},{j}): {g} vs {w}");
@@ -316,7 +322,7 @@ mod tests {
         // ∫φ'² = φ(l)φ'(l) − ∫φφ'' (φ(0) = 0), and ∫φφ'' by the fine rule: a second route.
         let m = lm.modes[0];
         let by_parts = m.tip() * m.tip_slope() - fine(&|x| m.eval(x)[0] * m.eval(x)[2]);
-        assert!((lm.slopes.tip[(0, 0)] - by_parts).abs() < 1e-12 * m.lambda * m.lambda * l);
+        assert!((grams.tip[(0, 0)] - by_parts).abs() < 1e-12 * m.lambda * m.lambda * l);
     }
 
     #[test]
