@@ -198,36 +198,10 @@ impl TwoLink {
     /// −M⁻¹C]], B = [[0], [M⁻¹ B_q]], K = elastic + gravity Hessian (eq. 2.38-2.40). The
     /// static gravity load is taken as held by the motors, as in the thesis.
     pub fn linearize(&self, theta1: f64, theta2: f64) -> Result<Linear, ModelError> {
-        let n = self.dof();
-        let mut xi = vec![0.0; n];
-        xi[0] = theta1;
-        xi[1] = theta2;
-        let mass = self.mass_matrix(&xi);
-        let stiffness = self.stiffness() + self.gravity_hessian(&xi);
-        let chol = mass
-            .clone()
-            .cholesky()
-            .ok_or(ModelError::SingularMass { size: n, theta2 })?;
-        let mk = chol.solve(&stiffness);
-        let mc = chol.solve(&self.damping());
-        let mb = chol.solve(&self.input_matrix());
-        let mut a = DMatrix::zeros(2 * n, 2 * n);
-        let mut b = DMatrix::zeros(2 * n, 2);
-        for i in 0..n {
-            a[(i, n + i)] = 1.0;
-            for j in 0..n {
-                a[(n + i, j)] = -mk[(i, j)];
-                a[(n + i, n + j)] = -mc[(i, j)];
-            }
-            b[(n + i, 0)] = mb[(i, 0)];
-            b[(n + i, 1)] = mb[(i, 1)];
-        }
-        Ok(Linear {
-            a,
-            b,
-            mass,
-            stiffness,
-        })
+        // At rest the second-order model is M, elastic + gravity Hessian, the modal damping
+        // and Q: one assembly of A and B for both (crate::model::arm::rotating).
+        self.second_order([theta1, theta2], [0.0, 0.0])
+            .state_space(theta2)
     }
 
     /// Linearization at the scenario's operating point: (θ1, θ2) at rest, or about the steady
