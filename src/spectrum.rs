@@ -154,3 +154,94 @@ pub fn pole_table(
     }
     t
 }
+
+/// A spectrum's verdict: every pole strictly in the left half-plane, some on the imaginary
+/// axis (to the tolerance of [`stability`]), or some in the right half-plane.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Stability {
+    /// max Re < −tol: asymptotically stable.
+    Stable,
+    /// |max Re| ≤ tol: poles on the imaginary axis (rigid-body modes, undamped modes).
+    Marginal,
+    /// max Re > tol: at least one pole in the right half-plane.
+    Unstable,
+}
+
+impl Stability {
+    /// "stable", "marginal", "UNSTABLE" (capitals: the word a user must not miss).
+    pub fn word(&self) -> &'static str {
+        match self {
+            Stability::Stable => "stable",
+            Stability::Marginal => "marginal",
+            Stability::Unstable => "UNSTABLE",
+        }
+    }
+}
+
+/// The tolerance on real parts [same unit as the poles] below which a pole counts as on the
+/// imaginary axis: 1e-7 of the largest |λ| (at least 1e-7 · 1). Eigenvalues of a backward
+/// stable solver carry an error ε‖A‖ ≈ 1e-16 ‖A‖ for simple poles, but the double pole of a
+/// rigid-body mode (a 2x2 Jordan block) splits by √(ε‖A‖) ≈ 1e-8 ‖A‖: 1e-7 covers both with a
+/// margin of 10 and is far below any damping a design asks for.
+pub fn axis_tolerance(values: &[C64]) -> f64 {
+    1e-7 * values.iter().map(|z| z.norm()).fold(1.0, f64::max)
+}
+
+/// The verdict on a spectrum ([`Stability`]) with [`axis_tolerance`]; an empty spectrum is
+/// stable, a non-finite pole unstable.
+pub fn stability(values: &[C64]) -> Stability {
+    if values
+        .iter()
+        .any(|z| !z.re.is_finite() || !z.im.is_finite())
+    {
+        return Stability::Unstable;
+    }
+    let tol = axis_tolerance(values);
+    let m = max_re(values);
+    if m > tol {
+        Stability::Unstable
+    } else if m >= -tol {
+        Stability::Marginal
+    } else {
+        Stability::Stable
+    }
+}
+
+/// True when pole `z` of a spectrum with tolerance `tol` ([`axis_tolerance`]) is in the
+/// right half-plane (the poles tables and plots mark it).
+pub fn is_rhp(z: C64, tol: f64) -> bool {
+    z.re > tol || !z.re.is_finite()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn c(re: f64, im: f64) -> C64 {
+        C64::new(re, im)
+    }
+
+    /// A rigid-body mode is a 2x2 Jordan block at 0; an eigen solver returns it split by
+    /// about √(ε‖A‖): still marginal, not unstable. A damped pair is stable, a pole at +1e-3
+    /// of a spectrum of size 100 is unstable (1e-5 of the scale, above the 1e-7 tolerance).
+    #[test]
+    fn the_verdict_tolerates_the_split_of_a_jordan_block_only() {
+        let split = (f64::EPSILON * 100.0).sqrt();
+        let rigid = [
+            c(split, 0.0),
+            c(-split, 0.0),
+            c(-1.0, 100.0),
+            c(-1.0, -100.0),
+        ];
+        assert_eq!(stability(&rigid), Stability::Marginal);
+        let damped = [c(-0.5, 2.0), c(-0.5, -2.0), c(-3.0, 0.0)];
+        assert_eq!(stability(&damped), Stability::Stable);
+        let slow = [c(1e-3, 0.0), c(-1.0, 100.0), c(-1.0, -100.0)];
+        assert_eq!(stability(&slow), Stability::Unstable);
+        assert!(is_rhp(c(1e-3, 0.0), axis_tolerance(&slow)));
+        assert!(!is_rhp(c(split, 0.0), axis_tolerance(&rigid)));
+        assert_eq!(stability(&[c(f64::NAN, 0.0)]), Stability::Unstable);
+        assert_eq!(stability(&[]), Stability::Stable);
+    }
+}

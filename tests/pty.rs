@@ -100,3 +100,69 @@ fn workbench_in_a_pty_draws_takes_keys_and_restores_the_terminal() {
     let text = String::from_utf8_lossy(&bytes);
     assert!(text.contains("\u{1b}[?1049l"));
 }
+
+/// At 80x24, as over SSH: the first screen shows the verdict (stable, with the dominant
+/// poles), and an edit that destabilizes the loop shows UNSTABLE at once, without another
+/// key. The scenario is collocated joint PD on Example 3's arm (passive: stable); setting
+/// the shoulder's angle gain to +16 is positive position feedback (a real RHP pole).
+#[test]
+fn the_verdict_is_on_the_first_screen_and_follows_an_edit() {
+    let pty = native_pty_system();
+    let pair = pty
+        .openpty(PtySize {
+            rows: 24,
+            cols: 80,
+            pixel_width: 0,
+            pixel_height: 0,
+        })
+        .expect("openpty");
+    let mut cmd = CommandBuilder::new(env!("CARGO_BIN_EXE_flexarm"));
+    cmd.cwd(env!("CARGO_MANIFEST_DIR"));
+    cmd.env("TERM", "xterm-256color");
+    cmd.arg("tests/fixtures/edge/workbench_joint_pd.toml");
+    let mut child = pair.slave.spawn_command(cmd).expect("spawn");
+    drop(pair.slave);
+    let parser = Arc::new(Mutex::new(vt100::Parser::new(24, 80, 0)));
+    let mut reader = pair.master.try_clone_reader().expect("reader");
+    let p2 = parser.clone();
+    std::thread::spawn(move || {
+        let mut buf = [0u8; 4096];
+        while let Ok(n) = reader.read(&mut buf) {
+            if n == 0 {
+                break;
+            }
+            p2.lock().unwrap().process(&buf[..n]);
+        }
+    });
+    let mut writer = pair.master.take_writer().expect("writer");
+    assert!(
+        wait_for(&parser, "stable | closed loop", Duration::from_secs(30)),
+        "no verdict on the first screen:\n{}",
+        parser.lock().unwrap().screen().contents()
+    );
+    let first = parser.lock().unwrap().screen().contents();
+    assert!(first.contains("dominant"), "{first}");
+    assert!(first.contains("1 Parameters"), "{first}");
+    writer.write_all(b":set control.gains[0][0] 16\r").unwrap();
+    assert!(
+        wait_for(&parser, "UNSTABLE", Duration::from_secs(10)),
+        "{}",
+        parser.lock().unwrap().screen().contents()
+    );
+    writer.write_all(b"q").unwrap();
+    assert!(wait_for(
+        &parser,
+        "unsaved changes",
+        Duration::from_secs(10)
+    ));
+    writer.write_all(b"d").unwrap();
+    let start = Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s;
+        }
+        assert!(start.elapsed() < Duration::from_secs(10), "did not quit");
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    assert!(status.success());
+}

@@ -171,3 +171,80 @@ fn editing_a_parameter_recomputes_the_poles() {
     key(&mut app, KeyCode::Char('d'));
     assert!(app.quit);
 }
+
+const JOINT_PD: &str = "tests/fixtures/edge/workbench_joint_pd.toml";
+
+/// The verdict strip at 80x24: collocated joint PD on Example 3's arm is stable (a passive
+/// loop), and flipping the shoulder's angle gain (positive position feedback) puts a real
+/// pole in the right half-plane: UNSTABLE, marked `!` without colour, on the Parameters
+/// pane (no key pressed to look at the poles). The dominant poles shown agree with the
+/// library's pole table to the strip's 4 significant digits.
+#[test]
+fn verdict_strip_says_stable_and_unstable_at_80x24() {
+    let mut app = App::open(std::path::Path::new(JOINT_PD)).unwrap();
+    app.color = false;
+    let s = screen(&app, 80, 24);
+    snap("verdict_stable_80x24", &s);
+    let strip: Vec<&str> = s.lines().rev().skip(2).take(2).collect();
+    assert!(strip[1].starts_with("stable | closed loop (gains)"), "{s}");
+    assert!(!s.contains("UNSTABLE"));
+    flexarm::tui::command::execute(&mut app, "set control.gains[0][0] 16").unwrap();
+    let s = screen(&app, 80, 24);
+    snap("verdict_unstable_80x24", &s);
+    assert!(s.contains("! UNSTABLE (1 RHP)"), "{s}");
+    // The right-half-plane pole, from the library's closed-loop table, in the strip.
+    let t = app.closed_table.as_ref().unwrap();
+    let re = t
+        .rows
+        .iter()
+        .filter_map(|r| match r[1] {
+            flexarm::table::Cell::Num(x) => Some(x),
+            _ => None,
+        })
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!(re > 0.0);
+    assert!(
+        s.contains(&format!("!{}", flexarm::tui::verdict::short(re))),
+        "{s}"
+    );
+    assert!(s.contains(&format!("max Re {}", flexarm::tui::verdict::short(re))));
+}
+
+/// A root locus made before an edit says it is stale, naming the key that changed; undoing
+/// the edit makes it current again (the scenario equals the one it came from).
+#[test]
+fn a_result_from_an_earlier_state_is_marked_stale() {
+    use flexarm::tui::app::Pane;
+    let mut app = default_app();
+    let script = "sweep control.omega 2 6 5\npane locus\nset arm.theta2 10\n";
+    flexarm::tui::script::run_script(&mut app, script, "ui", (80, 24), None).unwrap();
+    assert_eq!(app.focus, Pane::RootLocus);
+    let s = screen(&app, 80, 24);
+    snap("stale_locus_80x24", &s);
+    assert!(s.contains("stale: arm.theta2 changed since"), "{s}");
+    key(&mut app, KeyCode::Char('u'));
+    assert!(!screen(&app, 80, 24).contains("stale:"));
+}
+
+/// `--ascii`: every pane, the help and the verdict strip are pure ASCII at 80x24 and 120x40.
+#[test]
+fn ascii_screens_are_pure_ascii() {
+    use flexarm::tui::app::Pane;
+    let mut app = App::open(std::path::Path::new("scenarios/fig5_1.toml")).unwrap();
+    let script = "sweep control.omega 200 1200 6\nsimulate\n";
+    flexarm::tui::script::run_script(&mut app, script, "ui", (80, 24), None).unwrap();
+    let mut beam = App::open(std::path::Path::new("scenarios/girvin_tapb3.toml")).unwrap();
+    for a in [&mut app, &mut beam] {
+        a.ascii = true;
+        for pane in Pane::ALL {
+            let _ = update(a, flexarm::tui::action::Action::FocusPane(pane.index()));
+            for (w, h) in [(80, 24), (120, 40)] {
+                let s = screen(a, w, h);
+                let bad: Vec<char> = s.chars().filter(|c| !c.is_ascii()).collect();
+                assert!(bad.is_empty(), "{pane:?} {w}x{h}: {bad:?}\n{s}");
+            }
+        }
+        key(a, KeyCode::Char('?'));
+        assert!(screen(a, 80, 24).is_ascii());
+    }
+}

@@ -152,6 +152,17 @@ pub struct App {
     pub ascii: bool,
     /// Colours allowed (NO_COLOR unset).
     pub color: bool,
+    /// The headline of the current scenario (stable/UNSTABLE, dominant poles), or `None`
+    /// when its model could not be computed.
+    pub verdict: Option<super::verdict::Verdict>,
+    /// The scenario state each worker-made result came from (indexed by [`Pane::index`]:
+    /// Root locus, Time plots, Arm view, Beam).
+    pub made_from: [Option<super::provenance::Provenance>; Pane::ALL.len()],
+    /// Why a pane's result is stale (indexed by [`Pane::index`]), refreshed after every
+    /// action.
+    pub stale: [Option<String>; Pane::ALL.len()],
+    /// The state the running job started from (stamped on its panes when it finishes).
+    pub running_from: Option<super::provenance::Provenance>,
 }
 
 impl App {
@@ -232,6 +243,10 @@ impl App {
             quit: false,
             ascii: false,
             color: true,
+            verdict: None,
+            made_from: Default::default(),
+            stale: Default::default(),
+            running_from: None,
         };
         let opened = match &app.path {
             Some(p) => format!("open {}", p.display()),
@@ -326,7 +341,11 @@ impl App {
                     self.beam = Some(Err(TuiError::BeamSearching));
                 }
             }
-            Some(_) => self.beam = Some(BeamView::of(&self.scenario)),
+            Some(_) => {
+                // Searched here, now: of the current state by construction.
+                self.beam = Some(BeamView::of(&self.scenario));
+                self.made_from[Pane::Beam.index()] = None;
+            }
         }
         if self.beam.is_some() && self.focus != Pane::Parameters && self.focus != Pane::Log {
             self.focus = Pane::Beam;
@@ -344,6 +363,7 @@ impl App {
         match self.analyse() {
             Ok(()) => Ok(()),
             Err(e) => {
+                self.verdict = None;
                 self.results = Err(e.clone());
                 Err(e)
             }
@@ -352,6 +372,10 @@ impl App {
 
     /// No arm results: every arm view says why.
     fn clear_arm(&mut self, why: TuiError) {
+        self.verdict = match &self.beam {
+            Some(Ok(b)) => Some(super::verdict::Verdict::of_beam(&b.poles, &b.zeros)),
+            _ => None,
+        };
         self.results = Err(why.clone());
         self.open_table = None;
         self.closed_table = None;
@@ -422,8 +446,46 @@ impl App {
                 });
             }
         }
+        self.verdict = Some(super::verdict::Verdict::of_arm(
+            &a,
+            r.control.method().name(),
+            self.scenario.units,
+        ));
         self.results = Ok(a);
         Ok(())
+    }
+
+    /// Where results now come from: this state and file (stamped on a job's panes).
+    pub fn provenance(&self) -> super::provenance::Provenance {
+        super::provenance::Provenance {
+            scenario: self.scenario.clone(),
+            file: self.file_name(),
+        }
+    }
+
+    /// Recompute [`App::stale`] from [`App::made_from`] and the current scenario.
+    pub fn refresh_stale(&mut self) {
+        // A cleared result (a load clears the runs) has no provenance left.
+        let has = |p: Pane| match p {
+            Pane::RootLocus => self.locus.is_some(),
+            Pane::TimePlots | Pane::ArmView => self.sim.is_some(),
+            Pane::Beam => self.beam.is_some(),
+            _ => true,
+        };
+        let gone: Vec<usize> = Pane::ALL
+            .iter()
+            .filter(|p| !has(**p))
+            .map(|p| p.index())
+            .collect();
+        for i in gone {
+            self.made_from[i] = None;
+        }
+        let file = self.file_name();
+        for (i, from) in self.made_from.iter().enumerate() {
+            self.stale[i] = from
+                .as_ref()
+                .and_then(|p| super::provenance::stale_note(p, &self.scenario, &file));
+        }
     }
 
     /// The sensitivity table of the selected pole with the finite-difference check (the

@@ -11,12 +11,15 @@
 
 pub mod action;
 pub mod app;
+pub mod ascii;
 pub mod command;
 pub mod error;
 pub mod pane;
 pub mod panes;
+pub mod provenance;
 pub mod script;
 pub mod update;
+pub mod verdict;
 pub mod view;
 pub mod views;
 pub mod worker;

@@ -14,8 +14,17 @@ use ratatui::widgets::{Clear, Paragraph, Wrap};
 /// Minimum usable size.
 pub const MIN_SIZE: (u16, u16) = (60, 16);
 
-/// Draw the whole screen.
+/// Draw the whole screen: the top bar, the panes, the verdict strip, the status area (an
+/// error wraps onto up to three lines) and the key hints; with `--ascii`, a last pass
+/// leaves only ASCII on the screen.
 pub fn render(app: &App, f: &mut Frame) {
+    draw(app, f);
+    if app.ascii {
+        super::ascii::to_ascii(f.buffer_mut());
+    }
+}
+
+fn draw(app: &App, f: &mut Frame) {
     let area = f.area();
     if area.width < MIN_SIZE.0 || area.height < MIN_SIZE.1 {
         let msg = format!(
@@ -25,26 +34,24 @@ pub fn render(app: &App, f: &mut Frame) {
         f.render_widget(Paragraph::new(msg).wrap(Wrap { trim: true }), area);
         return;
     }
-    let [title, main, status, keys] = Layout::vertical([
+    let width = area.width as usize;
+    let verdict = verdict_lines(app, width);
+    let status_text = status_lines(app, width);
+    let [title, main, strip, status, keys] = Layout::vertical([
         Constraint::Length(1),
         Constraint::Min(0),
-        Constraint::Length(1),
+        Constraint::Length(verdict.len() as u16),
+        Constraint::Length(status_text.len() as u16),
         Constraint::Length(1),
     ])
     .areas(area);
     render_title(app, f, title);
-    if area.width >= 110 && area.height >= 30 {
+    if area.width >= 100 && area.height >= 30 {
         // Parameters and two result panes at once.
         let [left, right] =
             Layout::horizontal([Constraint::Percentage(45), Constraint::Percentage(55)])
                 .areas(main);
-        panes::render(
-            Pane::Parameters,
-            app,
-            f,
-            left,
-            app.focus == Pane::Parameters,
-        );
+        pane(app, f, Pane::Parameters, left);
         let (top_pane, bottom_pane) = match app.focus {
             Pane::Parameters => (Pane::Poles, app.secondary),
             p => (
@@ -67,28 +74,129 @@ pub fn render(app: &App, f: &mut Frame) {
         };
         let [top, bottom] =
             Layout::vertical([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(right);
-        panes::render(top_pane, app, f, top, app.focus == top_pane);
-        panes::render(bottom_pane, app, f, bottom, false);
-    } else if area.width >= 110 {
+        pane(app, f, top_pane, top);
+        pane(app, f, bottom_pane, bottom);
+    } else if area.width >= 100 {
         let [left, right] =
             Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)])
                 .areas(main);
-        panes::render(
-            Pane::Parameters,
-            app,
-            f,
-            left,
-            app.focus == Pane::Parameters,
-        );
+        pane(app, f, Pane::Parameters, left);
         let p = if app.focus == Pane::Parameters {
             Pane::Poles
         } else {
             app.focus
         };
-        panes::render(p, app, f, right, app.focus == p);
+        pane(app, f, p, right);
     } else {
-        panes::render(app.focus, app, f, main, true);
+        pane(app, f, app.focus, main);
     }
+    f.render_widget(Paragraph::new(verdict), strip);
+    f.render_widget(Paragraph::new(status_text), status);
+    f.render_widget(
+        Paragraph::new(fit(&hints(app), area.width as usize))
+            .style(app_style(app, Style::new().fg(Color::DarkGray))),
+        keys,
+    );
+    if app.mode == Mode::Help {
+        render_help(app, f, main);
+    }
+}
+
+/// Draw a pane, and over its top border the note that its result is stale.
+fn pane(app: &App, f: &mut Frame, p: Pane, area: Rect) {
+    panes::render(p, app, f, area, app.focus == p);
+    let Some(note) = &app.stale[p.index()] else {
+        return;
+    };
+    let room = (area.width as usize).saturating_sub(6);
+    let text = format!(" {} ", fit(note, room.saturating_sub(2)));
+    let w = text.chars().count() as u16;
+    if room < 8 || area.height == 0 {
+        return;
+    }
+    let r = Rect {
+        x: area.x + area.width.saturating_sub(w + 2),
+        y: area.y,
+        width: w,
+        height: 1,
+    };
+    let style = app_style(
+        app,
+        Style::new().fg(Color::Yellow).add_modifier(Modifier::BOLD),
+    );
+    f.render_widget(Paragraph::new(Span::styled(text, style)), r);
+}
+
+/// The verdict strip: one line when everything fits, else two (summary, dominant poles);
+/// the stability word coloured (green, yellow, red) and UNSTABLE marked `!` without colour.
+fn verdict_lines(app: &App, width: usize) -> Vec<Line<'static>> {
+    use crate::spectrum::Stability;
+    let Some(v) = &app.verdict else {
+        let why = app.results_error();
+        let text = if why.is_empty() {
+            "no verdict yet".to_string()
+        } else {
+            format!("no verdict: {why}")
+        };
+        return vec![Line::from(fit(&text, width))];
+    };
+    let (summary, poles) = v.phrases();
+    let (color, bold) = match v.stability() {
+        Stability::Stable => (Color::Green, false),
+        Stability::Marginal => (Color::Yellow, false),
+        Stability::Unstable => (Color::Red, true),
+    };
+    let mut head = Style::new().fg(color);
+    if bold {
+        head = head.add_modifier(Modifier::BOLD | Modifier::REVERSED);
+    }
+    let head = app_style(app, head);
+    let sep = " | ";
+    let first = summary.first().cloned().unwrap_or_default();
+    let rest: Vec<&String> = summary.iter().skip(1).collect();
+    let one: String = rest
+        .iter()
+        .map(|s| format!("{sep}{s}"))
+        .chain(
+            (!poles.is_empty())
+                .then(|| format!("{sep}dominant {}", poles.join("  ")))
+                .into_iter(),
+        )
+        .collect();
+    if first.chars().count() + one.chars().count() <= width {
+        return vec![Line::from(vec![Span::styled(first, head), Span::raw(one)])];
+    }
+    // Two lines: the summary phrases that fit, then the poles that fit.
+    let mut line1 = String::new();
+    let room = width.saturating_sub(first.chars().count());
+    for s in rest {
+        let piece = format!("{sep}{s}");
+        if line1.chars().count() + piece.chars().count() > room {
+            break;
+        }
+        line1.push_str(&piece);
+    }
+    let mut line2 = String::from("dominant");
+    for p in &poles {
+        if line2.chars().count() + 2 + p.chars().count() > width {
+            break;
+        }
+        line2.push_str("  ");
+        line2.push_str(p);
+    }
+    let mut out = vec![Line::from(vec![
+        Span::styled(fit(&first, width), head),
+        Span::raw(line1),
+    ])];
+    if !poles.is_empty() {
+        out.push(Line::from(line2));
+    }
+    out
+}
+
+/// The status area: the command bar, the question, or the last message; a long message
+/// wraps onto up to three lines, and one longer still ends by pointing at the Log.
+fn status_lines(app: &App, width: usize) -> Vec<Line<'static>> {
     let (line, style) = match &app.mode {
         Mode::Command { buffer } => (format!(":{buffer}_"), Style::new()),
         // The unsaved-changes question stands out until it is answered.
@@ -105,18 +213,63 @@ pub fn render(app: &App, f: &mut Frame) {
         ),
         _ => (app.status.clone(), Style::new()),
     };
-    f.render_widget(
-        Paragraph::new(Span::styled(fit(&line, area.width as usize), style)),
-        status,
-    );
-    f.render_widget(
-        Paragraph::new(fit(&hints(app), area.width as usize))
-            .style(app_style(app, Style::new().fg(Color::DarkGray))),
-        keys,
-    );
-    if app.mode == Mode::Help {
-        render_help(app, f, main);
+    if matches!(app.mode, Mode::Command { .. }) {
+        // The command bar is one line (its text scrolls, it does not wrap).
+        return vec![Line::from(Span::styled(fit(&line, width), style))];
     }
+    let mut lines = wrap(&line, width);
+    if lines.len() > 3 {
+        lines.truncate(3);
+        let tail = " (whole in the Log: 0)";
+        let keep = width.saturating_sub(tail.chars().count());
+        let last = fit(&lines[2], keep);
+        lines[2] = format!("{last}{tail}");
+    }
+    lines
+        .into_iter()
+        .map(|l| Line::from(Span::styled(l, style)))
+        .collect()
+}
+
+/// Greedy word wrap to `width` columns (a word longer than a line is split); at least one
+/// (possibly empty) line.
+pub fn wrap(text: &str, width: usize) -> Vec<String> {
+    let width = width.max(1);
+    let mut out = vec![String::new()];
+    for word in text.split(' ') {
+        let mut word: Vec<char> = word.chars().collect();
+        loop {
+            let cur = out.last().map_or(0, |l| l.chars().count());
+            let need = if cur == 0 { 0 } else { 1 };
+            if cur + need + word.len() <= width {
+                if let Some(l) = out.last_mut() {
+                    if need == 1 {
+                        l.push(' ');
+                    }
+                    l.extend(word.iter());
+                }
+                break;
+            }
+            if cur > 0 {
+                out.push(String::new());
+                continue;
+            }
+            // A word longer than a whole line: split it.
+            let rest = word.split_off(width.min(word.len()));
+            if let Some(l) = out.last_mut() {
+                l.extend(word.iter());
+            }
+            out.push(String::new());
+            word = rest;
+            if word.is_empty() {
+                break;
+            }
+        }
+    }
+    if out.len() > 1 && out.last().is_some_and(|l| l.is_empty()) {
+        out.pop();
+    }
+    out
 }
 
 fn render_title(app: &App, f: &mut Frame, area: Rect) {
@@ -125,8 +278,9 @@ fn render_title(app: &App, f: &mut Frame, area: Rect) {
         Ok(a) => crate::analysis::formulation_label(&a.params),
         Err(_) => String::new(),
     };
+    let width = area.width as usize;
     // Wide screens name every pane; narrow ones number them and name only the focused one.
-    let wide = area.width >= 150;
+    let wide = width >= 150;
     let tabs: String = Pane::ALL
         .iter()
         .enumerate()
@@ -142,15 +296,29 @@ fn render_title(app: &App, f: &mut Frame, area: Rect) {
         })
         .collect();
     let dirty = if app.dirty() { " *modified" } else { "" };
-    let left = format!("flexarm {tabs}");
-    let kind = if formulation.is_empty() {
-        String::new()
-    } else {
-        format!(", {formulation}")
+    let left = format!("flexarm {tabs}{dirty}");
+    // What is cut first: the scenario name (down to 12 characters), then the formulation,
+    // then the unit system; the tabs and *modified always stay.
+    let units = s.units.name();
+    let mut pieces = vec![units.to_string()];
+    if !formulation.is_empty() {
+        pieces.push(formulation);
+    }
+    let used = left.chars().count();
+    let text = loop {
+        let info = pieces.join(", ");
+        let fixed = used + 3 + info.chars().count() + 3;
+        if fixed + s.name.chars().count().min(12) <= width || pieces.len() <= 1 {
+            let room = width.saturating_sub(fixed);
+            let name = fit(&s.name, room);
+            break if name.is_empty() {
+                fit(&format!("{left} | {info}"), width.max(used))
+            } else {
+                format!("{left} | {info} | {name}")
+            };
+        }
+        pieces.pop();
     };
-    let right = format!("{}{kind}{dirty} | {}", s.units.name(), s.name);
-    let room = (area.width as usize).saturating_sub(left.chars().count() + 3);
-    let text = format!("{left} | {}", fit(&right, room));
     f.render_widget(
         Paragraph::new(text).style(app_style(app, Style::new().add_modifier(Modifier::BOLD))),
         area,
@@ -195,4 +363,28 @@ fn render_help(app: &App, f: &mut Frame, area: Rect) {
         Paragraph::new(lines).block(block(app, "Help (Esc closes)".into(), true)),
         r,
     );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::wrap;
+
+    /// Wrapping keeps every word (joined back it is the text), no line is wider than the
+    /// width, and a word longer than a line is split, not lost.
+    #[test]
+    fn wrap_keeps_every_word_within_the_width() {
+        let text = "error: arm.links[1].youngs_modulus: give either ei + mass_per_length or \
+                    youngs_modulus + density + diameters, not both";
+        for w in [1, 7, 20, 33, 80, 200] {
+            let lines = wrap(text, w);
+            assert!(
+                lines.iter().all(|l| l.chars().count() <= w),
+                "{w}: {lines:?}"
+            );
+            let joined: String = lines.concat().split_whitespace().collect();
+            let want: String = text.split_whitespace().collect();
+            assert_eq!(joined, want, "{w}");
+        }
+        assert_eq!(wrap("", 10), vec![String::new()]);
+    }
 }

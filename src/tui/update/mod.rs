@@ -8,10 +8,10 @@ mod jobs;
 mod navigate;
 
 use super::action::Action;
-use super::app::{App, Mode};
+use super::app::{App, Mode, Pane};
 use super::command::{self, Outcome};
 use super::error::TuiError;
-use super::worker::Job;
+use super::worker::{Job, JobOutput};
 
 /// What the caller must do after an update.
 #[derive(Debug, Clone, PartialEq)]
@@ -29,15 +29,40 @@ pub enum Effect {
 /// Apply an action.
 pub fn update(app: &mut App, action: Action) -> Effect {
     let effect = apply(app, action);
-    if effect == Effect::None && app.beam_pending && app.busy.is_none() {
+    let effect = if effect == Effect::None && app.beam_pending && app.busy.is_none() {
         app.beam_pending = false;
         let job = Job::Beam {
             scenario: app.scenario.clone(),
         };
         app.busy = Some((job.label(), 0.0));
-        return Effect::Start(Box::new(job));
+        Effect::Start(Box::new(job))
+    } else {
+        effect
+    };
+    if let Effect::Start(_) = &effect {
+        app.running_from = Some(app.provenance());
     }
+    if app.scenario.arm.is_none() {
+        app.verdict = match &app.beam {
+            Some(Ok(b)) => Some(super::verdict::Verdict::of_beam(&b.poles, &b.zeros)),
+            _ => None,
+        };
+    }
+    app.refresh_stale();
     effect
+}
+
+/// The panes a finished job's output fills, and the state it was computed from.
+fn stamp(app: &mut App, output: &JobOutput) {
+    let from = app.running_from.take().unwrap_or_else(|| app.provenance());
+    let panes: &[Pane] = match output {
+        JobOutput::Sweep { .. } => &[Pane::RootLocus],
+        JobOutput::Simulate(_) => &[Pane::TimePlots, Pane::ArmView],
+        JobOutput::Beam(_) => &[Pane::Beam],
+    };
+    for p in panes {
+        app.made_from[p.index()] = Some(from.clone());
+    }
 }
 
 fn apply(app: &mut App, action: Action) -> Effect {
@@ -67,7 +92,14 @@ fn apply(app: &mut App, action: Action) -> Effect {
         Action::Redo => return run(app, "redo"),
         Action::Save => return run(app, "save"),
         Action::JobProgress(f) => jobs::progress(app, f),
-        Action::JobDone(result) => jobs::done(app, result),
+        Action::JobDone(result) => {
+            if let Ok(output) = &result {
+                stamp(app, output);
+            } else {
+                app.running_from = None;
+            }
+            jobs::done(app, result)
+        }
         Action::Zoom(factor) => navigate::zoom(app, factor),
     }
     Effect::None
