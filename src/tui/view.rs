@@ -157,11 +157,7 @@ fn verdict_lines(app: &App, width: usize) -> Vec<Line<'static>> {
     let one: String = rest
         .iter()
         .map(|s| format!("{sep}{s}"))
-        .chain(
-            (!poles.is_empty())
-                .then(|| format!("{sep}dominant {}", poles.join("  ")))
-                .into_iter(),
-        )
+        .chain((!poles.is_empty()).then(|| format!("{sep}dominant {}", poles.join("  "))))
         .collect();
     if first.chars().count() + one.chars().count() <= width {
         return vec![Line::from(vec![Span::styled(first, head), Span::raw(one)])];
