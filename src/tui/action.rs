@@ -63,6 +63,11 @@ pub enum Action {
     JobProgress(f64),
     /// A job finished.
     JobDone(Result<super::worker::JobOutput, super::error::TuiError>),
+    // Tables: jump to the first / last row.
+    /// Select the first row (g, Home).
+    First,
+    /// Select the last row (G, End).
+    Last,
 }
 
 /// (keys, what they do) as shown in the help overlay, in order.
@@ -78,6 +83,7 @@ pub const KEYS: &[(&str, &str)] = &[
         "Params Poles Gains Sensitiv. Controllab. Locus Plots Arm Beam Log",
     ),
     ("Up Down / k j", "move the selection (PgUp PgDn: by a page)"),
+    ("g G / Home End", "first / last row"),
     (
         "Left Right / h l",
         "pole (Sensitivity), scroll (Time plots), scrub (Arm)",
@@ -141,6 +147,9 @@ pub fn map_key(app: &App, key: KeyEvent) -> Option<Action> {
             KeyCode::Right | KeyCode::Char('l') => Some(Action::Right),
             KeyCode::PageUp => Some(Action::PageUp),
             KeyCode::PageDown => Some(Action::PageDown),
+            // Tables: first / last row.
+            KeyCode::Char('g') | KeyCode::Home => Some(Action::First),
+            KeyCode::Char('G') | KeyCode::End => Some(Action::Last),
             KeyCode::Enter => Some(Action::Enter),
             KeyCode::Esc => Some(Action::Cancel),
             KeyCode::Char('o') => Some(Action::ToggleLoop),

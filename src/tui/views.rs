@@ -128,7 +128,13 @@ impl LocusView {
     /// The views of a finished sweep.
     pub fn new(of: report::Of, key: String, points: Vec<SweepPoint>) -> LocusView {
         let table = report::locus_table(of, &key, &points);
-        let by_value = by_value(&table);
+        // Units of the pane's columns (tables area): the key's and the poles'.
+        let pole_unit = if of.units == UnitSystem::Nondimensional {
+            "w_d"
+        } else {
+            "rad/s"
+        };
+        let by_value = by_value(&table, crate::units::unit_of(&key, of.units), pole_unit);
         LocusView {
             key,
             points,
@@ -138,17 +144,18 @@ impl LocusView {
     }
 }
 
-/// A locus table with one row per point: the first two dominant poles side by side.
-pub fn by_value(t: &Table) -> Table {
+/// A locus table with one row per point: the first two dominant poles side by side, in
+/// the units given (the varied key's, the poles').
+pub fn by_value(t: &Table, value_unit: &str, pole_unit: &str) -> Table {
     let mut w = Table::new(
         t.title.clone(),
         &[
-            ("value", ""),
-            ("pole1_re", ""),
-            ("pole1_im", ""),
-            ("pole2_re", ""),
-            ("pole2_im", ""),
-            ("max_re", ""),
+            ("value", value_unit),
+            ("pole1_re", pole_unit),
+            ("pole1_im", pole_unit),
+            ("pole2_re", pole_unit),
+            ("pole2_im", pole_unit),
+            ("max_re", pole_unit),
         ],
     );
     let col = |n: &str| t.column(n).unwrap_or(0);

@@ -2,21 +2,48 @@
 //! in the scenario's units; zero rows are the unused feedbacks. It draws the gains table
 //! ([`crate::report::gains_table`], inputs as rows) transposed: states down the screen.
 
-use super::chrome::{app_style, block};
+use super::chrome::notice;
+use super::table_layout::{Col, Kind};
+use super::table_view::{Spec, render_spec};
+use crate::table::{Cell, Table};
 use crate::tui::app::{App, Pane};
 use ratatui::Frame;
-use ratatui::layout::{Constraint, Rect};
-use ratatui::style::{Modifier, Style};
-use ratatui::widgets::{Cell, Paragraph, Row, Table, TableState};
+use ratatui::layout::Rect;
+
+/// The gains table with states as rows: state, gain names, shoulder and elbow gains.
+pub fn transposed(t: &Table) -> Table {
+    let mut out = Table::new(
+        t.title.clone(),
+        &[
+            ("state", ""),
+            ("gains", ""),
+            ("shoulder", ""),
+            ("elbow", ""),
+        ],
+    );
+    let gain = |i: usize, j: usize| {
+        t.rows
+            .get(i)
+            .and_then(|r| r.get(j + 1))
+            .cloned()
+            .unwrap_or(Cell::Empty)
+    };
+    for (j, state) in t.columns.iter().skip(1).enumerate() {
+        out.rows.push(vec![
+            Cell::Text(state.name.clone()),
+            Cell::Text(format!("k1{0} / k2{0}", j + 1)),
+            gain(0, j),
+            gain(1, j),
+        ]);
+    }
+    out
+}
 
 /// Draw the gain matrix.
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     let Some(t) = &app.gains_table else {
         let msg = app.results_error();
-        f.render_widget(
-            Paragraph::new(msg).block(block(app, "3 Gains".into(), focused)),
-            area,
-        );
+        notice(app, f, area, "3 Gains", focused, msg);
         return;
     };
     let method = t
@@ -33,54 +60,15 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
             .unwrap_or_default(),
         Err(_) => String::new(),
     };
-    // Column j + 1 of the table is state j; row 0 the shoulder's gains, row 1 the elbow's.
-    let gain = |i: usize, j: usize| {
-        t.rows
-            .get(i)
-            .and_then(|r| r.get(j + 1))
-            .map(|c| c.display())
-            .unwrap_or_default()
+    let cols = vec![
+        Col::new(0, "state", Kind::Text).fixed(),
+        Col::new(1, "gains", Kind::Text).fixed().shrink(2),
+        Col::new(2, "shoulder", Kind::Number),
+        Col::new(3, "elbow", Kind::Number),
+    ];
+    let spec = Spec {
+        selected: Some(app.selected(Pane::Gains)),
+        ..Spec::new(format!("3 Gains - {method}, u = K x{verified}"), cols)
     };
-    let rows: Vec<Row> = t
-        .columns
-        .iter()
-        .skip(1)
-        .enumerate()
-        .map(|(j, state)| {
-            let k = format!("k1{0} / k2{0}", j + 1);
-            Row::new(vec![
-                Cell::from(state.name.clone()),
-                Cell::from(format!("{k:<13}")),
-                Cell::from(format!("{:>13}", gain(0, j))),
-                Cell::from(format!("{:>13}", gain(1, j))),
-            ])
-        })
-        .collect();
-    let table = Table::new(
-        rows,
-        [
-            Constraint::Length(12),
-            Constraint::Length(13),
-            Constraint::Length(13),
-            Constraint::Length(13),
-        ],
-    )
-    .header(
-        Row::new(vec!["state", "gains", "    shoulder", "       elbow"])
-            .style(Style::new().add_modifier(Modifier::BOLD)),
-    )
-    .block(block(
-        app,
-        format!("3 Gains - {method}, u = K x{verified}"),
-        focused,
-    ))
-    .row_highlight_style(app_style(
-        app,
-        Style::new().add_modifier(Modifier::REVERSED),
-    ));
-    let mut state = TableState::default();
-    if focused {
-        state.select(Some(app.selected(Pane::Gains)));
-    }
-    f.render_stateful_widget(table, area, &mut state);
+    render_spec(app, f, area, focused, &transposed(t), spec);
 }

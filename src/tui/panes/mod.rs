@@ -11,6 +11,7 @@ pub mod log;
 pub mod params;
 pub mod poles;
 pub mod sensitivity;
+pub mod table_layout;
 pub mod table_view;
 pub mod timeplot;
 

@@ -1,63 +1,44 @@
 //! Parameters pane: every scenario value with its key path and unit; Enter edits in place.
+//! The key column is as wide as the longest key that fits (longer keys shortened from the
+//! left, so `…[0].mass_per_length` keeps its end), values are not cut when they fit (long
+//! numbers take an exponent rather than lose digits), units in their own column.
 
-use super::chrome::{app_style, block};
-use crate::tui::app::{App, Mode};
+use super::table_layout::{Col, Kind};
+use super::table_view::{Spec, render_spec};
+use crate::tui::app::{App, Mode, Pane};
 use ratatui::Frame;
-use ratatui::layout::{Constraint, Rect};
-use ratatui::style::{Modifier, Style};
-use ratatui::widgets::{Cell, Row, Table, TableState};
+use ratatui::layout::Rect;
+use ratatui::text::Line;
+
+/// The in-place editor's cell: what is drawn in the value column of the edited row.
+pub fn edit_cell(mode: &Mode) -> Option<Line<'static>> {
+    match mode {
+        Mode::Editing { buffer } => Some(Line::from(format!("{buffer}_"))),
+        _ => None,
+    }
+}
 
 /// Draw the parameter list.
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
-    let key_w = app
-        .fields
-        .iter()
-        .map(|x| x.key.len())
-        .max()
-        .unwrap_or(10)
-        .min(30) as u16;
-    let unit_w = 7u16;
-    let value_w = (area.width as usize).saturating_sub(key_w as usize + unit_w as usize + 4);
-    let rows: Vec<Row> = app
-        .fields
-        .iter()
-        .enumerate()
-        .map(|(i, fld)| {
-            let value = match (
-                &app.mode,
-                i == app.selected(crate::tui::app::Pane::Parameters),
-            ) {
-                (Mode::Editing { buffer }, true) => format!("{buffer}_"),
-                _ => super::chrome::fit(&fld.value, value_w),
-            };
-            Row::new(vec![
-                Cell::from(fld.key.clone()),
-                Cell::from(value),
-                Cell::from(fld.unit.clone()),
-            ])
-        })
-        .collect();
+    let Some(t) = app.table(Pane::Parameters) else {
+        return;
+    };
     let title = match &app.path {
         Some(p) => format!("1 Parameters - {}", p.display()),
         None => "1 Parameters - embedded default".into(),
     };
-    let table = Table::new(
-        rows,
-        [
-            Constraint::Length(key_w),
-            Constraint::Min(8),
-            Constraint::Length(unit_w),
-        ],
-    )
-    .header(Row::new(vec!["key", "value", "unit"]).style(Style::new().add_modifier(Modifier::BOLD)))
-    .block(block(app, title, focused))
-    .row_highlight_style(app_style(
-        app,
-        Style::new().add_modifier(Modifier::REVERSED),
-    ));
-    let mut state = TableState::default();
-    if focused {
-        state.select(Some(app.selected(crate::tui::app::Pane::Parameters)));
-    }
-    f.render_stateful_widget(table, area, &mut state);
+    // Values give up width first (down to 10 characters or a 4-digit number), then keys
+    // (down to 12), units last.
+    let cols = vec![
+        Col::new(0, "key", Kind::Key).shrink(1).fixed(),
+        Col::new(1, "value", Kind::Value).shrink(2),
+        Col::new(2, "unit", Kind::Text).shrink(0).fixed(),
+    ];
+    let sel = app.selected(Pane::Parameters);
+    let spec = Spec {
+        selected: Some(sel),
+        edit: edit_cell(&app.mode).map(|line| (sel, 1, line)),
+        ..Spec::new(title, cols)
+    };
+    render_spec(app, f, area, focused, &t, spec);
 }

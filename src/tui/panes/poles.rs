@@ -1,12 +1,45 @@
-//! Poles pane: the open- or closed-loop pole table (index, Re, Im, |λ|, ζ), dominant
-//! poles marked with *, the formulation in the title.
+//! Poles pane: the open- or closed-loop pole table (index, Re, Im, ω = |λ|, ζ), dominant
+//! poles marked with *, right-half-plane poles red and marked `!`, the formulation in the
+//! title, units in the headers (rad/s, or w_d in nondimensional scenarios).
 
-use super::chrome::{app_style, block, notice};
-use crate::tui::app::App;
+use super::chrome::notice;
+use super::table_layout::{Col, Kind};
+use super::table_view::{Spec, re_positive, render_spec};
+use crate::table::{Cell, Table};
+use crate::tui::app::{App, Pane};
 use ratatui::Frame;
-use ratatui::layout::{Constraint, Rect};
-use ratatui::style::{Modifier, Style};
-use ratatui::widgets::{Cell, Row, Table, TableState};
+use ratatui::layout::Rect;
+
+/// The pane's columns of a pole table ([`crate::spectrum::pole_table`]): units from the
+/// table, ζ with 3 decimals, ω with one count of decimals per column.
+pub fn pole_cols(t: &Table, ascii: bool) -> Vec<Col> {
+    let unit = t.columns.get(1).map(|c| c.unit.as_str()).unwrap_or("");
+    let with = |name: &str| {
+        if unit.is_empty() {
+            name.to_string()
+        } else {
+            format!("{name} [{unit}]")
+        }
+    };
+    let (omega, zeta) = if ascii {
+        ("omega", "zeta")
+    } else {
+        ("ω", "ζ")
+    };
+    vec![
+        Col::new(0, "#", Kind::Number).fixed(),
+        Col::new(1, with("Re"), Kind::Number).short("Re"),
+        Col::new(2, with("Im"), Kind::Number).short("Im"),
+        Col::new(3, with(omega), Kind::Aligned).short(omega),
+        Col::new(4, zeta, Kind::Decimals(3)),
+        Col::new(5, "dom", Kind::Text).fixed().shrink(0),
+    ]
+}
+
+/// A pole-table row with Re > 0.
+pub fn unstable_pole(row: &[Cell]) -> bool {
+    re_positive(row.get(1))
+}
 
 /// Draw the pole table, or why there is none.
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
@@ -15,60 +48,15 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         notice(app, f, area, "2 Poles", focused, msg);
         return;
     };
-    let widths = [
-        Constraint::Length(5),
-        Constraint::Length(12),
-        Constraint::Length(12),
-        Constraint::Length(12),
-        Constraint::Length(9),
-        Constraint::Length(3),
-    ];
-    let header = Row::new(vec!["#", "Re", "Im", "|lambda|", "zeta", "dom"])
-        .style(Style::new().add_modifier(Modifier::BOLD));
-    let rows: Vec<Row> = t
-        .rows
-        .iter()
-        .map(|r| {
-            let cells: Vec<Cell> = r
-                .iter()
-                .enumerate()
-                .map(|(j, c)| {
-                    let s = c.display();
-                    let s = if j == 4 && s != "-" {
-                        s.chars().take(8).collect()
-                    } else {
-                        s
-                    };
-                    Cell::from(format!(
-                        "{s:>w$}",
-                        w = if j == 0 {
-                            4
-                        } else if j == 5 {
-                            2
-                        } else {
-                            11
-                        }
-                    ))
-                })
-                .collect();
-            Row::new(cells)
-        })
-        .collect();
     let formulation = match &app.results {
         Ok(a) => crate::analysis::formulation_label(&a.params),
         Err(_) => String::new(),
     };
     let title = format!("2 Poles - {} loop, {formulation}", app.show_loop.name());
-    let table = Table::new(rows, widths)
-        .header(header)
-        .block(block(app, title, focused))
-        .row_highlight_style(app_style(
-            app,
-            Style::new().add_modifier(Modifier::REVERSED),
-        ));
-    let mut state = TableState::default();
-    if focused {
-        state.select(Some(app.selected(crate::tui::app::Pane::Poles)));
-    }
-    f.render_stateful_widget(table, area, &mut state);
+    let spec = Spec {
+        selected: Some(app.selected(Pane::Poles)),
+        unstable: Some(&unstable_pole),
+        ..Spec::new(title, pole_cols(t, app.ascii))
+    };
+    render_spec(app, f, area, focused, t, spec);
 }

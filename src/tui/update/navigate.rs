@@ -41,6 +41,24 @@ pub fn vertical(app: &mut App, action: &Action) {
     move_selection(app, pane, step);
 }
 
+/// g / G / Home / End: the first or last row of the focused pane (the Sensitivity pane's
+/// first or last pole, with its finite-difference check).
+pub fn jump(app: &mut App, last: bool) {
+    if app.mode != Mode::Normal {
+        return;
+    }
+    let pane = app.focus;
+    let target = if last {
+        app.rows(pane).saturating_sub(1)
+    } else {
+        0
+    };
+    app.selection[pane.index()] = target;
+    if pane == Pane::Sensitivity {
+        refresh_fd(app);
+    }
+}
+
 /// Left / Right: the Sensitivity pole, the time-plot window, the arm-view sample.
 pub fn horizontal(app: &mut App, left: bool) {
     let dir = if left { -1.0 } else { 1.0 };
