@@ -189,19 +189,36 @@ pub fn fmt_fit(x: f64, width: usize) -> Option<String> {
 }
 
 /// The width [`fmt_fit`] needs to show `x` with `sig` significant digits (at most the
-/// width of [`fmt_num`]'s text).
+/// width of [`fmt_num`]'s text), counted without formatting (a column measures many cells).
 pub fn fit_width(x: f64, sig: i32) -> usize {
     let full = fmt_num(x).len();
     if x == 0.0 || !x.is_finite() {
         return full;
     }
-    fit_candidates(x)
-        .into_iter()
-        .filter(|(s, _)| *s >= sig)
-        .map(|(_, t)| t.len())
-        .min()
-        .unwrap_or(full)
-        .min(full)
+    let sig = sig.clamp(1, 7);
+    let a = x.abs();
+    let e = a.log10().floor() as i32;
+    let sign = usize::from(x < 0.0);
+    let digits = |n: i32| {
+        let k = n.unsigned_abs();
+        usize::from(n < 0)
+            + if k < 10 {
+                1
+            } else if k < 100 {
+                2
+            } else {
+                3
+            }
+    };
+    // Scientific: d.ddd e E.
+    let m = (sig - 1) as usize;
+    let sci = sign + 1 + if m > 0 { 1 + m } else { 0 } + 1 + digits(e);
+    // Fixed (below 1e7): the integer digits and enough decimals for `sig` digits.
+    let fixed = (a < 1e7).then(|| {
+        let d = (sig - e - 1).max(0) as usize;
+        sign + (e + 1).max(1) as usize + if d > 0 { 1 + d } else { 0 }
+    });
+    fixed.map_or(sci, |f| f.min(sci)).min(full)
 }
 
 /// Texts of a finite nonzero `x` with their significant digits: fixed notation (below

@@ -14,7 +14,7 @@ use std::ops::Range;
 pub const MIN_SIG: i32 = 4;
 
 /// Rows measured besides the visible ones when a table is long.
-pub const SAMPLE: usize = 256;
+pub const SAMPLE: usize = 64;
 
 /// How a column's cells are shown.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -217,13 +217,14 @@ pub fn layout(t: &Table, cols: &[Col], rows: &[usize], avail: usize, spacing: us
         .iter()
         .map(|c| (c.kind == Kind::Aligned).then(|| aligned_decimals(t, c.src, rows)))
         .collect();
-    // natural: the full header and every cell; content: the short header and every cell
-    // in full; least: the short header (up to 8 characters) and the cells at MIN_SIG.
+    // natural: the full header and every cell; content: every cell in full under the
+    // short header (cut to 8 characters); least: the cells at MIN_SIG.
     let mut natural: Vec<usize> = Vec::with_capacity(cols.len());
     let mut content: Vec<usize> = Vec::with_capacity(cols.len());
     let mut least: Vec<usize> = Vec::with_capacity(cols.len());
     for (c, d) in cols.iter().zip(&decimals) {
-        let (mut n, mut l) = (c.short.chars().count(), c.short.chars().count().min(8));
+        let short = c.short.chars().count();
+        let (mut n, mut l) = (short.min(8), short.min(8));
         for &r in rows {
             if let Some(cell) = t.rows.get(r).and_then(|row| row.get(c.src)) {
                 let (cn, cl) = measure(cell, c.kind, *d);
@@ -232,7 +233,7 @@ pub fn layout(t: &Table, cols: &[Col], rows: &[usize], avail: usize, spacing: us
             }
         }
         let n = n.max(1);
-        natural.push(n.max(c.label.chars().count()));
+        natural.push(n.max(c.label.chars().count()).max(short));
         content.push(n);
         least.push(l.clamp(1, n));
     }
