@@ -16,6 +16,9 @@ use ratatui::widgets::{Paragraph, Row, TableState, Wrap};
 /// Characters between columns.
 const SPACING: usize = 1;
 
+/// A test on a table row's cells (e.g. whether its pole is unstable).
+pub type RowTest = dyn Fn(&[Cell]) -> bool;
+
 /// How to show a table with its own columns ([`default_cols`]): title and selected row.
 /// Columns are sized to their content and the pane; `widths` is kept for callers that
 /// still pass one and is not used. Pole columns (`re`, `max_re`) mark unstable rows.
@@ -34,7 +37,7 @@ pub fn render_table(app: &App, f: &mut Frame, area: Rect, focused: bool, t: &Tab
     let unstable = move |r: &[Cell]| pole.is_some_and(|j| re_positive(r.get(j)));
     let spec = Spec {
         selected: view.selected,
-        unstable: pole.map(|_| &unstable as &dyn Fn(&[Cell]) -> bool),
+        unstable: pole.map(|_| &unstable as &RowTest),
         ..Spec::new(view.title, default_cols(t))
     };
     render_spec(app, f, area, focused, t, spec);
@@ -49,7 +52,7 @@ pub struct Spec<'a> {
     /// Selected row (highlighted when the pane is focused; the rows scroll to it).
     pub selected: Option<usize>,
     /// Whether a row is unstable (a pole with Re > 0): drawn red and marked `!`.
-    pub unstable: Option<&'a dyn Fn(&[Cell]) -> bool>,
+    pub unstable: Option<&'a RowTest>,
     /// A cell drawn instead of the table's: (row, shown column, what to draw), e.g. the
     /// in-place editor of the Parameters pane.
     pub edit: Option<(usize, usize, Line<'static>)>,
@@ -176,10 +179,9 @@ pub fn render_spec(app: &App, f: &mut Frame, area: Rect, focused: bool, t: &Tabl
         cons.push(Constraint::Length(1));
     }
     cons.extend(widths.iter().map(|&w| Constraint::Length(w as u16)));
-    let mut counter = if n == 0 {
-        " 0 rows ".to_string()
-    } else {
-        format!(" {}/{n} ", sel + 1)
+    let mut counter = match selected {
+        Some(_) if n > 0 => format!(" {}/{n} ", sel + 1),
+        _ => format!(" {n} row{} ", if n == 1 { "" } else { "s" }),
     };
     if dropped > 0 {
         counter = format!(
