@@ -29,12 +29,12 @@ pub fn fmt_fit(x: f64, width: usize) -> Option<String> {
     best.map(|(_, s)| s)
 }
 
-/// The width [`fmt_fit`] needs to show `x` with `sig` significant digits (at most the
-/// width of [`fmt_num`]'s text), counted without formatting (a column measures many cells).
+/// The width [`fmt_fit`] needs to show `x` with `sig` significant digits, counted without
+/// formatting (a column measures many cells); a caller holding [`fmt_num`]'s text takes
+/// the smaller of the two (zero and non-finite numbers: [`fmt_num`]'s width).
 pub fn fit_width(x: f64, sig: i32) -> usize {
-    let full = fmt_num(x).len();
     if x == 0.0 || !x.is_finite() {
-        return full;
+        return fmt_num(x).len();
     }
     let sig = sig.clamp(1, 7);
     let a = x.abs();
@@ -59,7 +59,7 @@ pub fn fit_width(x: f64, sig: i32) -> usize {
         let d = (sig - e - 1).max(0) as usize;
         sign + (e + 1).max(1) as usize + if d > 0 { 1 + d } else { 0 }
     });
-    fixed.map_or(sci, |f| f.min(sci)).min(full)
+    fixed.map_or(sci, |f| f.min(sci))
 }
 
 /// Texts of a finite nonzero `x` with their significant digits: fixed notation (below

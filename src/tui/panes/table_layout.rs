@@ -181,7 +181,10 @@ fn measure(cell: &Cell, kind: Kind, decimals: Option<usize>) -> (usize, usize) {
             let n = fixed(*x, d).map_or_else(|| fmt_num(*x).len(), |s| s.len());
             (n, fit_width(*x, MIN_SIG).min(n))
         }
-        (Cell::Num(x), _) => (fmt_num(*x).len(), fit_width(*x, MIN_SIG)),
+        (Cell::Num(x), _) => {
+            let n = fmt_num(*x).len();
+            (n, fit_width(*x, MIN_SIG).min(n))
+        }
         (Cell::Text(s), Kind::Complex) => {
             let n = s.chars().count();
             let least = complex_text(s, MIN_SIG).map_or(n, |c| c.len()).min(n);
