@@ -106,7 +106,8 @@ mod tests {
                 for w in 1..16 {
                     if let Some(s) = fmt_fit(v, w) {
                         assert!(s.len() <= w, "{s} wider than {w}");
-                        let back: f64 = s.parse().unwrap();
+                        let back: f64 = s.parse().unwrap_or(f64::NAN);
+                        assert!(back.is_finite(), "{s} does not read back");
                         assert!((back - v).abs() <= 0.51 * v.abs(), "{v} as {s}");
                         assert_eq!(back < 0.0, v < 0.0, "{v} as {s}");
                         if w >= 9 {
