@@ -406,3 +406,31 @@ fn long_tables_scroll_to_the_selection() {
         assert!(row_line(&s, 1).is_none(), "{text}");
     }
 }
+
+/// With --ascii the table panes draw only ASCII (ζ as `zeta`, ω as `omega`, λ as
+/// `lambda`, a shortened key marked `..`): every line of the pane, borders included.
+#[test]
+fn ascii_tables_are_ascii() {
+    let mut app = open("scenarios/fig5_1.toml", "");
+    app.ascii = true;
+    for pane in [
+        Pane::Parameters,
+        Pane::Poles,
+        Pane::Gains,
+        Pane::Sensitivity,
+        Pane::Controllability,
+    ] {
+        focus(&mut app, pane);
+        let s = screen(&app, 80, 24);
+        // The pane: from its top border to its bottom border (the bars are not tables).
+        let top = s.iter().position(|l| l.starts_with('+')).unwrap();
+        let bottom = s.iter().rposition(|l| l.starts_with('+')).unwrap();
+        for l in &s[top..=bottom] {
+            assert!(l.is_ascii(), "{pane:?}: {l}");
+        }
+        let text = s.join("\n");
+        if pane == Pane::Poles {
+            assert!(text.contains("zeta") && text.contains("omega"), "{text}");
+        }
+    }
+}
