@@ -101,6 +101,8 @@ fn apply(app: &mut App, action: Action) -> Effect {
             jobs::done(app, result)
         }
         Action::Zoom(factor) => navigate::zoom(app, factor),
+        // Tables: g/G/Home/End.
+        Action::First | Action::Last => navigate::jump(app, action == Action::Last),
     }
     Effect::None
 }
