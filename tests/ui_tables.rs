@@ -65,9 +65,16 @@ fn split_mark(line: &str) -> (bool, Vec<String>) {
     (marked, t)
 }
 
-/// The screen line of table row `i` (1-based index in the first column) in the first pane.
-fn row_line(s: &[String], i: usize) -> Option<&String> {
+/// The screen line of table row `i` (1-based index in the first column) in the rightmost
+/// pane (the only one at 80x24; beside the Parameters from 100 columns on).
+fn row_line(s: &[String], i: usize) -> Option<String> {
     s.iter()
+        .map(|l| {
+            format!(
+                "│{}",
+                l.rsplit("││").next().unwrap_or(l).trim_start_matches('│')
+            )
+        })
         .find(|l| split_mark(l).1.first() == Some(&i.to_string()))
 }
 
@@ -99,7 +106,7 @@ fn num(c: &Cell) -> f64 {
 }
 
 /// Fig. 5.1 with a 1e20 Pa shoulder link: mode-controllability entries of order 1e10.
-/// At 80x24 (one pane) and at 100x30 (beside the Parameters, narrower) every number on
+/// At 80x24 (one pane) and at 100x40 (beside the Parameters, narrower) every number on
 /// screen reads back as the table's value to the digits shown, and every entry of 1e7 or
 /// more keeps its exponent.
 #[test]
@@ -115,11 +122,11 @@ fn controllability_numbers_read_back_with_their_exponent() {
         big > 1e10,
         "condition numbers of order 1e10 expected, got {big}"
     );
-    for (w, h) in [(80, 24), (100, 30)] {
+    for (w, h) in [(80, 24), (100, 40)] {
         let s = screen(&app, w, h);
         let text = s.join("\n");
         for (i, r) in t.rows.iter().enumerate() {
-            let line = row_line(&s, i + 1).unwrap_or_else(|| panic!("row {}:\n{text}", i + 1));
+            let line = &row_line(&s, i + 1).unwrap_or_else(|| panic!("row {}:\n{text}", i + 1));
             assert!(!line.contains(".."), "a cut number at {w}x{h}:\n{text}");
             let tk = tokens(line);
             let shown = &tk[tk.len() - 3..];
@@ -220,7 +227,7 @@ fn poles_show_fixed_decimal_damping_and_units() {
         assert!(text.contains(&format!("Re [{unit}]")), "{text}");
         let mut omega_decimals = Vec::new();
         for (i, r) in t.rows.iter().enumerate() {
-            let tk = tokens(row_line(&s, i + 1).unwrap());
+            let tk = tokens(&row_line(&s, i + 1).unwrap());
             let (re, im, omega, zeta) = (&tk[1], &tk[2], &tk[3], &tk[4]);
             assert!(agrees(re, num(&r[1])) && agrees(im, num(&r[2])), "{tk:?}");
             assert!(agrees(omega, num(&r[3])), "{tk:?}");
@@ -261,7 +268,7 @@ fn unstable_poles_are_marked_without_colour_and_red_with_it() {
         focus(&mut app, pane);
         let s = screen(&app, 80, 24);
         for (i, u) in unstable.iter().enumerate() {
-            let line = row_line(&s, i + 1).unwrap();
+            let line = &row_line(&s, i + 1).unwrap();
             assert_eq!(split_mark(line).0, *u, "{pane:?} row {}: {line}", i + 1);
         }
     }
@@ -273,7 +280,7 @@ fn unstable_poles_are_marked_without_colour_and_red_with_it() {
     for (i, u) in unstable.iter().enumerate() {
         let y = s
             .iter()
-            .position(|l| Some(l) == row_line(&s, i + 1))
+            .position(|l| Some(l) == row_line(&s, i + 1).as_ref())
             .unwrap();
         let red = (1..79).any(|x| buf[(x as u16, y as u16)].fg == Color::Red);
         assert_eq!(red, *u, "row {}", i + 1);
