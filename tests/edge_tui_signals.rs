@@ -247,7 +247,7 @@ fn a_panicking_job_is_logged_and_the_app_stays_usable() {
     assert_eq!(update(&mut app, esc), Effect::None);
     let help = map_key(&app, key(KeyCode::Char('?'), KeyModifiers::NONE)).unwrap();
     update(&mut app, help);
-    assert_eq!(app.mode, Mode::Help);
+    assert!(matches!(app.mode, Mode::Help { .. }));
     let close = map_key(&app, key(KeyCode::Esc, KeyModifiers::NONE)).unwrap();
     update(&mut app, close);
     assert_eq!(app.mode, Mode::Normal);

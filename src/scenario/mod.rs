@@ -7,6 +7,7 @@
 //! nondimensional groups as given). English inputs are converted to SI by `resolve`.
 
 mod document;
+pub mod examples;
 mod locate;
 mod overrides;
 mod resolve;

@@ -11,6 +11,7 @@ use crate::report;
 use crate::scenario::{DEFAULT_SCENARIO, Document, Scenario};
 use crate::spectrum::{self, Loop};
 use crate::table::{Cell, Table};
+use super::line_edit::{Candidates, HistorySearch, LineEdit};
 use std::path::{Path, PathBuf};
 
 /// Input mode.
@@ -18,23 +19,54 @@ use std::path::{Path, PathBuf};
 pub enum Mode {
     /// Navigation.
     Normal,
-    /// Editing the selected parameter; the buffer holds the typed text.
+    /// Editing the selected parameter in place.
     Editing {
-        /// Text typed so far.
-        buffer: String,
+        /// The value being typed, with its cursor.
+        line: LineEdit,
     },
     /// The `:` command bar.
     Command {
-        /// Text typed so far.
-        buffer: String,
+        /// The command being typed, with its cursor.
+        line: LineEdit,
+        /// Ctrl-R: the history search under way.
+        search: Option<HistorySearch>,
+        /// Tab: the candidate list shown above the bar.
+        candidates: Option<Candidates>,
     },
     /// The help overlay is open.
-    Help,
+    Help {
+        /// The highlighted help line (index into [`crate::tui::action::help_entries`]).
+        cursor: usize,
+        /// `/`: the search text being typed.
+        search: Option<LineEdit>,
+        /// The last search (n / N look for it again).
+        query: String,
+    },
     /// "Unsaved changes: save, discard or cancel?" is asked before `then` is done.
     Confirm {
         /// What waits for the answer.
         then: Pending,
     },
+}
+
+impl Mode {
+    /// The command bar holding `text`, the cursor at its end.
+    pub fn command(text: &str) -> Mode {
+        Mode::Command {
+            line: LineEdit::new(text),
+            search: None,
+            candidates: None,
+        }
+    }
+
+    /// The help overlay with line `cursor` highlighted.
+    pub fn help(cursor: usize) -> Mode {
+        Mode::Help {
+            cursor,
+            search: None,
+            query: String::new(),
+        }
+    }
 }
 
 /// What waits for the answer to the unsaved-changes question.
@@ -152,6 +184,8 @@ pub struct App {
     pub ascii: bool,
     /// Colours allowed (NO_COLOR unset).
     pub color: bool,
+    /// The embedded example the scenario was opened from by name (it has no file).
+    pub example: Option<String>,
 }
 
 impl App {
@@ -173,23 +207,29 @@ impl App {
     /// searched on the worker, so the UI thread never waits for a root search (its results
     /// arrive as a job).
     pub fn interactive(path: Option<&Path>) -> Result<App, ScenarioError> {
-        let (scenario, doc) = match path {
-            Some(p) => {
+        use crate::scenario::examples::{Source, resolve};
+        // A file that exists wins; else an embedded example by name (`flexarm fig5_1`).
+        let (scenario, doc, file, example) = match path.map(resolve) {
+            Some(Source::File(p)) => {
                 let doc = Document::read(p)?;
-                (doc.load()?.scenario, doc)
+                (doc.load()?.scenario, doc, Some(p.to_path_buf()), None)
+            }
+            Some(Source::Example(name, text)) => {
+                let doc = Document::parse(text, &format!("<embedded {name}.toml>"))?;
+                (doc.load()?.scenario, doc, None, Some(name.to_string()))
             }
             None => {
                 let s = Scenario::default_scenario();
                 let doc = default_document().unwrap_or_else(|| Document::of(&s));
-                (s, doc)
+                (s, doc, None, None)
             }
         };
-        Ok(App::with_worker_beams(
-            scenario,
-            doc,
-            path.map(Path::to_path_buf),
-            0,
-        ))
+        let mut app = App::with_worker_beams(scenario, doc, file, 0);
+        if let Some(name) = &example {
+            app.status = format!("embedded example {name} (no file: :w PATH saves it)");
+        }
+        app.example = example;
+        Ok(app)
     }
 
     fn with_worker_beams(
@@ -232,6 +272,7 @@ impl App {
             quit: false,
             ascii: false,
             color: true,
+            example: None,
         };
         let opened = match &app.path {
             Some(p) => format!("open {}", p.display()),
@@ -262,12 +303,17 @@ impl App {
         ))
     }
 
-    /// The file's name for messages (`example3.toml`; `untitled` without a file).
+    /// The file's name for messages (`example3.toml`; `fig5_1 (embedded)` for an example
+    /// opened by name; `untitled` without a file).
     pub fn file_name(&self) -> String {
-        self.path
-            .as_ref()
-            .and_then(|p| p.file_name())
-            .map_or_else(|| "untitled".into(), |n| n.to_string_lossy().into_owned())
+        match (&self.path, &self.example) {
+            (None, Some(name)) => format!("{name} (embedded)"),
+            _ => self
+                .path
+                .as_ref()
+                .and_then(|p| p.file_name())
+                .map_or_else(|| "untitled".into(), |n| n.to_string_lossy().into_owned()),
+        }
     }
 
     /// Whether the scenario differs from the saved one.

@@ -149,8 +149,9 @@ pub enum TuiError {
         /// The table's name.
         name: String,
     },
-    /// `save` of the embedded default without a path.
-    #[error("the embedded default has no file: save PATH")]
+    /// `save` of a scenario without a file (the embedded default, an example opened by
+    /// name, `:new`) and without a path.
+    #[error("this scenario has no file yet: :w PATH (or :save PATH) writes it")]
     NoFile,
     /// A snapshot name with a directory in it.
     #[error("a snapshot name is a plain file name")]

@@ -13,6 +13,7 @@ pub mod action;
 pub mod app;
 pub mod command;
 pub mod error;
+pub mod line_edit;
 pub mod pane;
 pub mod panes;
 pub mod script;

@@ -1,15 +1,15 @@
 //! Drawing: takes `&App`, computes nothing, lays out the panes for the terminal size.
 //! Below 60x16 it says "terminal too small" instead of drawing garbage.
 
-use super::action::{KEYS, hints};
+use super::action::hints;
 use super::app::{App, Mode, Pane};
 use super::panes;
 pub use super::panes::chrome::{ASCII_BORDER, app_style, block, fit, notice};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Modifier, Style};
-use ratatui::text::{Line, Span};
-use ratatui::widgets::{Clear, Paragraph, Wrap};
+use ratatui::text::Span;
+use ratatui::widgets::{Paragraph, Wrap};
 
 /// Minimum usable size.
 pub const MIN_SIZE: (u16, u16) = (60, 16);
@@ -90,7 +90,8 @@ pub fn render(app: &App, f: &mut Frame) {
         panes::render(app.focus, app, f, main, true);
     }
     let (line, style) = match &app.mode {
-        Mode::Command { buffer } => (format!(":{buffer}_"), Style::new()),
+        // The command bar draws itself, with its cursor ([`panes::cmdline::render`]).
+        Mode::Command { .. } => (String::new(), Style::new()),
         // The unsaved-changes question stands out until it is answered.
         Mode::Confirm { .. } => (
             app.status.clone(),
@@ -114,9 +115,8 @@ pub fn render(app: &App, f: &mut Frame) {
             .style(app_style(app, Style::new().fg(Color::DarkGray))),
         keys,
     );
-    if app.mode == Mode::Help {
-        render_help(app, f, main);
-    }
+    panes::cmdline::render(app, f, status, main);
+    panes::help::render(app, f, main);
 }
 
 fn render_title(app: &App, f: &mut Frame, area: Rect) {
@@ -154,45 +154,5 @@ fn render_title(app: &App, f: &mut Frame, area: Rect) {
     f.render_widget(
         Paragraph::new(text).style(app_style(app, Style::new().add_modifier(Modifier::BOLD))),
         area,
-    );
-}
-
-fn render_help(app: &App, f: &mut Frame, area: Rect) {
-    let w = area.width.min(84);
-    let h = area
-        .height
-        .min((KEYS.len() + super::command::COMMANDS.len()) as u16 + 5);
-    let r = Rect {
-        x: area.x + (area.width - w) / 2,
-        y: area.y + (area.height - h) / 2,
-        width: w,
-        height: h,
-    };
-    let text_w = (w as usize).saturating_sub(20);
-    let bold = Style::new().add_modifier(Modifier::BOLD);
-    let mut lines: Vec<Line> = KEYS
-        .iter()
-        .map(|(k, d)| {
-            Line::from(vec![
-                Span::styled(format!("{k:<17} "), bold),
-                Span::raw(fit(d, text_w)),
-            ])
-        })
-        .collect();
-    lines.push(Line::from(""));
-    lines.push(Line::from(Span::styled(
-        "commands after : (Tab completes)",
-        bold,
-    )));
-    for (c, d) in super::command::COMMANDS {
-        lines.push(Line::from(vec![
-            Span::styled(format!(":{c:<16} "), bold),
-            Span::raw(fit(d, text_w)),
-        ]));
-    }
-    f.render_widget(Clear, r);
-    f.render_widget(
-        Paragraph::new(lines).block(block(app, "Help (Esc closes)".into(), true)),
-        r,
     );
 }

@@ -1,11 +1,13 @@
-//! Commands that read or write files: `export`, `save`, `load`, `new`, `snapshot`. Writes are
+//! Commands that read or write files: `export`, `save` (`w`, `wq`, `x`), `load` (`e`, a
+//! file or an embedded example by name), `examples`, `new`, `snapshot`. Writes are
 //! atomic ([`crate::io::write_atomic`]); an export is the pane's table rendered as the CLI
 //! renders it (`.json`: [`crate::table::Table::to_json_string`], `.txt`: the aligned text,
 //! else CSV).
 
 use super::{Outcome, transition};
+use crate::scenario::examples::{self, EXAMPLES, Source};
 use crate::scenario::{Document, Scenario};
-use crate::tui::app::{App, Pane, Pending, default_document};
+use crate::tui::app::{App, LogEntry, Pane, Pending, default_document};
 use crate::tui::error::TuiError;
 use std::path::{Path, PathBuf};
 
@@ -67,20 +69,71 @@ pub fn save(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
     }))
 }
 
-/// `load PATH`: another scenario. The file is read and checked first; with unsaved
-/// changes the question (save, discard, cancel) is asked before anything changes.
+/// `load PATH` (`e PATH`): another scenario, from a file or, when no such file exists, the
+/// embedded example it names (`example3`, `fig5_1.toml`). It is read and checked first;
+/// with unsaved changes the question (save, discard, cancel) is asked before anything
+/// changes.
 pub fn load(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
     let path = args.first().ok_or(TuiError::Usage {
         command: "load",
-        usage: "PATH",
+        usage: "PATH|EXAMPLE (:examples lists the examples)",
     })?;
     not_busy(app)?;
     if app.dirty() {
-        Document::read(Path::new(path))?.load()?;
+        read(path)?.0.load()?;
         return Ok(Outcome::Done(app.ask(Pending::Load(path.to_string()))));
     }
-    open(app, path)?;
-    Ok(Outcome::Done(format!("loaded {path}")))
+    Ok(Outcome::Done(open(app, path)?))
+}
+
+/// `wq [PATH]` (save, then quit) or `x` (`only_if_changed`: save only when there are
+/// unsaved changes, then quit); a failed save does not quit.
+pub fn save_and_quit(
+    app: &mut App,
+    args: &[&str],
+    only_if_changed: bool,
+) -> Result<Outcome, TuiError> {
+    let msg = if only_if_changed && !app.dirty() {
+        "no changes".to_string()
+    } else {
+        match save(app, args)? {
+            Outcome::Done(m) => m,
+            _ => String::new(),
+        }
+    };
+    app.quit = true;
+    Ok(Outcome::Done(format!("{msg}; quit")))
+}
+
+/// `examples`: every embedded example as a Log line (`example NAME`: its description;
+/// the Log is focused), and the summary for the status line.
+pub fn list_examples(app: &mut App) -> String {
+    for (name, text) in EXAMPLES {
+        app.log.push(LogEntry {
+            action: format!("example {name}"),
+            result: Ok(examples::description(text, 200)),
+        });
+    }
+    app.focus = Pane::Log;
+    let names: Vec<&str> = EXAMPLES.iter().map(|(n, _)| *n).collect();
+    format!(
+        "{} embedded examples (the Log has their descriptions; :load NAME opens one): {}",
+        EXAMPLES.len(),
+        names.join(" ")
+    )
+}
+
+/// The document `arg` names (a file, or an embedded example when no such file exists),
+/// the file it is saved to (none for an example) and the example's name.
+fn read(arg: &str) -> Result<(Document, Option<PathBuf>, Option<&'static str>), TuiError> {
+    Ok(match examples::resolve(Path::new(arg)) {
+        Source::File(p) => (Document::read(p)?, Some(p.to_path_buf()), None),
+        Source::Example(name, text) => (
+            Document::parse(text, &format!("<embedded {name}.toml>"))?,
+            None,
+            Some(name),
+        ),
+    })
 }
 
 /// `new`: start over on the embedded default scenario, without a file (asks first when
@@ -96,19 +149,27 @@ pub fn new(app: &mut App) -> Result<Outcome, TuiError> {
     ))
 }
 
-/// Replace the scenario by the file at `path` without asking: its document, a fresh undo
-/// history, no results of the old scenario. Nothing changes on error.
-pub fn open(app: &mut App, path: &str) -> Result<(), TuiError> {
-    let doc = Document::read(Path::new(path))?;
+/// Replace the scenario by the file at `path` (or the embedded example it names) without
+/// asking: its document, a fresh undo history, no results of the old scenario. Nothing
+/// changes on error. The message says what was loaded.
+pub fn open(app: &mut App, path: &str) -> Result<String, TuiError> {
+    let (doc, file, example) = read(path)?;
     let loaded = doc.load()?;
-    replace(app, loaded.scenario, doc, Some(PathBuf::from(path)))
+    replace(app, loaded.scenario, doc, file)?;
+    app.example = example.map(str::to_string);
+    Ok(match example {
+        Some(name) => format!("loaded the embedded example {name} (no file: :w PATH saves it)"),
+        None => format!("loaded {path}"),
+    })
 }
 
 /// Replace the scenario by the embedded default without asking (no file).
 pub fn start_new(app: &mut App) -> Result<(), TuiError> {
     let s = Scenario::default_scenario();
     let doc = default_document().unwrap_or_else(|| Document::of(&s));
-    replace(app, s, doc, None)
+    replace(app, s, doc, None)?;
+    app.example = None;
+    Ok(())
 }
 
 /// A running job's results belong to the scenario it was started on: no other scenario

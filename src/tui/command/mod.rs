@@ -5,12 +5,13 @@
 //! simulate), [`files`] (export, save, load, snapshot), [`view`] (loop, pane, undo, redo,
 //! quit).
 
+pub mod complete;
 pub mod edit;
 pub mod files;
 pub mod jobs;
 pub mod view;
 
-use super::app::{App, Pane};
+use super::app::App;
 use super::error::TuiError;
 use crate::scenario::{Override, Scenario};
 
@@ -47,7 +48,11 @@ pub const COMMANDS: &[(&str, &str)] = &[
         "save",
         "[PATH]: save (only changed values rewritten; atomic)",
     ),
-    ("load", "PATH: open another scenario (asks if unsaved)"),
+    (
+        "load",
+        "PATH|EXAMPLE: open a scenario file or an embedded example (asks if unsaved)",
+    ),
+    ("examples", "list the embedded example scenarios (:load NAME opens one)"),
     (
         "new",
         "start over on the default scenario (asks if unsaved)",
@@ -58,7 +63,17 @@ pub const COMMANDS: &[(&str, &str)] = &[
         "snapshot",
         "NAME: write the screen as text (scripts: into --snapshots)",
     ),
+    ("help", "[COMMAND]: this help (at the command)"),
     ("quit", "quit (asks if unsaved; quit! does not ask)"),
+];
+
+/// Vim's names for the file and quit commands, with what they do.
+pub const ALIASES: &[(&str, &str)] = &[
+    ("q", "quit (asks if unsaved); :q! quits without asking"),
+    ("w", "[PATH]: save (as :save)"),
+    ("wq", "[PATH]: save, then quit"),
+    ("x", "save if changed, then quit"),
+    ("e", "PATH|EXAMPLE: open a scenario (as :load)"),
 ];
 
 /// What a command asks of its caller beyond the state change.
@@ -137,68 +152,31 @@ pub fn execute(app: &mut App, line: &str) -> Result<Outcome, TuiError> {
         "loop" => view::show_loop(app, &args),
         "pane" => view::pane(app, &args),
         "export" => files::export(app, &args),
-        "save" => files::save(app, &args),
-        "load" => files::load(app, &args),
+        "save" | "w" => files::save(app, &args),
+        "wq" | "x" => files::save_and_quit(app, &args, cmd == "x"),
+        "load" | "e" => files::load(app, &args),
+        "examples" => Ok(Outcome::Done(files::list_examples(app))),
         "new" => files::new(app),
         "undo" => view::undo_redo(app, true),
         "redo" => view::undo_redo(app, false),
         "snapshot" => files::snapshot(&args),
-        "quit" => view::quit(app, false),
-        "quit!" => view::quit(app, true),
+        "quit" | "q" => view::quit(app, false),
+        "quit!" | "q!" => view::quit(app, true),
+        "help" => view::help(app, &args),
         other => Err(TuiError::UnknownCommand {
             word: other.to_string(),
         }),
     }
 }
 
-/// Complete the last word of a command line: command names, then scenario keys for `set`,
-/// tables for `export`, panes, presets and methods.
+/// Complete the word before the cursor of a command line (see [`complete::candidates`]):
+/// the line with the word completed as far as every candidate agrees.
 pub fn complete(app: &App, line: &str) -> String {
-    let words: Vec<&str> = line.split(' ').collect();
-    let last = words.last().copied().unwrap_or("");
-    let candidates: Vec<String> = if words.len() <= 1 {
-        COMMANDS.iter().map(|(c, _)| c.to_string()).collect()
-    } else if words.len() == 2 {
-        match words[0] {
-            "set" => app.fields.iter().map(|f| f.key.clone()).collect(),
-            "export" | "pane" => Pane::ALL
-                .iter()
-                .map(|p| p.table_name().to_string())
-                .collect(),
-            "sweep" => app.fields.iter().map(|f| f.key.clone()).collect(),
-            "formulation" => vec!["maizza-neto-1974".into(), "consistent".into()],
-            "design" => [
-                "none",
-                "grg",
-                "rigid-diagonal",
-                "lqr",
-                "robust",
-                "simon-mitter",
-                "gains",
-            ]
-            .iter()
-            .map(|m| m.to_string())
-            .collect(),
-            "loop" => vec!["open".into(), "closed".into()],
-            _ => Vec::new(),
-        }
-    } else {
-        Vec::new()
-    };
-    let matches: Vec<&String> = candidates.iter().filter(|c| c.starts_with(last)).collect();
-    let Some(first) = matches.first() else {
-        return line.to_string();
-    };
-    let mut prefix: String = first.to_string();
-    for m in &matches[1..] {
-        while !m.starts_with(&prefix) {
-            prefix.pop();
-        }
-    }
-    let head = &line[..line.len() - last.len()];
-    if matches.len() == 1 {
-        format!("{head}{prefix} ")
-    } else {
-        format!("{head}{prefix}")
+    let c = complete::candidates(app, line);
+    let head: String = line.chars().take(c.start).collect();
+    match c.items.as_slice() {
+        [] => line.to_string(),
+        [one] => format!("{head}{}", complete::finished(one)),
+        many => format!("{head}{}", complete::common_prefix(many)),
     }
 }

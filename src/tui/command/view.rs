@@ -1,8 +1,9 @@
-//! Commands about what is shown and the history: `loop`, `pane`, `undo`, `redo`, `quit`.
+//! Commands about what is shown and the history: `loop`, `pane`, `undo`, `redo`, `quit`,
+//! `help`.
 
 use super::Outcome;
 use crate::spectrum::Loop;
-use crate::tui::app::{App, Pane, Pending};
+use crate::tui::app::{App, Mode, Pane, Pending};
 use crate::tui::error::TuiError;
 
 /// The pane names `pane` and `export` take, as in [`Pane::table_name`].
@@ -64,6 +65,22 @@ pub fn quit(app: &mut App, force: bool) -> Result<Outcome, TuiError> {
         return Ok(Outcome::Done("quit".into()));
     }
     Ok(Outcome::Done(app.ask(Pending::Quit)))
+}
+
+/// `help [COMMAND]`: open the help overlay (at the command's line when one is named).
+pub fn help(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
+    let line = match args.first() {
+        None => 0,
+        Some(c) => crate::tui::action::help_line_of(c.trim_start_matches(':')).ok_or_else(
+            || TuiError::UnknownCommand {
+                word: c.to_string(),
+            },
+        )?,
+    };
+    app.mode = Mode::help(line);
+    Ok(Outcome::Done(
+        "help: j/k scroll, / search, Esc closes".into(),
+    ))
 }
 
 #[cfg(test)]

@@ -4,8 +4,10 @@
 pub mod armview;
 pub mod beam;
 pub mod chrome;
+pub mod cmdline;
 pub mod controllability;
 pub mod gains;
+pub mod help;
 pub mod locus;
 pub mod log;
 pub mod params;

@@ -27,8 +27,8 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
                 &app.mode,
                 i == app.selected(crate::tui::app::Pane::Parameters),
             ) {
-                (Mode::Editing { buffer }, true) => format!("{buffer}_"),
-                _ => super::chrome::fit(&fld.value, value_w),
+                (Mode::Editing { line }, true) => super::cmdline::edit_cell(line, value_w),
+                _ => super::chrome::fit(&fld.value, value_w).into(),
             };
             Row::new(vec![
                 Cell::from(fld.key.clone()),

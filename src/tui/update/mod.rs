@@ -3,6 +3,7 @@
 //! actions: `navigate` (panes, selections, scrolling), `input` (typing, Enter, Esc,
 //! quit), `jobs` (progress and results of worker jobs).
 
+mod help;
 mod input;
 mod jobs;
 mod navigate;
@@ -11,6 +12,7 @@ use super::action::Action;
 use super::app::{App, Mode};
 use super::command::{self, Outcome};
 use super::error::TuiError;
+use super::line_edit::Edit;
 use super::worker::Job;
 
 /// What the caller must do after an update.
@@ -50,7 +52,7 @@ fn apply(app: &mut App, action: Action) -> Effect {
         Action::Cancel => return input::cancel(app),
         Action::NextPane | Action::PrevPane | Action::FocusPane(_) => navigate::pane(app, &action),
         Action::Up | Action::Down if matches!(app.mode, Mode::Command { .. }) => {
-            navigate::browse_history(app, action == Action::Up);
+            input::browse(app, action == Action::Up);
         }
         Action::Up | Action::Down | Action::PageUp | Action::PageDown => {
             navigate::vertical(app, &action)
@@ -58,9 +60,9 @@ fn apply(app: &mut App, action: Action) -> Effect {
         Action::Left | Action::Right => navigate::horizontal(app, action == Action::Left),
         Action::ToggleLoop => navigate::toggle_loop(app),
         Action::Enter => return input::enter(app),
-        Action::Char(c) => input::type_char(app, Some(c)),
-        Action::Backspace => input::type_char(app, None),
-        Action::Complete => input::complete(app),
+        Action::Char(c) => input::type_char(app, c),
+        Action::Backspace => input::edit(app, Edit::Backspace),
+        Action::Complete => input::complete(app, true),
         Action::CommandBar(text) => input::command_bar(app, text),
         Action::Run(line) => return run(app, &line),
         Action::Undo => return run(app, "undo"),
@@ -69,6 +71,11 @@ fn apply(app: &mut App, action: Action) -> Effect {
         Action::JobProgress(f) => jobs::progress(app, f),
         Action::JobDone(result) => jobs::done(app, result),
         Action::Zoom(factor) => navigate::zoom(app, factor),
+        // Keys and discovery (issue 13).
+        Action::Edit(e) => input::edit(app, e),
+        Action::HistorySearch => input::history_search(app),
+        Action::CompletePrev => input::complete(app, false),
+        Action::HelpNav(n) => help::nav(app, n),
     }
     Effect::None
 }

@@ -137,14 +137,10 @@ pub fn browse_history(app: &mut App, older: bool) {
         (Some(p), false) if p + 1 < n => p + 1,
         (Some(_), false) => {
             app.history_pos = None;
-            app.mode = Mode::Command {
-                buffer: String::new(),
-            };
+            app.mode = Mode::command("");
             return;
         }
     };
     app.history_pos = Some(pos);
-    app.mode = Mode::Command {
-        buffer: app.history[pos].clone(),
-    };
+    app.mode = Mode::command(&app.history[pos]);
 }
