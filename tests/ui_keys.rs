@@ -103,7 +103,7 @@ fn the_command_bar_edits_as_readline() {
     ch(&mut app, 'e', CTRL);
     press(&mut app, KeyCode::Backspace, NONE);
     type_str(&mut app, "sweep control.omega 1 2 3");
-    for _ in 0..4 {
+    for _ in 0..3 {
         press(&mut app, KeyCode::Left, NONE);
     }
     ch(&mut app, 'k', CTRL);
