@@ -174,7 +174,11 @@ fn modifiers_are_not_ignored_in_normal_mode() {
     assert!(!app.quit);
     assert_eq!(app.scenario, edited, "Ctrl-U undid the edit");
     assert_eq!(app.selected(Pane::Parameters), 0, "Alt-j moved");
-    assert_eq!(std::fs::read_to_string(&path).unwrap(), text, "Ctrl-W saved");
+    assert_eq!(
+        std::fs::read_to_string(&path).unwrap(),
+        text,
+        "Ctrl-W saved"
+    );
     // The plain keys still do their work.
     ch(&mut app, 'u', NONE);
     assert_ne!(app.scenario, edited);
@@ -388,7 +392,9 @@ fn examples_load_by_name_and_save_only_to_a_path() {
     assert_eq!(app.focus, Pane::Log);
     for (name, _) in EXAMPLES {
         assert!(
-            app.log.iter().any(|e| e.action == format!("example {name}")),
+            app.log
+                .iter()
+                .any(|e| e.action == format!("example {name}")),
             "{name} not listed"
         );
     }
@@ -428,7 +434,12 @@ fn vim_aliases_write_and_quit() {
 #[test]
 fn ctrl_r_searches_the_history() {
     let mut app = default_app();
-    for l in ["set arm.gravity 1", "pane poles", "set arm.gravity 2", "pane gains"] {
+    for l in [
+        "set arm.gravity 1",
+        "pane poles",
+        "set arm.gravity 2",
+        "pane gains",
+    ] {
         run(&mut app, l);
     }
     ch(&mut app, ':', NONE);
@@ -477,4 +488,68 @@ fn load_by_name_works_from_any_directory() {
     );
     let shot = std::fs::read_to_string(dir.join("shots/loaded.txt")).unwrap();
     assert!(shot.contains("Fig. 5.1"), "{shot}");
+}
+
+/// `flexarm fig5_1` in a real terminal, from a directory without such a file, opens the
+/// embedded example; `:q` quits it cleanly.
+#[test]
+fn flexarm_name_opens_the_embedded_example_in_a_pty() {
+    use portable_pty::{CommandBuilder, PtySize, native_pty_system};
+    use std::io::{Read, Write};
+    use std::sync::{Arc, Mutex};
+    use std::time::{Duration, Instant};
+    let dir = scratch("pty");
+    let pair = native_pty_system()
+        .openpty(PtySize {
+            rows: 24,
+            cols: 80,
+            pixel_width: 0,
+            pixel_height: 0,
+        })
+        .expect("openpty");
+    let mut cmd = CommandBuilder::new(env!("CARGO_BIN_EXE_flexarm"));
+    cmd.arg("fig5_1");
+    cmd.cwd(&dir);
+    cmd.env("TERM", "xterm-256color");
+    let mut child = pair.slave.spawn_command(cmd).expect("spawn");
+    drop(pair.slave);
+    let parser = Arc::new(Mutex::new(vt100::Parser::new(24, 80, 0)));
+    let mut reader = pair.master.try_clone_reader().expect("reader");
+    let p2 = parser.clone();
+    std::thread::spawn(move || {
+        let mut buf = [0u8; 4096];
+        while let Ok(n) = reader.read(&mut buf) {
+            if n == 0 {
+                break;
+            }
+            p2.lock().unwrap().process(&buf[..n]);
+        }
+    });
+    let wait_for = |what: &str| {
+        let start = Instant::now();
+        while start.elapsed() < Duration::from_secs(30) {
+            if parser.lock().unwrap().screen().contents().contains(what) {
+                return true;
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        false
+    };
+    assert!(
+        wait_for("embedded example fig5_1"),
+        "{}",
+        parser.lock().unwrap().screen().contents()
+    );
+    assert!(wait_for("Fig. 5.1"));
+    let mut writer = pair.master.take_writer().expect("writer");
+    writer.write_all(b":q\r").unwrap();
+    let start = Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s;
+        }
+        assert!(start.elapsed() < Duration::from_secs(20), "did not quit");
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    assert!(status.success());
 }

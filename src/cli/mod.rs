@@ -32,7 +32,8 @@ pub mod stream;
     args_conflicts_with_subcommands = true
 )]
 pub struct Cli {
-    /// Scenario to open in the workbench (default: the embedded Example 3).
+    /// Scenario to open in the workbench: a file, or a shipped example by name when no such
+    /// file exists (`example3`, `fig5_1.toml`; default: the embedded Example 3).
     pub scenario: Option<PathBuf>,
     /// Draw with ASCII only (no braille or box glyphs).
     #[arg(long, global = true)]
@@ -74,7 +75,7 @@ pub struct Common {
 pub enum Command {
     /// The interactive workbench.
     Tui {
-        /// Scenario to open (default: the embedded Example 3).
+        /// Scenario to open: a file or a shipped example's name (default: Example 3).
         scenario: Option<PathBuf>,
     },
     /// Validate a scenario; print it resolved, with the derived groups.

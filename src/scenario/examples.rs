@@ -7,7 +7,10 @@ use std::path::Path;
 /// (name, file text) of every shipped scenario, in name order (the file is
 /// `scenarios/NAME.toml`; a test checks this table against the directory).
 pub const EXAMPLES: &[(&str, &str)] = &[
-    ("aluminium_link_si", include_str!("../../scenarios/aluminium_link_si.toml")),
+    (
+        "aluminium_link_si",
+        include_str!("../../scenarios/aluminium_link_si.toml"),
+    ),
     ("example1", include_str!("../../scenarios/example1.toml")),
     ("example2", include_str!("../../scenarios/example2.toml")),
     ("example3", include_str!("../../scenarios/example3.toml")),
@@ -17,13 +20,34 @@ pub const EXAMPLES: &[(&str, &str)] = &[
     ("fig5_6", include_str!("../../scenarios/fig5_6.toml")),
     ("fig5_7", include_str!("../../scenarios/fig5_7.toml")),
     ("fig5_9", include_str!("../../scenarios/fig5_9.toml")),
-    ("girvin_appendix_d", include_str!("../../scenarios/girvin_appendix_d.toml")),
-    ("girvin_r3_equal", include_str!("../../scenarios/girvin_r3_equal.toml")),
-    ("girvin_r3_half_end", include_str!("../../scenarios/girvin_r3_half_end.toml")),
-    ("girvin_table4_5_a06", include_str!("../../scenarios/girvin_table4_5_a06.toml")),
-    ("girvin_tapb3", include_str!("../../scenarios/girvin_tapb3.toml")),
-    ("girvin_uniform_w05", include_str!("../../scenarios/girvin_uniform_w05.toml")),
-    ("kane_spinup", include_str!("../../scenarios/kane_spinup.toml")),
+    (
+        "girvin_appendix_d",
+        include_str!("../../scenarios/girvin_appendix_d.toml"),
+    ),
+    (
+        "girvin_r3_equal",
+        include_str!("../../scenarios/girvin_r3_equal.toml"),
+    ),
+    (
+        "girvin_r3_half_end",
+        include_str!("../../scenarios/girvin_r3_half_end.toml"),
+    ),
+    (
+        "girvin_table4_5_a06",
+        include_str!("../../scenarios/girvin_table4_5_a06.toml"),
+    ),
+    (
+        "girvin_tapb3",
+        include_str!("../../scenarios/girvin_tapb3.toml"),
+    ),
+    (
+        "girvin_uniform_w05",
+        include_str!("../../scenarios/girvin_uniform_w05.toml"),
+    ),
+    (
+        "kane_spinup",
+        include_str!("../../scenarios/kane_spinup.toml"),
+    ),
 ];
 
 /// Where a scenario argument points: a file, or an embedded example.
@@ -69,7 +93,11 @@ pub fn resolve(arg: &Path) -> Source<'_> {
 pub fn description(text: &str, max: usize) -> String {
     let d = toml::from_str::<toml::Table>(text)
         .ok()
-        .and_then(|t| t.get("description").and_then(|d| d.as_str()).map(str::to_string))
+        .and_then(|t| {
+            t.get("description")
+                .and_then(|d| d.as_str())
+                .map(str::to_string)
+        })
         .unwrap_or_default();
     let d = d.split_whitespace().collect::<Vec<_>>().join(" ");
     if d.chars().count() <= max {

@@ -132,16 +132,31 @@ pub const KEYS: &[(&str, &str)] = &[
 pub const LINE_KEYS: &[(&str, &str)] = &[
     ("Left Right", "move the cursor (Ctrl-B / Ctrl-F)"),
     ("Home End", "to the start / end (Ctrl-A / Ctrl-E)"),
-    ("Alt-b Alt-f", "a word left / right (Ctrl-Left / Ctrl-Right)"),
-    ("Backspace Delete", "delete before / under the cursor (Ctrl-H / Ctrl-D)"),
-    ("Ctrl-W / Alt-d", "delete the word before / after the cursor"),
-    ("Ctrl-U / Ctrl-K", "delete to the start / to the end of the line"),
+    (
+        "Alt-b Alt-f",
+        "a word left / right (Ctrl-Left / Ctrl-Right)",
+    ),
+    (
+        "Backspace Delete",
+        "delete before / under the cursor (Ctrl-H / Ctrl-D)",
+    ),
+    (
+        "Ctrl-W / Alt-d",
+        "delete the word before / after the cursor",
+    ),
+    (
+        "Ctrl-U / Ctrl-K",
+        "delete to the start / to the end of the line",
+    ),
     ("Up Down", "older / newer command (Ctrl-P / Ctrl-N)"),
     (
         "Ctrl-R",
         "search the history backwards (again: older; Enter runs)",
     ),
-    ("Tab / Shift-Tab", "list candidates and complete; again: next / prev"),
+    (
+        "Tab / Shift-Tab",
+        "list candidates and complete; again: next / prev",
+    ),
 ];
 
 /// The keys of the help overlay itself.
@@ -151,6 +166,9 @@ pub const HELP_KEYS: &[(&str, &str)] = &[
     ("/ TEXT Enter", "find TEXT; n / N: next / previous match"),
     ("Esc q ?", "close the help"),
 ];
+
+/// (keys, what they do) rows of one help section.
+type KeyList = &'static [(&'static str, &'static str)];
 
 /// One line of the help overlay: a key (or command) and what it does; a heading has no
 /// key.
@@ -170,7 +188,7 @@ pub fn help_entries() -> Vec<HelpEntry> {
         text: t.to_string(),
     };
     let mut v: Vec<HelpEntry> = KEYS.iter().map(|(k, t)| entry(k, t)).collect();
-    let sections: [(&str, &[(&str, &str)], &str); 4] = [
+    let sections: [(&str, KeyList, &str); 4] = [
         ("command bar and value editor (as readline)", LINE_KEYS, ""),
         ("in this help", HELP_KEYS, ""),
         (
@@ -270,7 +288,9 @@ pub fn map_key(app: &App, key: KeyEvent) -> Option<Action> {
 /// editor: readline's keys; a Ctrl or Alt combination not listed does nothing.
 fn line_key(key: KeyEvent, command: bool) -> Option<Action> {
     let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
-    let alt = key.modifiers.intersects(KeyModifiers::ALT | KeyModifiers::META);
+    let alt = key
+        .modifiers
+        .intersects(KeyModifiers::ALT | KeyModifiers::META);
     let edit = |e| Some(Action::Edit(e));
     match key.code {
         KeyCode::Enter => Some(Action::Enter),
@@ -310,7 +330,11 @@ fn line_key(key: KeyEvent, command: bool) -> Option<Action> {
             'd' => edit(Edit::KillWordForward),
             _ => None,
         },
-        KeyCode::Char(c) if !key.modifiers.intersects(KeyModifiers::SUPER | KeyModifiers::HYPER) => {
+        KeyCode::Char(c)
+            if !key
+                .modifiers
+                .intersects(KeyModifiers::SUPER | KeyModifiers::HYPER) =>
+        {
             Some(Action::Char(c))
         }
         _ => None,

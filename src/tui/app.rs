@@ -2,6 +2,7 @@
 //! (never in render): the parameter list, the pole and gain tables, the log.
 
 pub use super::error::TuiError;
+use super::line_edit::{Candidates, HistorySearch, LineEdit};
 pub use super::pane::Pane;
 pub use super::views::*;
 use crate::analysis::{self, ArmAnalysis};
@@ -11,7 +12,6 @@ use crate::report;
 use crate::scenario::{DEFAULT_SCENARIO, Document, Scenario};
 use crate::spectrum::{self, Loop};
 use crate::table::{Cell, Table};
-use super::line_edit::{Candidates, HistorySearch, LineEdit};
 use std::path::{Path, PathBuf};
 
 /// Input mode.

@@ -176,14 +176,14 @@ impl LineEdit {
             0
         } else {
             let half = (width / 2).max(1);
-            let over = self.cursor + 1 - width;
+            let over = (self.cursor + 1).saturating_sub(width);
             (over / half + 1) * half
         };
         // Never past the cursor (a cell of width 1 shows just the cursor's character).
         let start = start.min(self.cursor);
         let end = (start + width).min(n);
         let text: String = self.chars[start..end].iter().collect();
-        (text, self.cursor - start)
+        (text, self.cursor.saturating_sub(start))
     }
 }
 

@@ -29,7 +29,7 @@ pub fn candidates(app: &App, line: &str) -> Completion {
         Some(i) => (&line[..i], &line[i + 1..]),
         None => ("", line),
     };
-    let start = line.chars().count() - word.chars().count();
+    let start = line.chars().count().saturating_sub(word.chars().count());
     let prior: Vec<&str> = head.split_whitespace().collect();
     let all: Vec<String> = match prior.as_slice() {
         [] => COMMANDS.iter().map(|(c, _)| c.to_string()).collect(),

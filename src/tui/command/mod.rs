@@ -52,7 +52,10 @@ pub const COMMANDS: &[(&str, &str)] = &[
         "load",
         "PATH|EXAMPLE: open a scenario file or an embedded example (asks if unsaved)",
     ),
-    ("examples", "list the embedded example scenarios (:load NAME opens one)"),
+    (
+        "examples",
+        "list the embedded example scenarios (:load NAME opens one)",
+    ),
     (
         "new",
         "start over on the default scenario (asks if unsaved)",

@@ -71,11 +71,13 @@ pub fn quit(app: &mut App, force: bool) -> Result<Outcome, TuiError> {
 pub fn help(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
     let line = match args.first() {
         None => 0,
-        Some(c) => crate::tui::action::help_line_of(c.trim_start_matches(':')).ok_or_else(
-            || TuiError::UnknownCommand {
-                word: c.to_string(),
-            },
-        )?,
+        Some(c) => {
+            crate::tui::action::help_line_of(c.trim_start_matches(':')).ok_or_else(|| {
+                TuiError::UnknownCommand {
+                    word: c.to_string(),
+                }
+            })?
+        }
     };
     app.mode = Mode::help(line);
     Ok(Outcome::Done(

@@ -84,7 +84,9 @@ pub fn render(app: &App, f: &mut Frame, area: Rect) {
             cursor_row = rows.len();
             cursor_rows = r.len();
             for l in &mut r {
-                *l = l.clone().style(Style::new().add_modifier(Modifier::REVERSED));
+                *l = l
+                    .clone()
+                    .style(Style::new().add_modifier(Modifier::REVERSED));
             }
         }
         rows.extend(r);
@@ -133,7 +135,10 @@ mod tests {
         let t = "quit, asks if unsaved (s/d/c); Ctrl-C first stops a job";
         for w in 1..60 {
             let lines = wrap(t, w);
-            assert!(lines.iter().all(|l| l.chars().count() <= w), "{w}: {lines:?}");
+            assert!(
+                lines.iter().all(|l| l.chars().count() <= w),
+                "{w}: {lines:?}"
+            );
             let joined: String = lines.concat().split_whitespace().collect();
             let orig: String = t.split_whitespace().collect();
             assert_eq!(joined, orig, "{w}");

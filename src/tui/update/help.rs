@@ -26,7 +26,7 @@ pub fn find(query: &str, from: usize, forward: bool) -> Option<usize> {
             if forward {
                 (from + k) % n
             } else {
-                (from + n * k - k) % n
+                (from + n.saturating_sub(1) * k) % n
             }
         })
         .find(|&i| hit(i))

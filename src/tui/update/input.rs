@@ -259,9 +259,9 @@ pub fn complete(app: &mut App, forward: bool) {
         let n = c.items.len();
         let next = match (c.selected, forward) {
             (None, true) => 0,
-            (None, false) => n - 1,
+            (None, false) => n.saturating_sub(1),
             (Some(i), true) => (i + 1) % n,
-            (Some(i), false) => (i + n - 1) % n,
+            (Some(i), false) => (i + n.saturating_sub(1)) % n,
         };
         c.selected = Some(next);
         line.replace_before_cursor(c.start, &c.items[next]);
