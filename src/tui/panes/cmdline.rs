@@ -66,14 +66,9 @@ pub fn command_line(app: &App, width: usize) -> Option<Line<'static>> {
     Some(Line::from(spans))
 }
 
-/// Draw the command bar over the status row and, when Tab listed candidates, their list
-/// above it (at the bottom of `main`, in columns, the one in the line reversed).
-pub fn render(app: &App, f: &mut Frame, status: Rect, main: Rect) {
-    let Some(line) = command_line(app, status.width as usize) else {
-        return;
-    };
-    f.render_widget(Clear, status);
-    f.render_widget(Paragraph::new(line), status);
+/// When Tab listed candidates, draw their list above the command bar (at the bottom of
+/// `main`, in columns, the one in the line reversed).
+pub fn render_candidates(app: &App, f: &mut Frame, main: Rect) {
     let Mode::Command {
         candidates: Some(c),
         ..
