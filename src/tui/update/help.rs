@@ -67,11 +67,12 @@ mod tests {
     fn find_wraps_both_ways_and_skips_the_start() {
         let entries = help_entries();
         let n = entries.len();
-        let sweep = entries.iter().position(|e| e.key == ":sweep").unwrap();
+        let sweep = entries.iter().position(|e| e.key == ":sweep");
+        assert!(sweep.is_some());
         // From the line itself, forward wraps round to it only after every other line.
-        assert_eq!(find(":SWEEP", sweep, true), Some(sweep));
-        assert_eq!(find(":sweep", 0, true), Some(sweep));
-        assert_eq!(find(":sweep", n - 1, false), Some(sweep));
+        assert_eq!(find(":SWEEP", sweep.unwrap_or(0), true), sweep);
+        assert_eq!(find(":sweep", 0, true), sweep);
+        assert_eq!(find(":sweep", n - 1, false), sweep);
         assert_eq!(find("no such text anywhere", 0, true), None);
         assert_eq!(find("  ", 0, true), None);
     }
