@@ -14,6 +14,7 @@ pub mod app;
 pub mod ascii;
 pub mod command;
 pub mod error;
+pub mod line_edit;
 pub mod pane;
 pub mod panes;
 pub mod provenance;

@@ -1,7 +1,7 @@
 //! Drawing: takes `&App`, computes nothing, lays out the panes for the terminal size.
 //! Below 60x16 it says "terminal too small" instead of drawing garbage.
 
-use super::action::{KEYS, hints};
+use super::action::hints;
 use super::app::{App, Mode, Pane};
 use super::panes;
 pub use super::panes::chrome::{ASCII_BORDER, app_style, block, fit, notice};
@@ -9,7 +9,7 @@ use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Clear, Paragraph, Wrap};
+use ratatui::widgets::{Paragraph, Wrap};
 
 /// Minimum usable size.
 pub const MIN_SIZE: (u16, u16) = (60, 16);
@@ -97,9 +97,8 @@ fn draw(app: &App, f: &mut Frame) {
             .style(app_style(app, Style::new().fg(Color::DarkGray))),
         keys,
     );
-    if app.mode == Mode::Help {
-        render_help(app, f, main);
-    }
+    panes::cmdline::render_candidates(app, f, main);
+    panes::help::render(app, f, main);
 }
 
 /// Draw a pane, and over its top border the note that its result is stale.
@@ -193,8 +192,11 @@ fn verdict_lines(app: &App, width: usize) -> Vec<Line<'static>> {
 /// The status area: the command bar, the question, or the last message; a long message
 /// wraps onto up to three lines, and one longer still ends by pointing at the Log.
 fn status_lines(app: &App, width: usize) -> Vec<Line<'static>> {
+    if let Some(bar) = panes::cmdline::command_line(app, width) {
+        // The command bar is one line (its text scrolls to the cursor, it does not wrap).
+        return vec![bar];
+    }
     let (line, style) = match &app.mode {
-        Mode::Command { buffer } => (format!(":{buffer}_"), Style::new()),
         // The unsaved-changes question stands out until it is answered.
         Mode::Confirm { .. } => (
             app.status.clone(),
@@ -209,10 +211,6 @@ fn status_lines(app: &App, width: usize) -> Vec<Line<'static>> {
         ),
         _ => (app.status.clone(), Style::new()),
     };
-    if matches!(app.mode, Mode::Command { .. }) {
-        // The command bar is one line (its text scrolls, it does not wrap).
-        return vec![Line::from(Span::styled(fit(&line, width), style))];
-    }
     let mut lines = wrap(&line, width);
     if lines.len() > 3 {
         lines.truncate(3);
@@ -318,46 +316,6 @@ fn render_title(app: &App, f: &mut Frame, area: Rect) {
     f.render_widget(
         Paragraph::new(text).style(app_style(app, Style::new().add_modifier(Modifier::BOLD))),
         area,
-    );
-}
-
-fn render_help(app: &App, f: &mut Frame, area: Rect) {
-    let w = area.width.min(84);
-    let h = area
-        .height
-        .min((KEYS.len() + super::command::COMMANDS.len()) as u16 + 5);
-    let r = Rect {
-        x: area.x + (area.width - w) / 2,
-        y: area.y + (area.height - h) / 2,
-        width: w,
-        height: h,
-    };
-    let text_w = (w as usize).saturating_sub(20);
-    let bold = Style::new().add_modifier(Modifier::BOLD);
-    let mut lines: Vec<Line> = KEYS
-        .iter()
-        .map(|(k, d)| {
-            Line::from(vec![
-                Span::styled(format!("{k:<17} "), bold),
-                Span::raw(fit(d, text_w)),
-            ])
-        })
-        .collect();
-    lines.push(Line::from(""));
-    lines.push(Line::from(Span::styled(
-        "commands after : (Tab completes)",
-        bold,
-    )));
-    for (c, d) in super::command::COMMANDS {
-        lines.push(Line::from(vec![
-            Span::styled(format!(":{c:<16} "), bold),
-            Span::raw(fit(d, text_w)),
-        ]));
-    }
-    f.render_widget(Clear, r);
-    f.render_widget(
-        Paragraph::new(lines).block(block(app, "Help (Esc closes)".into(), true)),
-        r,
     );
 }
 

@@ -10,10 +10,11 @@ use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::text::Line;
 
-/// The in-place editor's cell: what is drawn in the value column of the edited row.
-pub fn edit_cell(mode: &Mode) -> Option<Line<'static>> {
+/// The in-place editor's cell, `width` columns wide: the part of the line around its
+/// cursor (drawn in the value column of the edited row).
+pub fn edit_cell(mode: &Mode, width: usize) -> Option<Line<'static>> {
     match mode {
-        Mode::Editing { buffer } => Some(Line::from(format!("{buffer}_"))),
+        Mode::Editing { line } => Some(super::cmdline::edit_cell(line, width)),
         _ => None,
     }
 }
@@ -35,9 +36,15 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         Col::new(2, "unit", Kind::Text).shrink(0).fixed(),
     ];
     let sel = app.selected(Pane::Parameters);
+    // The editor's width: what the key (at most 30) and unit columns leave of the pane.
+    let key_w = app.fields.iter().map(|x| x.key.chars().count()).max().unwrap_or(0);
+    let unit_w = app.fields.iter().map(|x| x.unit.chars().count()).max().unwrap_or(0);
+    let value_w = (area.width as usize)
+        .saturating_sub(2 + key_w.min(30) + unit_w + 2)
+        .max(8);
     let spec = Spec {
         selected: Some(sel),
-        edit: edit_cell(&app.mode).map(|line| (sel, 1, line)),
+        edit: edit_cell(&app.mode, value_w).map(|line| (sel, 1, line)),
         ..Spec::new(title, cols)
     };
     render_spec(app, f, area, focused, &t, spec);
