@@ -24,9 +24,10 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     let Some(t) = app.table(Pane::Parameters) else {
         return;
     };
-    let title = match &app.path {
-        Some(p) => format!("1 Parameters - {}", p.display()),
-        None => "1 Parameters - embedded default".into(),
+    let title = match (&app.path, &app.example) {
+        (Some(p), _) => format!("1 Parameters - {}", p.display()),
+        (None, Some(name)) => format!("1 Parameters - example {name} (no file: :w PATH)"),
+        (None, None) => "1 Parameters - embedded default".into(),
     };
     // Values give up width first (down to 10 characters or a 4-digit number), then keys
     // (down to 12), units last.
