@@ -165,3 +165,39 @@ fn verify_cli_definition() {
     use clap::CommandFactory;
     flexarm::cli::Cli::command().debug_assert();
 }
+
+/// The shipped scenarios are embedded: `flexarm poles example3` works from any directory
+/// (here an empty temporary one) and gives Table 4.5's open-loop frequencies (44.3, 68.6,
+/// 151.0 w_d in the thesis); a file of that name in the directory would win.
+#[test]
+fn cli_commands_take_an_embedded_example_by_name_anywhere() {
+    let dir = std::env::temp_dir().join(format!("flexarm-cli-example-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_flexarm"))
+        .args(["poles", "example3", "--loop", "open", "--format", "json"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let mut w: Vec<f64> = v["poles"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["im"].as_f64().unwrap())
+        .filter(|im| *im > 1.0)
+        .collect();
+    w.sort_by(f64::total_cmp);
+    for (got, thesis) in w.iter().zip([44.3, 68.6, 151.0]) {
+        assert!((got - thesis).abs() / thesis < 2e-3, "{got} vs {thesis}");
+    }
+    // A missing name that is no example stays a missing file (exit 2, the OS reason).
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_flexarm"))
+        .args(["poles", "no_such_example"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("No such file"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

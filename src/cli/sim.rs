@@ -123,7 +123,7 @@ pub fn load(a: &SimArgs) -> Result<Input, CliError> {
     let every = every_flag(a.every)?;
     let mut sets = super::overrides(&a.sets)?;
     sets.extend(flag_overrides(a.model, a.integrator));
-    let mut doc = Document::read(&a.scenario)?;
+    let mut doc = Document::open(&a.scenario)?;
     doc.apply(&sets)?;
     let l = doc.load()?;
     if a.format != Format::Csv

@@ -132,6 +132,18 @@ impl Document {
         Document::parse(&text, &path.display().to_string())
     }
 
+    /// The document a scenario argument names: the file when it exists, else the embedded
+    /// example it names (`example3`, `fig5_1.toml`, `scenarios/fig5_1.toml`; origin
+    /// `<example NAME>`), else the file's read error ([`super::examples::resolve`]).
+    pub fn open(path: &Path) -> Result<Document, ScenarioError> {
+        match super::examples::resolve(path) {
+            super::examples::Source::Example(name, text) => {
+                Document::parse(text, &format!("<example {name}>"))
+            }
+            super::examples::Source::File(p) => Document::read(p),
+        }
+    }
+
     /// The document of a scenario as `toml` writes it (origin `<edit>`, no text to locate
     /// errors in).
     pub fn of(s: &Scenario) -> Document {

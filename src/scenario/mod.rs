@@ -36,9 +36,10 @@ pub struct Loaded {
     pub resolved: Resolved,
 }
 
-/// Read a scenario file, apply the overrides, resolve.
+/// Read a scenario file (or the embedded example a missing path names:
+/// [`Document::open`]), apply the overrides, resolve.
 pub fn load(path: &std::path::Path, sets: &[Override]) -> Result<Loaded, ScenarioError> {
-    let mut doc = Document::read(path)?;
+    let mut doc = Document::open(path)?;
     doc.apply(sets)?;
     doc.load()
 }

@@ -307,8 +307,17 @@ impl App {
         app
     }
 
-    /// A workbench on a scenario file.
+    /// A workbench on a scenario file, or on the embedded example a missing path names
+    /// (then without a file: a save needs `:w PATH`).
     pub fn open(path: &Path) -> Result<App, ScenarioError> {
+        use crate::scenario::examples::{Source, resolve};
+        if let Source::Example(name, text) = resolve(path) {
+            let doc = Document::parse(text, &format!("<embedded {name}.toml>"))?;
+            let loaded = doc.load()?;
+            let mut app = App::with_document(loaded.scenario, doc, None);
+            app.example = Some(name.to_string());
+            return Ok(app);
+        }
         let doc = Document::read(path)?;
         let loaded = doc.load()?;
         Ok(App::with_document(
