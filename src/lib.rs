@@ -21,6 +21,7 @@
 //! - [`table`]: one table type rendered as aligned text, CSV and JSON.
 //! - [`report`]: each result as its one table (gains, sensitivities, root loci, …).
 //! - [`plot`]: textplots charts as strings.
+//! - [`plot_axes`]: nice axis ticks, min/max envelopes, point deduplication (no terminal).
 #![forbid(unsafe_code)]
 
 pub mod analysis;
@@ -33,6 +34,7 @@ pub mod limits;
 pub mod linalg;
 pub mod model;
 pub mod plot;
+pub mod plot_axes;
 pub mod report;
 pub mod scenario;
 pub mod sim;

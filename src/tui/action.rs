@@ -63,6 +63,15 @@ pub enum Action {
     JobProgress(f64),
     /// A job finished.
     JobDone(Result<super::worker::JobOutput, super::error::TuiError>),
+    // Plots (issue 13).
+    /// Move the time cursor of Time plots and Arm view: `[` `]` fine steps, `{` `}`
+    /// coarse (1/20 of the window).
+    Cursor {
+        /// Later in time.
+        forward: bool,
+        /// A coarse step.
+        coarse: bool,
+    },
 }
 
 /// (keys, what they do) as shown in the help overlay, in order.
@@ -80,9 +89,16 @@ pub const KEYS: &[(&str, &str)] = &[
     ("Up Down / k j", "move the selection (PgUp PgDn: by a page)"),
     (
         "Left Right / h l",
-        "pole (Sensitivity), scroll (Time plots), scrub (Arm)",
+        "pole (Sensitivity), scroll (Time plots), time cursor (Arm)",
     ),
-    ("+ -", "Time plots: zoom in / out"),
+    (
+        "+ -",
+        "zoom in / out (Time plots), deflection x2 / /2 (Arm view)",
+    ),
+    (
+        "[ ] / { }",
+        "time cursor: fine / coarse step (Time plots, Arm view)",
+    ),
     ("Enter", "edit the selected value / apply the edit"),
     ("Esc", "cancel the edit, command or running job; close help"),
     (":", "command bar (Tab completes, Up/Down history)"),
@@ -154,6 +170,23 @@ pub fn map_key(app: &App, key: KeyEvent) -> Option<Action> {
             KeyCode::Char('u') => Some(Action::Undo),
             KeyCode::Char('r') if ctrl => Some(Action::Redo),
             KeyCode::Char('w') => Some(Action::Save),
+            // Plots: the time cursor.
+            KeyCode::Char('[') => Some(Action::Cursor {
+                forward: false,
+                coarse: false,
+            }),
+            KeyCode::Char(']') => Some(Action::Cursor {
+                forward: true,
+                coarse: false,
+            }),
+            KeyCode::Char('{') => Some(Action::Cursor {
+                forward: false,
+                coarse: true,
+            }),
+            KeyCode::Char('}') => Some(Action::Cursor {
+                forward: true,
+                coarse: true,
+            }),
             _ => None,
         },
     }
@@ -173,8 +206,8 @@ pub fn hints(app: &App) -> String {
                 Pane::Sensitivity => "h/l pole  ",
                 Pane::RootLocus => ":sweep KEY A B N  ",
                 Pane::Beam => "j/k mode shape  ",
-                Pane::TimePlots => "j/k signal  h/l scroll  +/- zoom  ",
-                Pane::ArmView => "h/l scrub  ",
+                Pane::TimePlots => "j/k signal  [ ] { } cursor  h/l scroll  +/- zoom  ",
+                Pane::ArmView => "h/l [ ] { } time  +/- exaggerate  ",
                 _ => "",
             };
             format!("{pane}? help  : command  q quit  Tab pane  j/k move  x export  u undo  w save")

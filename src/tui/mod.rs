@@ -18,6 +18,7 @@ pub mod panes;
 pub mod script;
 pub mod update;
 pub mod view;
+pub mod sim_view;
 pub mod views;
 pub mod worker;
 

@@ -1,7 +1,8 @@
 //! View models the panes draw, computed when the scenario or a job's result changes
 //! (never in render): sensitivities with their finite-difference check, the
-//! mode-controllability and root-locus tables, the beam views, the simulation view, the
-//! flattened parameter list. The
+//! mode-controllability and root-locus tables (with the locus plot's deduplicated points),
+//! the beam views, the simulation view ([`SimView`], in `sim_view`), the flattened
+//! parameter list. The
 //! lowest module of the workbench: it imports only the library and [`super::error`].
 
 use super::error::TuiError;
@@ -122,15 +123,62 @@ pub struct LocusView {
     pub table: Table,
     /// The same rows by value: value, pole1_re, pole1_im, pole2_re, pole2_im, max_re.
     pub by_value: Table,
+    /// The plot's bounds, Re × Im (rad/s, or w_d): every dominant pole, the origin, 5 %
+    /// margin; Im from just below 0 (the upper half plane: poles come in pairs).
+    pub bounds: ([f64; 2], [f64; 2]),
+    /// The dominant poles with Re ≤ 0, one per cell of a [`LOCUS_GRID`]² grid over
+    /// `bounds`, per pole rank (first, second): what the plot draws.
+    pub dots: [Vec<(f64, f64)>; 2],
+    /// The dominant poles with Re > 0 (unstable), deduplicated the same way.
+    pub rhp: Vec<(f64, f64)>,
 }
+
+/// Cells per axis of the root-locus deduplication grid (finer than any terminal's
+/// braille dots: 500 columns are 1000 dots).
+pub const LOCUS_GRID: usize = 1024;
 
 impl LocusView {
     /// The views of a finished sweep.
     pub fn new(of: report::Of, key: String, points: Vec<SweepPoint>) -> LocusView {
         let table = report::locus_table(of, &key, &points);
         let by_value = by_value(&table);
+        let all = || {
+            points
+                .iter()
+                .flat_map(|p| p.poles.iter().take(2))
+                .map(|q| (q.re, q.im))
+                .filter(|(x, y)| x.is_finite() && y.is_finite())
+        };
+        let (mut x0, mut x1, mut y1) = (0.0f64, 0.0f64, 0.0f64);
+        for (x, y) in all() {
+            x0 = x0.min(x);
+            x1 = x1.max(x);
+            y1 = y1.max(y);
+        }
+        let pad = 0.05 * (x1 - x0).max(y1).max(1e-9);
+        let bounds = ([x0 - pad, x1 + pad], [-pad, y1 + pad]);
+        let grid = |pts: &[(f64, f64)]| {
+            crate::plot_axes::dedup_cells(
+                pts,
+                (bounds.0[0], bounds.0[1]),
+                (bounds.1[0], bounds.1[1]),
+                (LOCUS_GRID, LOCUS_GRID),
+            )
+        };
+        let rank = |i: usize| -> Vec<(f64, f64)> {
+            let pts: Vec<(f64, f64)> = points
+                .iter()
+                .filter_map(|p| p.poles.get(i).map(|q| (q.re, q.im)))
+                .filter(|(x, _)| *x <= 0.0)
+                .collect();
+            grid(&pts)
+        };
+        let rhp: Vec<(f64, f64)> = all().filter(|(x, _)| *x > 0.0).collect();
         LocusView {
             key,
+            dots: [rank(0), rank(1)],
+            rhp: grid(&rhp),
+            bounds,
             points,
             table,
             by_value,
@@ -264,114 +312,7 @@ pub struct SimOutput {
     pub arm: crate::model::arm::twolink::TwoLink,
 }
 
-/// A finished simulation and the view settings of the Time-plots and Arm-view panes.
-#[derive(Debug, Clone)]
-pub struct SimView {
-    /// The runs.
-    pub out: SimOutput,
-    /// Plottable column names (all but t).
-    pub signals: Vec<String>,
-    /// Shown time window as a fraction of the run (1 = all), zoomed with + and -.
-    pub zoom: f64,
-    /// Start of the shown window as a fraction of the run, scrolled with h and l.
-    pub offset: f64,
-    /// Sample shown in the Arm view (h/l scrub).
-    pub sample: usize,
-    /// The deflected arm at `sample`: points along link 1 then link 2 (x, y).
-    pub shape: Vec<(f64, f64)>,
-    /// The rigid arm with the same angles: shoulder, elbow, tip.
-    pub rigid: Vec<(f64, f64)>,
-}
-
-impl SimView {
-    /// A view of a new simulation.
-    pub fn new(out: SimOutput) -> SimView {
-        let signals = out
-            .main
-            .header()
-            .iter()
-            .skip(1)
-            .map(|s| s.to_string())
-            .collect();
-        let mut v = SimView {
-            out,
-            signals,
-            zoom: 1.0,
-            offset: 0.0,
-            sample: 0,
-            shape: Vec::new(),
-            rigid: Vec::new(),
-        };
-        v.set_sample(0);
-        v
-    }
-
-    /// Move the Arm view to sample `i` and recompute the drawn shape.
-    pub fn set_sample(&mut self, i: usize) {
-        let rows = &self.out.main.rows;
-        if rows.is_empty() {
-            return;
-        }
-        self.sample = i.min(rows.len() - 1);
-        let r = &self.out.main;
-        let get = |name: &str| r.index(name).map(|j| rows[self.sample][j]).unwrap_or(0.0);
-        let arm = &self.out.arm;
-        let n = arm.params.modes_per_link;
-        let q =
-            |link: usize| -> Vec<f64> { (1..=n).map(|m| get(&format!("q{link}{m}"))).collect() };
-        let (q1, q2) = (q(1), q(2));
-        let (t1, t2) = (get("theta1").to_radians(), get("theta2").to_radians());
-        let psi = t1 + t2;
-        let rot = |a: f64, x: f64, y: f64| (x * a.cos() - y * a.sin(), x * a.sin() + y * a.cos());
-        let [l1, l2] = [arm.params.links[0].length, arm.params.links[1].length];
-        let mut shape = Vec::new();
-        for k in 0..=40 {
-            let x = l1 * k as f64 / 40.0;
-            shape.push(rot(t1, x, arm.links[0].deflection(&q1, x)));
-        }
-        let e = *shape.last().unwrap_or(&(0.0, 0.0));
-        for k in 0..=40 {
-            let x = l2 * k as f64 / 40.0;
-            let (dx, dy) = rot(psi, x, arm.links[1].deflection(&q2, x));
-            shape.push((e.0 + dx, e.1 + dy));
-        }
-        let re = rot(t1, l1, 0.0);
-        let rt = rot(psi, l2, 0.0);
-        self.rigid = vec![(0.0, 0.0), re, (re.0 + rt.0, re.1 + rt.1)];
-        self.shape = shape;
-    }
-
-    /// Time of the Arm view's sample.
-    pub fn time(&self) -> f64 {
-        self.out
-            .main
-            .rows
-            .get(self.sample)
-            .map(|r| r[0])
-            .unwrap_or(0.0)
-    }
-
-    /// A summary table (for export): the settling figures of the run.
-    pub fn table(&self) -> Table {
-        let mut t = Table::new(
-            format!("simulation: {}", self.out.main.label),
-            &[("quantity", ""), ("value", "")],
-        );
-        t.rows.push(vec![
-            Cell::Text("samples".into()),
-            Cell::Int(self.out.main.rows.len() as i64),
-        ]);
-        t.rows.push(vec![
-            Cell::Text("rhs evaluations".into()),
-            Cell::Int(self.out.main.stats.rhs_evals as i64),
-        ]);
-        if let Some(s) = self.out.main.nonlinear_share_peak() {
-            t.rows
-                .push(vec![Cell::Text("nonlinear share".into()), Cell::Num(s)]);
-        }
-        t
-    }
-}
+pub use super::sim_view::SimView;
 
 /// A complex number in the table number format: `re+imj`.
 pub fn compact(z: C64) -> String {

@@ -1,6 +1,7 @@
 //! Beam pane: the pole and zero table (z/p1, the interleaving pattern with its breaks), a
-//! pole-zero map on a Canvas (poles ×-marked on the imaginary axis, non-minimum-phase zeros
-//! on the real axis at ±s), the mode shape of the selected pole (j/k), and the elements.
+//! pole-zero map on a Canvas with ticks in rad/s (poles ×-marked on the imaginary axis,
+//! non-minimum-phase zeros on the real axis at ±s, the one at +s marked `!`), the mode
+//! shape of the selected pole (j/k), and the elements.
 
 use super::chrome::{block, notice};
 use super::table_view::{View, render_table};
@@ -8,8 +9,9 @@ use crate::tui::app::{App, Pane};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Color;
-use ratatui::symbols::Marker;
-use ratatui::widgets::canvas::{Canvas, Line as CLine, Points};
+use super::axes::{Pen, draw_axes, left_margin, max_ticks};
+use crate::plot_axes::nice_ticks;
+use ratatui::widgets::canvas::Canvas;
 
 /// Draw the beam views.
 pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
@@ -20,7 +22,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
             return;
         }
         None => {
-            let msg = "this scenario is an arm: load a beam scenario (e.g. :load scenarios/girvin_tapb3.toml)";
+            let msg = "this scenario is an arm: load a beam scenario (e.g. :load girvin_tapb3)";
             notice(app, f, area, "9 Beam", focused, msg);
             return;
         }
@@ -64,12 +66,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
             selected: Some(sel),
         },
     );
-    let marker = if app.ascii {
-        Marker::Dot
-    } else {
-        Marker::Braille
-    };
-    let color = |c: Color| if app.color { c } else { Color::Reset };
+    let marker = super::axes::marker(app);
     // Pole-zero map, upper half plane: poles at (0, ω), zeros at (±s, 0).
     let top_w = b
         .poles
@@ -88,71 +85,69 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         .get(sel)
         .map(|w| vec![(0.0, *w)])
         .unwrap_or_default();
-    let map = Canvas::default()
-        .block(block(app, "pole-zero map (x poles, o zeros)".into(), false))
-        .marker(marker)
-        .x_bounds([-top_w, top_w])
-        .y_bounds([-0.05 * top_w, top_w])
-        .paint(|ctx| {
-            ctx.draw(&CLine {
-                x1: -top_w,
-                y1: 0.0,
-                x2: top_w,
-                y2: 0.0,
-                color: color(Color::DarkGray),
+    let unit = crate::units::Dim::Frequency.symbol(app.scenario.units);
+    let map_block = block(app, format!("pole-zero map [{unit}] (x poles, o zeros)"), false);
+    let map_area = map_block.inner(tr);
+    f.render_widget(map_block, tr);
+    if map_area.width >= 12 && map_area.height >= 5 {
+        let rows = map_area.height.saturating_sub(2);
+        let yt = nice_ticks(-0.05 * top_w, top_w, max_ticks(rows, 3));
+        let cols = map_area.width.saturating_sub(left_margin(&yt));
+        let xt = nice_ticks(-top_w, top_w, max_ticks(cols, 8));
+        let data = draw_axes(app, f, map_area, &xt, &yt, "Re");
+        let (xb, yb) = ([xt.lo, xt.hi], [yt.lo, yt.hi]);
+        let pen = Pen::new(app, data, xb, yb);
+        let map = Canvas::default()
+            .marker(marker)
+            .x_bounds(xb)
+            .y_bounds(yb)
+            .paint(|ctx| {
+                pen.line(ctx, (xb[0], 0.0), (xb[1], 0.0), Color::DarkGray, "-");
+                pen.line(ctx, (0.0, 0.0), (0.0, yb[1]), Color::DarkGray, "|");
+                ctx.layer();
+                for p in &poles {
+                    pen.mark(ctx, *p, Color::Reset, "x");
+                }
+                for p in &zeros {
+                    // A zero at +s is in the right half plane.
+                    let (c, m) = if p.0 > 0.0 {
+                        (Color::Red, "!")
+                    } else {
+                        (Color::Reset, "o")
+                    };
+                    pen.mark(ctx, *p, c, m);
+                }
+                for p in &selected {
+                    pen.mark(ctx, *p, Color::Red, "X");
+                }
             });
-            ctx.draw(&CLine {
-                x1: 0.0,
-                y1: 0.0,
-                x2: 0.0,
-                y2: top_w,
-                color: color(Color::DarkGray),
-            });
-            ctx.layer();
-            for (x, y) in &poles {
-                ctx.print(*x, *y, "x");
-            }
-            for (x, y) in &zeros {
-                ctx.print(*x, *y, "o");
-            }
-            ctx.draw(&Points {
-                coords: &selected,
-                color: color(Color::Red),
-            });
-        });
-    f.render_widget(map, tr);
+        if data.width >= 2 && data.height >= 2 {
+            f.render_widget(map, data);
+        }
+    }
     // Mode shape of the selected pole.
     if let Some((omega, pts)) = b.shapes.get(sel) {
         let ymax = pts.iter().fold(1e-12f64, |m, (_, y)| m.max(y.abs())) * 1.1;
+        let shape_block = block(
+            app,
+            format!(
+                "mode {} at {} rad/s (j/k)",
+                sel + 1,
+                crate::table::fmt_num(*omega)
+            ),
+            false,
+        );
+        let (xb, yb) = ([0.0, b.length], [-ymax, ymax]);
+        let pen = Pen::new(app, shape_block.inner(bl), xb, yb);
         let shape = Canvas::default()
-            .block(block(
-                app,
-                format!(
-                    "mode {} at {} rad/s (j/k)",
-                    sel + 1,
-                    crate::table::fmt_num(*omega)
-                ),
-                false,
-            ))
+            .block(shape_block)
             .marker(marker)
-            .x_bounds([0.0, b.length])
-            .y_bounds([-ymax, ymax])
+            .x_bounds(xb)
+            .y_bounds(yb)
             .paint(|ctx| {
-                ctx.draw(&CLine {
-                    x1: 0.0,
-                    y1: 0.0,
-                    x2: b.length,
-                    y2: 0.0,
-                    color: color(Color::DarkGray),
-                });
+                pen.line(ctx, (0.0, 0.0), (b.length, 0.0), Color::DarkGray, "-");
                 for w in pts.windows(2) {
-                    ctx.draw(&CLine {
-                        x1: w[0].0,
-                        y1: w[0].1,
-                        x2: w[1].0,
-                        y2: w[1].1,
-                        color: color(Color::Cyan),
-                    });
+                    pen.line(ctx, w[0], w[1], Color::Cyan, "*");
                 }
             });
         f.render_widget(shape, bl);

@@ -2,6 +2,7 @@
 //! on the [`Pane`] enum.
 
 pub mod armview;
+pub mod axes;
 pub mod beam;
 pub mod chrome;
 pub mod controllability;

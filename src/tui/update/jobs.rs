@@ -55,7 +55,9 @@ pub fn done(app: &mut App, result: Result<JobOutput, TuiError>) {
                 "{}: {n} samples, {} rhs evaluations",
                 out.main.label, out.main.stats.rhs_evals
             );
-            app.sim = Some(SimView::new(*out));
+            let mut v = SimView::new(*out);
+            v.select_signal(app.selected(crate::tui::app::Pane::TimePlots));
+            app.sim = Some(v);
             app.record(label, Ok(msg));
         }
         Err(e) => {

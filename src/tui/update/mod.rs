@@ -69,6 +69,8 @@ fn apply(app: &mut App, action: Action) -> Effect {
         Action::JobProgress(f) => jobs::progress(app, f),
         Action::JobDone(result) => jobs::done(app, result),
         Action::Zoom(factor) => navigate::zoom(app, factor),
+        // Plots.
+        Action::Cursor { forward, coarse } => navigate::cursor(app, forward, coarse),
     }
     Effect::None
 }

@@ -1,6 +1,6 @@
 //! Moving around: panes, selections, the Sensitivity pole (with its finite-difference
-//! check), scrolling and zooming the time plots, scrubbing the arm view, the open/closed
-//! toggle.
+//! check), scrolling and zooming the time plots, the time cursor of Time plots and Arm
+//! view, the Arm view's exaggeration, the open/closed toggle.
 
 use crate::spectrum::Loop;
 use crate::tui::action::Action;
@@ -39,6 +39,12 @@ pub fn vertical(app: &mut App, action: &Action) {
         return;
     }
     move_selection(app, pane, step);
+    if pane == Pane::TimePlots {
+        let sel = app.selected(pane);
+        if let Some(v) = &mut app.sim {
+            v.select_signal(sel);
+        }
+    }
 }
 
 /// Left / Right: the Sensitivity pole, the time-plot window, the arm-view sample.
@@ -52,15 +58,9 @@ pub fn horizontal(app: &mut App, left: bool) {
             move_selection(app, Pane::Sensitivity, dir as isize);
             refresh_fd(app);
         }
-        (Pane::TimePlots, Some(v)) => {
-            v.offset = (v.offset + dir * 0.1 * v.zoom).clamp(0.0, 1.0 - v.zoom);
-        }
-        (Pane::ArmView, Some(v)) => {
-            let n = v.out.main.rows.len().max(1);
-            let step = (n / 100).max(1) as f64;
-            let i = (v.sample as f64 + dir * step).clamp(0.0, (n - 1) as f64) as usize;
-            v.set_sample(i);
-        }
+        (Pane::TimePlots, Some(v)) => v.scroll(0.1 * dir),
+        // The Arm view's h/l are the cursor's fine steps ([ ]).
+        (Pane::ArmView, Some(v)) => v.step_cursor(dir as i64, crate::tui::sim_view::FINE),
         _ => {}
     }
 }
@@ -77,11 +77,31 @@ pub fn toggle_loop(app: &mut App) {
     };
 }
 
-/// `+` / `-` on the time plots.
+/// `+` / `-`: zoom the time plots about the cursor; in the Arm view, double / halve the
+/// deflection exaggeration (`+` is `Zoom(0.5)`).
 pub fn zoom(app: &mut App, factor: f64) {
     if let Some(v) = &mut app.sim {
-        v.zoom = (v.zoom * factor).clamp(1e-3, 1.0);
-        v.offset = v.offset.clamp(0.0, 1.0 - v.zoom);
+        if app.focus == Pane::ArmView {
+            v.exaggerate(1.0 / factor);
+        } else {
+            v.zoom_by(factor);
+        }
+    }
+}
+
+/// `[` `]` `{` `}`: the time cursor shared by Time plots and Arm view, fine (about one
+/// pixel column, at least one sample) or coarse (1/20 of the window) steps.
+pub fn cursor(app: &mut App, forward: bool, coarse: bool) {
+    if app.mode != Mode::Normal {
+        return;
+    }
+    if let Some(v) = &mut app.sim {
+        let frac = if coarse {
+            crate::tui::sim_view::COARSE
+        } else {
+            crate::tui::sim_view::FINE
+        };
+        v.step_cursor(if forward { 1 } else { -1 }, frac);
     }
 }
 
