@@ -25,7 +25,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     let title = format!(
         "8 Arm view - t = {} {tu}, deflection x {} (+/-)",
         short(v.time()),
-        short(v.exaggeration),
+        factor(v.exaggeration),
     );
     let b = block(app, title, focused);
     let inner = b.inner(area);
@@ -105,8 +105,10 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         .x_bounds(xb)
         .y_bounds(yb)
         .paint(|ctx| {
-            pen.line(ctx, (xb[0], 0.0), (xb[1], 0.0), Color::DarkGray, "-");
-            pen.line(ctx, (0.0, yb[0]), (0.0, yb[1]), Color::DarkGray, "|");
+            // A short cross at the shoulder (an axis line would hide the arm at rest).
+            let tick = 0.05 * reach;
+            pen.line(ctx, (-tick, 0.0), (0.0, 0.0), Color::DarkGray, "-");
+            pen.line(ctx, (0.0, -tick), (0.0, tick), Color::DarkGray, "|");
             ctx.layer();
             pen.points(ctx, &dots, Color::Yellow, ".");
             for w in v.shape.windows(2) {
@@ -121,4 +123,13 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
             }
         });
     f.render_widget(canvas, data);
+}
+
+/// The exaggeration factor as the title shows it: a whole number from 1 on (`250`).
+fn factor(k: f64) -> String {
+    if (1.0..1e7).contains(&k) {
+        format!("{k:.0}")
+    } else {
+        short(k)
+    }
 }

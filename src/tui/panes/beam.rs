@@ -1,6 +1,6 @@
 //! Beam pane: the pole and zero table (z/p1, the interleaving pattern with its breaks), a
 //! pole-zero map on a Canvas with ticks in rad/s (poles ×-marked on the imaginary axis,
-//! non-minimum-phase zeros on the real axis at ±s, the one at +s marked `!`), the mode
+//! non-minimum-phase zeros on the real axis at ±s), the mode
 //! shape of the selected pole (j/k), and the elements.
 
 use super::chrome::{block, notice};
@@ -109,13 +109,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
                     pen.mark(ctx, *p, Color::Reset, "x");
                 }
                 for p in &zeros {
-                    // A zero at +s is in the right half plane.
-                    let (c, m) = if p.0 > 0.0 {
-                        (Color::Red, "!")
-                    } else {
-                        (Color::Reset, "o")
-                    };
-                    pen.mark(ctx, *p, c, m);
+                    pen.mark(ctx, *p, Color::Reset, "o");
                 }
                 for p in &selected {
                     pen.mark(ctx, *p, Color::Red, "X");
