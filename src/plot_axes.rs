@@ -129,8 +129,12 @@ pub fn labels(values: &[f64], step: f64, offset: f64) -> Vec<String> {
     let shown: Vec<f64> = values.iter().map(|v| v - offset).collect();
     let big = shown.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let e_step = step.abs().log10().floor() as i32;
-    let e_step = if step.is_finite() && step > 0.0 { e_step } else { 0 };
-    if big > 0.0 && (big >= 1e6 || big < 1e-3) {
+    let e_step = if step.is_finite() && step > 0.0 {
+        e_step
+    } else {
+        0
+    };
+    if big > 0.0 && !(1e-3..1e6).contains(&big) {
         let e = big.log10().floor() as i32;
         let d = (e - e_step).max(0) as usize;
         let scale = 10f64.powi(e);
@@ -165,7 +169,7 @@ pub fn labels(values: &[f64], step: f64, offset: f64) -> Vec<String> {
 /// cols⌋, with `t == x1` in the last column; `None` outside the axis. The envelope assigns
 /// samples to columns by this rule.
 pub fn column_of(t: f64, x0: f64, x1: f64, cols: usize) -> Option<usize> {
-    if cols == 0 || !(t >= x0 && t <= x1) || !(x1 > x0) {
+    if cols == 0 || !(x0..=x1).contains(&t) || x1 <= x0 {
         return None;
     }
     let c = ((t - x0) / (x1 - x0) * cols as f64).floor();
@@ -277,7 +281,7 @@ pub fn envelope(t: &[f64], y: &MinMax, x0: f64, x1: f64, cols: usize) -> Vec<Opt
     // Index of the first sample in column >= c (samples before x0 count as column "-1").
     let start = |c: usize| {
         t.partition_point(|&s| {
-            if !(s >= x0) {
+            if s.is_nan() || s < x0 {
                 return true;
             }
             match column_of(s, x0, x1, cols) {
@@ -286,7 +290,7 @@ pub fn envelope(t: &[f64], y: &MinMax, x0: f64, x1: f64, cols: usize) -> Vec<Opt
             }
         })
     };
-    let end = t.partition_point(|&s| !(s > x1));
+    let end = t.partition_point(|&s| s <= x1 || s.is_nan());
     let mut bounds: Vec<usize> = (0..cols).map(start).collect();
     bounds.push(end);
     (0..cols)
@@ -314,12 +318,12 @@ pub fn dedup_cells(
 ) -> Vec<(f64, f64)> {
     let mut seen = std::collections::HashSet::new();
     pts.iter()
-        .filter(|(x, y)| {
-            match (column_of(*x, x0, x1, nx), column_of(*y, y0, y1, ny)) {
+        .filter(
+            |(x, y)| match (column_of(*x, x0, x1, nx), column_of(*y, y0, y1, ny)) {
                 (Some(i), Some(j)) => seen.insert((i, j)),
                 _ => false,
-            }
-        })
+            },
+        )
         .copied()
         .collect()
 }
@@ -348,7 +352,11 @@ mod tests {
         assert_eq!(t.step, 0.2);
         assert!(t.values.contains(&0.0));
         assert_eq!(t.labels.first().map(String::as_str), Some("-1.2"));
-        assert!(t.labels.iter().all(|l| l.split('.').nth(1).map(str::len) == Some(1)));
+        assert!(
+            t.labels
+                .iter()
+                .all(|l| l.split('.').nth(1).map(str::len) == Some(1))
+        );
     }
 
     #[test]
@@ -401,7 +409,10 @@ mod tests {
             (1e-300, 1e-300),
         ] {
             let t = nice_ticks(lo, hi, 5);
-            assert!(t.lo.is_finite() && t.hi.is_finite() && t.hi > t.lo, "{lo} {hi}");
+            assert!(
+                t.lo.is_finite() && t.hi.is_finite() && t.hi > t.lo,
+                "{lo} {hi}"
+            );
             assert!(t.values.len() <= 5, "{lo} {hi}: {t:?}");
             steps_ok(&t);
         }
@@ -415,12 +426,18 @@ mod tests {
     fn pyramid_range_equals_a_scan() {
         let v: Vec<f64> = (0..1000).map(|i| ((i * 37 % 101) as f64).sin()).collect();
         let m = MinMax::new(v.clone());
-        for (lo, hi) in [(0, 1000), (3, 4), (7, 9), (8, 16), (5, 999), (123, 777), (0, 0)] {
-            let naive = v[lo..hi]
-                .iter()
-                .fold(None, |a: Option<(f64, f64)>, x| {
-                    Some(a.map_or((*x, *x), |(p, q)| (p.min(*x), q.max(*x))))
-                });
+        for (lo, hi) in [
+            (0, 1000),
+            (3, 4),
+            (7, 9),
+            (8, 16),
+            (5, 999),
+            (123, 777),
+            (0, 0),
+        ] {
+            let naive = v[lo..hi].iter().fold(None, |a: Option<(f64, f64)>, x| {
+                Some(a.map_or((*x, *x), |(p, q)| (p.min(*x), q.max(*x))))
+            });
             assert_eq!(m.range(lo, hi), naive, "{lo}..{hi}");
         }
     }

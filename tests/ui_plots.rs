@@ -84,7 +84,10 @@ fn envelope_equals_min_max_per_column_of_a_naive_loop() {
 fn ticks_are_inside_the_range_and_one_two_five_apart() {
     for (lo, hi) in [(-3.7, 12.2), (0.0, 8.13e10), (1e-7, 3e-7), (-0.02, 0.0439)] {
         let t = nice_ticks(lo, hi, 6);
-        assert!(t.values.len() >= 2 && t.values.len() <= 6, "{lo} {hi}: {t:?}");
+        assert!(
+            t.values.len() >= 2 && t.values.len() <= 6,
+            "{lo} {hi}: {t:?}"
+        );
         for w in t.values.windows(2) {
             assert!(((w[1] - w[0]) / t.step - 1.0).abs() < 1e-9);
         }
@@ -106,7 +109,10 @@ fn fig5_1_simulated() -> App {
     app
 }
 
-fn cli_csv(model: Option<flexarm::sim::Model>, integrator: Option<flexarm::sim::Integrator>) -> String {
+fn cli_csv(
+    model: Option<flexarm::sim::Model>,
+    integrator: Option<flexarm::sim::Integrator>,
+) -> String {
     simulate_command(&SimArgs {
         scenario: PathBuf::from("scenarios/fig5_1.toml"),
         format: flexarm::cli::Format::Csv,
@@ -149,7 +155,10 @@ fn time_plots_export_equals_the_cli_csv_row_for_row() {
         assert_eq!(&o[..ncol], &m[..], "row {i}");
         if i == 0 {
             let names: Vec<String> = l[1..].iter().map(|n| format!("{n}_linear")).collect();
-            assert_eq!(o[ncol..], names.iter().map(String::as_str).collect::<Vec<_>>()[..]);
+            assert_eq!(
+                o[ncol..],
+                names.iter().map(String::as_str).collect::<Vec<_>>()[..]
+            );
         } else {
             assert_eq!(&o[ncol..], &l[1..], "row {i}");
         }
@@ -169,7 +178,10 @@ fn the_time_cursor_is_shared_and_steps_as_documented() {
     // Whole run shown: fine = n/240 samples (at least 1), coarse = n/20.
     let fine = ((n as f64) / 240.0).round().max(1.0) as i64;
     assert_eq!(step(&mut app, true, false), fine);
-    assert_eq!(step(&mut app, true, true), ((n as f64) / 20.0).round() as i64);
+    assert_eq!(
+        step(&mut app, true, true),
+        ((n as f64) / 20.0).round() as i64
+    );
     assert_eq!(step(&mut app, false, false), -fine);
     // The Arm view shows the same time; its l is the fine step.
     let t = app.sim.as_ref().unwrap().time();
@@ -192,22 +204,31 @@ fn the_time_cursor_is_shared_and_steps_as_documented() {
     }
     let (lo, hi) = app.sim.as_ref().unwrap().window_samples();
     let s = app.sim.as_ref().unwrap().sample;
-    assert!(s >= lo && s < hi, "cursor {s} outside the window {lo}..{hi}");
+    assert!(
+        s >= lo && s < hi,
+        "cursor {s} outside the window {lo}..{hi}"
+    );
     assert_eq!(step(&mut app, true, false), 1);
     for _ in 0..3 {
         let _ = update(&mut app, Action::Zoom(2.0));
     }
     // 1/32 of the run shown: 20 coarse steps cross a window, 640 the whole run.
     for _ in 0..700 {
-        let _ = update(&mut app, Action::Cursor {
-            forward: true,
-            coarse: true,
-        });
+        let _ = update(
+            &mut app,
+            Action::Cursor {
+                forward: true,
+                coarse: true,
+            },
+        );
     }
     let v = app.sim.as_ref().unwrap();
     assert_eq!(v.sample, n - 1);
     let (lo, hi) = v.window_samples();
-    assert!(v.sample >= lo && v.sample < hi, "the window follows the cursor");
+    assert!(
+        v.sample >= lo && v.sample < hi,
+        "the window follows the cursor"
+    );
 }
 
 fn short(x: f64) -> String {
@@ -237,7 +258,10 @@ fn the_arm_view_exaggerates_deflections_visibly_and_plus_doubles() {
         .fold(0.0f64, |m, d| m.max(d.abs()));
     let k = v.auto_exaggeration;
     // A 1-2-5 factor not above 10 % of the reach / peak, and within 2.5 times of it.
-    assert!(k * peak <= 0.1 * reach * (1.0 + 1e-12), "{k} {peak} {reach}");
+    assert!(
+        k * peak <= 0.1 * reach * (1.0 + 1e-12),
+        "{k} {peak} {reach}"
+    );
     assert!(k * peak >= 0.04 * reach || k == 1.0, "{k} {peak} {reach}");
     let _ = update(&mut app, Action::FocusPane(Pane::ArmView.index()));
     let _ = update(&mut app, Action::Zoom(0.5));
@@ -248,10 +272,13 @@ fn the_arm_view_exaggerates_deflections_visibly_and_plus_doubles() {
     // The tip of the drawn shape is off the rigid tip by the exaggerated deflection.
     let _ = update(&mut app, Action::Zoom(0.5));
     for _ in 0..7 {
-        let _ = update(&mut app, Action::Cursor {
-            forward: true,
-            coarse: true,
-        });
+        let _ = update(
+            &mut app,
+            Action::Cursor {
+                forward: true,
+                coarse: true,
+            },
+        );
     }
     let v = app.sim.as_ref().unwrap();
     let (tip, rigid) = (v.shape.last().unwrap(), v.rigid.last().unwrap());
@@ -264,7 +291,10 @@ fn the_arm_view_exaggerates_deflections_visibly_and_plus_doubles() {
     );
     let screen = screen_text(&app, 80, 24);
     assert!(screen.contains(&format!("x {k:.0}")), "{screen}");
-    assert!(screen.contains("tip (") && screen.contains("θ1"), "{screen}");
+    assert!(
+        screen.contains("tip (") && screen.contains("θ1"),
+        "{screen}"
+    );
 }
 
 #[test]
@@ -317,7 +347,10 @@ fn the_locus_keeps_one_point_per_cell() {
         assert!(seen.insert(cell(*d)), "two points in one cell");
     }
     assert!(l.dots[0].len() < 100_000);
-    assert!(!l.rhp.is_empty(), "the synthetic sweep crosses into the RHP");
+    assert!(
+        !l.rhp.is_empty(),
+        "the synthetic sweep crosses into the RHP"
+    );
 }
 
 /// A synthetic sweep of `n` points: a pair moving from −5 ± 2j across to +1 ± 8j.
@@ -345,10 +378,25 @@ pub fn synthetic_sweep(n: usize) -> Vec<flexarm::study::sweep::SweepPoint> {
 #[test]
 fn every_size_renders_without_a_panic() {
     let mut app = fig5_1_simulated();
-    let _ = run_script(&mut app, "sweep control.omega 200 1200 5\n", "t", (80, 24), None);
+    let _ = run_script(
+        &mut app,
+        "sweep control.omega 200 1200 5\n",
+        "t",
+        (80, 24),
+        None,
+    );
     for pane in [Pane::TimePlots, Pane::ArmView, Pane::RootLocus] {
         let _ = update(&mut app, Action::FocusPane(pane.index()));
-        for (w, h) in [(0, 0), (1, 1), (20, 5), (60, 16), (61, 17), (80, 24), (133, 41), (500, 200)] {
+        for (w, h) in [
+            (0, 0),
+            (1, 1),
+            (20, 5),
+            (60, 16),
+            (61, 17),
+            (80, 24),
+            (133, 41),
+            (500, 200),
+        ] {
             for ascii in [false, true] {
                 app.ascii = ascii;
                 let _ = screen_text(&app, w, h);

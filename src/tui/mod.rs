@@ -16,9 +16,9 @@ pub mod error;
 pub mod pane;
 pub mod panes;
 pub mod script;
+pub mod sim_view;
 pub mod update;
 pub mod view;
-pub mod sim_view;
 pub mod views;
 pub mod worker;
 

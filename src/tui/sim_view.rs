@@ -57,7 +57,10 @@ fn nice_floor(x: f64) -> f64 {
         return 1.0;
     }
     let p = 10f64.powf(x.log10().floor());
-    let m = [5.0, 2.0, 1.0].into_iter().find(|m| m * p <= x).unwrap_or(1.0);
+    let m = [5.0, 2.0, 1.0]
+        .into_iter()
+        .find(|m| m * p <= x)
+        .unwrap_or(1.0);
     m * p
 }
 
@@ -84,7 +87,10 @@ impl SimView {
             .column("end_point_deflection")
             .unwrap_or_default()
             .iter()
-            .fold(0.0f64, |m, d| if d.is_finite() { m.max(d.abs()) } else { m });
+            .fold(
+                0.0f64,
+                |m, d| if d.is_finite() { m.max(d.abs()) } else { m },
+            );
         let auto = if peak > 0.0 {
             nice_floor(0.1 * reach / peak).min(1e9)
         } else {
@@ -212,8 +218,11 @@ impl SimView {
         }
         self.sample = i.min(rows.len() - 1);
         let t = self.time();
-        self.lin_sample = (!self.lin_times.is_empty())
-            .then(|| self.lin_times.partition_point(|s| *s <= t).saturating_sub(1));
+        self.lin_sample = (!self.lin_times.is_empty()).then(|| {
+            self.lin_times
+                .partition_point(|s| *s <= t)
+                .saturating_sub(1)
+        });
         let r = &self.out.main;
         let get = |name: &str| r.index(name).map(|j| rows[self.sample][j]).unwrap_or(0.0);
         let arm = &self.out.arm;

@@ -96,7 +96,10 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         .flat_map(|w| {
             (0..=24).map(move |k| {
                 let f = k as f64 / 24.0;
-                (w[0].0 + f * (w[1].0 - w[0].0), w[0].1 + f * (w[1].1 - w[0].1))
+                (
+                    w[0].0 + f * (w[1].0 - w[0].0),
+                    w[0].1 + f * (w[1].1 - w[0].1),
+                )
             })
         })
         .collect();

@@ -19,7 +19,7 @@ pub fn max_ticks(cells: u16, per: u16) -> usize {
 /// The cell (0-based) of `v` on an axis `[lo, hi]` of `n` cells, as the Canvas places its
 /// text: round((v − lo)/(hi − lo) · (n − 1)), clamped to the axis.
 pub fn cell_of(v: f64, lo: f64, hi: f64, n: u16) -> u16 {
-    if n == 0 || !(hi > lo) || !v.is_finite() {
+    if n == 0 || hi <= lo || hi.is_nan() || lo.is_nan() || !v.is_finite() {
         return 0;
     }
     let c = ((v - lo) / (hi - lo) * (n - 1) as f64).round();
@@ -39,7 +39,14 @@ pub fn left_margin(y: &Ticks) -> u16 {
 /// Draw the y ticks left of and the x ticks below a data area inside `area`, with the x
 /// axis title (`"t [s]"`) at the right end of the label row; returns the data area (the
 /// Canvas goes there). Nothing is drawn when the area is too small.
-pub fn draw_axes(app: &App, f: &mut Frame, area: Rect, x: &Ticks, y: &Ticks, x_title: &str) -> Rect {
+pub fn draw_axes(
+    app: &App,
+    f: &mut Frame,
+    area: Rect,
+    x: &Ticks,
+    y: &Ticks,
+    x_title: &str,
+) -> Rect {
     let lm = left_margin(y);
     if area.width <= lm + 4 || area.height < 4 {
         return area;
@@ -189,7 +196,14 @@ impl Pen {
     }
 
     /// A line from `a` to `b`; `ch` is the ASCII character.
-    pub fn line(&self, ctx: &mut Context, a: (f64, f64), b: (f64, f64), color: Color, ch: &'static str) {
+    pub fn line(
+        &self,
+        ctx: &mut Context,
+        a: (f64, f64),
+        b: (f64, f64),
+        color: Color,
+        ch: &'static str,
+    ) {
         if !(a.0.is_finite() && a.1.is_finite() && b.0.is_finite() && b.1.is_finite()) {
             return;
         }
@@ -210,7 +224,12 @@ impl Pen {
             .clamp(0.0, 2000.0) as usize;
         for i in 0..=n {
             let f = if n == 0 { 0.0 } else { i as f64 / n as f64 };
-            self.mark(ctx, (a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1)), color, ch);
+            self.mark(
+                ctx,
+                (a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1)),
+                color,
+                ch,
+            );
         }
     }
 
@@ -234,7 +253,11 @@ impl Pen {
             return;
         }
         let (x, y) = self.snap(p);
-        ctx.print(x, y, Span::styled(ch.to_string(), Style::new().fg(self.c(color))));
+        ctx.print(
+            x,
+            y,
+            Span::styled(ch.to_string(), Style::new().fg(self.c(color))),
+        );
     }
 }
 

@@ -3,14 +3,14 @@
 //! non-minimum-phase zeros on the real axis at ±s), the mode
 //! shape of the selected pole (j/k), and the elements.
 
+use super::axes::{Pen, draw_axes, left_margin, max_ticks};
 use super::chrome::{block, notice};
 use super::table_view::{View, render_table};
+use crate::plot_axes::nice_ticks;
 use crate::tui::app::{App, Pane};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Color;
-use super::axes::{Pen, draw_axes, left_margin, max_ticks};
-use crate::plot_axes::nice_ticks;
 use ratatui::widgets::canvas::Canvas;
 
 /// Draw the beam views.
@@ -86,7 +86,11 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         .map(|w| vec![(0.0, *w)])
         .unwrap_or_default();
     let unit = crate::units::Dim::Frequency.symbol(app.scenario.units);
-    let map_block = block(app, format!("pole-zero map [{unit}] (x poles, o zeros)"), false);
+    let map_block = block(
+        app,
+        format!("pole-zero map [{unit}] (x poles, o zeros)"),
+        false,
+    );
     let map_area = map_block.inner(tr);
     f.render_widget(map_block, tr);
     if map_area.width >= 12 && map_area.height >= 5 {

@@ -34,14 +34,23 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         .selected(Pane::RootLocus)
         .min(points.len().saturating_sub(1));
     let Some(point) = points.get(sel) else {
-        notice(app, f, area, "6 Root locus", focused, "the sweep has no points");
+        notice(
+            app,
+            f,
+            area,
+            "6 Root locus",
+            focused,
+            "the sweep has no points",
+        );
         return;
     };
     let selected: Vec<(f64, f64)> = point.poles.iter().map(|q| (q.re, q.im)).collect();
     // The scenario's current design, when the swept key's value is inside the sweep.
-    let (vmin, vmax) = points.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |m, p| {
-        (m.0.min(p.value), m.1.max(p.value))
-    });
+    let (vmin, vmax) = points
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |m, p| {
+            (m.0.min(p.value), m.1.max(p.value))
+        });
     let current = app
         .fields
         .iter()
@@ -69,7 +78,11 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     let inner = b.inner(plot);
     f.render_widget(b, plot);
     draw_locus(app, f, inner, locus, &selected, &design, unit);
-    let (rows, at) = window(&locus.by_value, sel, table.height.saturating_sub(3) as usize);
+    let (rows, at) = window(
+        &locus.by_value,
+        sel,
+        table.height.saturating_sub(3) as usize,
+    );
     render_table(
         app,
         f,
@@ -167,11 +180,21 @@ fn draw_locus(
             }
             for p in design.iter().filter(|p| p.1 >= 0.0) {
                 let rhp = p.0 > 0.0;
-                pen.mark(ctx, *p, if rhp { Color::Red } else { Color::Green }, if rhp { "!" } else { "o" });
+                pen.mark(
+                    ctx,
+                    *p,
+                    if rhp { Color::Red } else { Color::Green },
+                    if rhp { "!" } else { "o" },
+                );
             }
             for p in selected.iter().filter(|p| p.1 >= 0.0) {
                 let rhp = p.0 > 0.0;
-                pen.mark(ctx, *p, if rhp { Color::Red } else { Color::White }, if rhp { "!" } else { "x" });
+                pen.mark(
+                    ctx,
+                    *p,
+                    if rhp { Color::Red } else { Color::White },
+                    if rhp { "!" } else { "x" },
+                );
             }
         });
     f.render_widget(canvas, data);

@@ -49,7 +49,11 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     // Below the plot: the legend with the cursor's readout, then (room permitting) every
     // signal's value at the cursor; right of it on a wide pane, the list of them.
     let list = inner.width >= LIST_FROM;
-    let plot_w = if list { inner.width - LIST_W } else { inner.width };
+    let plot_w = if list {
+        inner.width - LIST_W
+    } else {
+        inner.width
+    };
     let extra = if list {
         0
     } else {
