@@ -31,7 +31,15 @@ impl Ticks {
         if self.offset == 0.0 {
             String::new()
         } else {
-            format!("{:+e}", self.offset)
+            // Seven significant digits, trailing zeros dropped: "+1e6", "-2.5e-3".
+            let s = format!("{:+.6e}", self.offset);
+            match s.split_once('e') {
+                Some((m, e)) => {
+                    let m = m.trim_end_matches('0').trim_end_matches('.');
+                    format!("{m}e{e}")
+                }
+                None => s,
+            }
         }
     }
 
@@ -389,6 +397,7 @@ mod tests {
         steps_ok(&t);
         assert!(t.values.len() >= 2, "{t:?}");
         assert!(t.offset != 0.0);
+        assert_eq!(t.offset_label(), "+1e6");
         assert!(t.label_width() <= 12, "{t:?}");
         // Distinct labels for distinct values.
         let mut l = t.labels.clone();

@@ -40,26 +40,37 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     } else {
         ("θ1", "θ2")
     };
-    let readout = format!(
-        "{t1} {} deg  {t2} {} deg  tip ({}, {}) {lu}  deflection {} {lu}  (sample {}/{})",
+    let mut readout = format!(
+        "{t1} {} deg  {t2} {} deg  tip ({}, {}) {lu}  deflection {} {lu}",
         get("theta1"),
         get("theta2"),
         get("tip_x"),
         get("tip_y"),
         get("end_point_deflection"),
-        v.sample + 1,
-        v.out.main.rows.len()
     );
+    let counter = format!("  sample {}/{}", v.sample + 1, v.out.main.rows.len());
+    if readout.chars().count() + counter.chars().count() <= inner.width as usize {
+        readout.push_str(&counter);
+    }
+    // The readout takes two lines when it does not fit in one (and the pane is tall).
+    let lines = if readout.chars().count() > inner.width as usize && inner.height >= 10 {
+        2
+    } else {
+        1
+    };
     let plot = Rect {
-        height: inner.height - 1,
+        height: inner.height - lines,
         ..inner
     };
     let line = Rect {
-        y: inner.y + inner.height - 1,
-        height: 1,
+        y: inner.y + inner.height - lines,
+        height: lines,
         ..inner
     };
-    f.render_widget(Paragraph::new(readout), line);
+    f.render_widget(
+        Paragraph::new(readout).wrap(ratatui::widgets::Wrap { trim: true }),
+        line,
+    );
     // Equal scales on both axes: a cell is about twice as tall as wide.
     let reach = v.out.arm.params.links.iter().map(|l| l.length).sum::<f64>() * 1.1;
     let reach = if reach.is_finite() && reach > 0.0 {

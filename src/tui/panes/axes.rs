@@ -31,14 +31,15 @@ pub fn row_of(v: f64, lo: f64, hi: f64, n: u16) -> u16 {
     cell_of(-v, -hi, -lo, n)
 }
 
-/// Width of the y labels' column for `y` (labels and the axis line).
+/// Width of the y labels' column for `y` (labels or the offset, and the axis line).
 pub fn left_margin(y: &Ticks) -> u16 {
-    y.label_width() as u16 + 1
+    y.label_width().max(y.offset_label().chars().count()) as u16 + 1
 }
 
 /// Draw the y ticks left of and the x ticks below a data area inside `area`, with the x
-/// axis title (`"t [s]"`) at the right end of the label row; returns the data area (the
-/// Canvas goes there). Nothing is drawn when the area is too small.
+/// axis title (`"t [s]"`, and the x offset) at the right end of the label row and the y
+/// offset (`+1e6`, when the labels are value − offset) at the top left; returns the data
+/// area (the Canvas goes there). Nothing is drawn when the area is too small.
 pub fn draw_axes(
     app: &App,
     f: &mut Frame,
@@ -78,7 +79,13 @@ pub fn draw_axes(
     }
     buf.set_string(axis_x, axis_y, corner, dim);
     // y: labels right-aligned at their rows (the Canvas's row of the value).
+    // An offset ("+1e6": the labels are value − offset) takes the top row.
+    let offset = y.offset_label();
     let mut last_row = None;
+    if !offset.is_empty() {
+        buf.set_string(area.x, data.y, &offset, Style::new());
+        last_row = Some(data.y);
+    }
     for (v, l) in y.values.iter().zip(&y.labels) {
         let row = data.y + row_of(*v, y.lo, y.hi, data.height);
         if last_row == Some(row) {
@@ -91,6 +98,13 @@ pub fn draw_axes(
     }
     // x: labels centred under their columns, skipping any that would touch the previous
     // one or the axis title.
+    let x_offset = x.offset_label();
+    let x_title = if x_offset.is_empty() {
+        x_title.to_string()
+    } else {
+        format!("{x_title} {x_offset}")
+    };
+    let x_title = x_title.as_str();
     let title_w = x_title.chars().count() as u16;
     let right = data.x + data.width;
     let title_at = right.saturating_sub(title_w);

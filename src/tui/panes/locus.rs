@@ -55,7 +55,7 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
         .fields
         .iter()
         .find(|fl| &fl.key == key)
-        .and_then(|fl| fl.value.parse::<f64>().ok())
+        .and_then(|fl| scalar(&fl.value))
         .filter(|x| *x >= vmin && *x <= vmax);
     let design: Vec<(f64, f64)> = match (&app.results, current) {
         (Ok(a), Some(_)) => a
@@ -214,4 +214,13 @@ fn clip(p: (f64, f64), xb: [f64; 2], yb: [f64; 2]) -> (f64, f64) {
         s = s.min(yb[1] / p.1);
     }
     (p.0 * s.max(0.0), p.1 * s.max(0.0))
+}
+
+/// A key's value as one number: a number, or an array of equal numbers (`[480.1, 480.1]`,
+/// which a sweep of the key sets as a whole).
+fn scalar(text: &str) -> Option<f64> {
+    let inner = text.trim().trim_start_matches('[').trim_end_matches(']');
+    let mut vals = inner.split(',').map(|w| w.trim().parse::<f64>());
+    let first = vals.next()?.ok()?;
+    vals.all(|v| v.ok() == Some(first)).then_some(first)
 }
