@@ -19,6 +19,7 @@ pub mod pane;
 pub mod panes;
 pub mod provenance;
 pub mod script;
+pub mod sim_view;
 pub mod update;
 pub mod verdict;
 pub mod view;

@@ -110,6 +110,8 @@ fn apply(app: &mut App, action: Action) -> Effect {
         Action::HistorySearch => input::history_search(app),
         Action::CompletePrev => input::complete(app, false),
         Action::HelpNav(n) => help::nav(app, n),
+        // Plots.
+        Action::Cursor { forward, coarse } => navigate::cursor(app, forward, coarse),
     }
     Effect::None
 }
