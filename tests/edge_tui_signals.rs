@@ -182,9 +182,9 @@ fn ctrl_c_cancels_a_running_simulation_then_quits() {
         "{}",
         t.parser.lock().unwrap().screen().contents()
     );
-    // The job ends (cancelled): the status shows the error, keys work again.
+    // The job ends (cancelled): the status notes it (not an error), keys work again.
     assert!(
-        t.wait_for("error:", Duration::from_secs(60)),
+        t.wait_for("cancelled after", Duration::from_secs(60)),
         "{}",
         t.parser.lock().unwrap().screen().contents()
     );
@@ -227,7 +227,7 @@ fn a_panicking_job_is_logged_and_the_app_stays_usable() {
     worker::install_panic_hook(|| {});
     let mut app = App::new(flexarm::scenario::Scenario::default_scenario(), None);
     // As the event loop does: a job is running...
-    app.busy = Some(("sweep".into(), 0.0));
+    app.busy = Some(flexarm::tui::worker::Busy::new("sweep", app.loads));
     let res = panicking_job();
     let Err(TuiError::JobPanicked { message }) = &res else {
         panic!("expected JobPanicked, got {res:?}")
@@ -282,7 +282,7 @@ fn a_panicking_job_is_logged_and_the_app_stays_usable() {
 fn ctrl_c_cancels_first_then_quits() {
     let ctrl_c = key(KeyCode::Char('c'), KeyModifiers::CONTROL);
     let mut app = App::new(flexarm::scenario::Scenario::default_scenario(), None);
-    app.busy = Some(("simulate".into(), 0.3));
+    app.busy = Some(flexarm::tui::worker::Busy::new("simulate", app.loads));
     let a = map_key(&app, ctrl_c).unwrap();
     assert_eq!(update(&mut app, a), Effect::Cancel);
     assert!(!app.quit);

@@ -546,7 +546,7 @@ fn no_load_while_a_job_of_the_old_scenario_runs() {
     // Its results would arrive under the other file's name: Esc cancels the job first.
     let (a, b) = copies("busy");
     let mut app = App::open(&a).unwrap();
-    app.busy = Some(("simulate".into(), 0.5));
+    app.busy = Some(flexarm::tui::worker::Busy::new("simulate", app.loads));
     run(&mut app, &format!("load {}", b.display()));
     assert_eq!(app.scenario.name, "work commented");
     assert!(app.status.contains("busy with simulate"), "{}", app.status);

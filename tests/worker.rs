@@ -62,7 +62,15 @@ fn a_long_simulation_is_cancelled_from_the_workbench() {
     assert!(app.busy.is_none());
     assert!(app.sim.is_none());
     assert_eq!(app.closed_table, before);
-    assert!(app.log.last().unwrap().result.is_err());
+    // A cancel is a note, not an error.
+    let last = app.log.last().unwrap();
+    assert!(
+        last.result
+            .as_ref()
+            .is_ok_and(|m| m.contains("simulation cancelled after")),
+        "{last:?}"
+    );
+    assert!(!app.status.contains("error"), "{}", app.status);
 }
 
 /// A beam of thousands of elements is searched on the worker; the old views stay meanwhile

@@ -15,6 +15,7 @@
 
 pub mod bandwidth;
 mod checks;
+pub mod defaults;
 mod error;
 pub mod failure;
 pub mod grg;

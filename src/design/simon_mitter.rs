@@ -62,6 +62,12 @@ pub struct SimonMitter {
     pub steps: Vec<ShiftStep>,
 }
 
+/// Whether a spectrum has repeated (or defective) eigenvalues, as [`split_if_repeated`]
+/// tests them before splitting.
+pub fn has_repeated(values: &[C64]) -> bool {
+    !repeated_poles(values).is_empty()
+}
+
 /// Index pairs (i < j) of eigenvalues closer than [`REPEATED_TOL`] × spectral radius.
 fn repeated_poles(values: &[C64]) -> Vec<(usize, usize)> {
     let radius = values.iter().map(|z| z.norm()).fold(0.0, f64::max);

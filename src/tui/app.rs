@@ -120,8 +120,8 @@ pub struct App {
     pub worker_beam_above: usize,
     /// The last simulation and how it is viewed.
     pub sim: Option<SimView>,
-    /// The job running on the worker thread: label and fraction done.
-    pub busy: Option<(String, f64)>,
+    /// The job running on the worker thread: label, fraction done, start, load counter.
+    pub busy: Option<super::worker::Busy>,
     /// The running job was asked to stop (Esc or Ctrl-C); a further Ctrl-C quits.
     pub cancel_requested: bool,
     /// Which loop the Poles pane shows.
@@ -152,6 +152,11 @@ pub struct App {
     pub ascii: bool,
     /// Colours allowed (NO_COLOR unset).
     pub color: bool,
+    /// How many times another scenario replaced this one (`:load`, `:new`): a job's result
+    /// for an earlier count is dropped ([`super::worker::Busy::generation`]).
+    pub loads: u64,
+    /// The Log pane shows its selected entry whole (Enter opens, Esc closes).
+    pub log_open: bool,
 }
 
 impl App {
@@ -232,6 +237,8 @@ impl App {
             quit: false,
             ascii: false,
             color: true,
+            loads: 0,
+            log_open: false,
         };
         let opened = match &app.path {
             Some(p) => format!("open {}", p.display()),

@@ -190,6 +190,16 @@ pub enum TuiError {
     /// The placeholder before the first computation.
     #[error("not computed yet")]
     NotComputed,
+    /// A command for an arm (sweep, simulate, design, shift, formulation) on a beam
+    /// scenario.
+    #[error(
+        "{command} needs an arm scenario (this is a beam: its poles and zeros are in the \
+         Beam pane (9); :load an arm scenario such as scenarios/example3.toml)"
+    )]
+    NeedsArm {
+        /// The command.
+        command: &'static str,
+    },
 }
 
 fn named(what: &str) -> String {
@@ -220,6 +230,21 @@ impl From<std::io::Error> for TuiError {
 }
 
 impl TuiError {
+    /// Whether this is a job stopped by its cancel flag (Esc, Ctrl-C): a note, not a
+    /// failure.
+    pub fn is_cancel(&self) -> bool {
+        use crate::study::StudyError;
+        matches!(
+            self,
+            TuiError::Sim(SimError::Cancelled { .. })
+                | TuiError::Study(StudyError::Cancelled)
+                | TuiError::Study(StudyError::Sim(SimError::Cancelled { .. }))
+                | TuiError::Study(StudyError::Design(DesignError::Cancelled))
+                | TuiError::Design(DesignError::Cancelled)
+                | TuiError::Beam(BeamError::Cancelled)
+        )
+    }
+
     /// Exit code of the workbench: 2 for bad input or no terminal, 1 for failures.
     pub fn exit_code(&self) -> i32 {
         match self {

@@ -131,6 +131,12 @@ fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut app::App) -> Re
                 }
             }
         }
+        // Jobs: the elapsed time and the estimate move on between progress reports.
+        if running.is_some()
+            && let Some(f) = app.busy.as_ref().map(|b| b.fraction)
+        {
+            effects.push(update::update(app, action::Action::JobProgress(f)));
+        }
         for e in effects {
             match e {
                 update::Effect::None => {}

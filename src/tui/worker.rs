@@ -11,6 +11,7 @@ use std::cell::{Cell, RefCell};
 use std::sync::atomic::AtomicBool;
 use std::sync::mpsc::{Receiver, Sender, channel};
 use std::sync::{Arc, Once};
+use std::time::{Duration, Instant};
 
 /// A unit of long work, with everything it needs (owned: it crosses threads).
 #[derive(Debug, Clone, PartialEq)]
@@ -55,6 +56,140 @@ impl Job {
                 )
             }
         }
+    }
+}
+
+/// The running job as the state sees it: what it is, how far it got, since when, and for
+/// which loaded file (its result is dropped when another file was loaded meanwhile).
+#[derive(Debug, Clone)]
+pub struct Busy {
+    /// [`Job::label`].
+    pub label: String,
+    /// Fraction done, 0..=1.
+    pub fraction: f64,
+    /// When it started (elapsed time and the estimate of the time left).
+    pub started: Instant,
+    /// The app's load counter when it started ([`crate::tui::app::App::loads`]).
+    pub generation: u64,
+}
+
+impl Busy {
+    /// A job labelled `label` starting now, at 0 %, on load `generation`.
+    pub fn new(label: impl Into<String>, generation: u64) -> Busy {
+        Busy {
+            label: label.into(),
+            fraction: 0.0,
+            started: Instant::now(),
+            generation,
+        }
+    }
+
+    /// What the job is, as a noun for messages: `simulation`, `sweep`, `beam search`.
+    pub fn noun(&self) -> &str {
+        if self.label.starts_with("simulate") {
+            "simulation"
+        } else if self.label.starts_with("sweep") {
+            "sweep"
+        } else {
+            &self.label
+        }
+    }
+
+    /// The status line while it runs, `elapsed` after its start ([`progress_text`]).
+    pub fn status(&self, elapsed: Duration) -> String {
+        progress_text(&self.label, self.fraction, elapsed)
+    }
+}
+
+/// The status line of a running job: label, percent done (rounded down: 100 % only at
+/// the end), elapsed time and, once something is done, the estimate of the time left
+/// (elapsed × (1 − f) / f): `simulate 43 % 3.5 s, ~4.6 s left (Esc cancels)`.
+pub fn progress_text(label: &str, fraction: f64, elapsed: Duration) -> String {
+    let f = if fraction.is_finite() {
+        fraction.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let pct = if f >= 1.0 {
+        100.0
+    } else {
+        (100.0 * f).floor().min(99.0)
+    };
+    let t = elapsed.as_secs_f64();
+    let left = if f > 0.0 && f < 1.0 {
+        format!(", ~{} left", duration_text(t * (1.0 - f) / f))
+    } else {
+        String::new()
+    };
+    format!(
+        "{label} {pct:.0} % {}{left} (Esc cancels)",
+        duration_text(t)
+    )
+}
+
+/// A duration for the status line: `3.5 s` below a minute, `2 min 05 s`, `1 h 02 min`.
+pub fn duration_text(seconds: f64) -> String {
+    let s = if seconds.is_finite() {
+        seconds.max(0.0)
+    } else {
+        0.0
+    };
+    if s < 59.95 {
+        format!("{s:.1} s")
+    } else if s < 3600.0 {
+        let whole = s.round() as u64;
+        format!("{} min {:02} s", whole / 60, whole % 60)
+    } else {
+        let min = (s / 60.0).round() as u64;
+        format!("{} h {:02} min", min / 60, min % 60)
+    }
+}
+
+/// The progress of a job made of stages run one after the other, each weighted by its
+/// work (its step count): stage i at fraction f of its own work is
+/// (w_0 + … + w_{i−1} + w_i f) / Σw of the job. The result never goes back (a value below
+/// one reported before is raised to it) and is exactly 1 only when the last stage reports
+/// its end; before that it stays below 1.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stages {
+    weights: Vec<f64>,
+    last: f64,
+}
+
+impl Stages {
+    /// Stages of these weights (steps); a weight that is not a positive finite number
+    /// counts as 1.
+    pub fn new(weights: &[f64]) -> Stages {
+        let weights = weights
+            .iter()
+            .map(|&w| if w.is_finite() && w > 0.0 { w } else { 1.0 })
+            .collect();
+        Stages { weights, last: 0.0 }
+    }
+
+    /// The job's fraction done when stage `stage` (0-based) is at `f` of its own work.
+    pub fn fraction(&mut self, stage: usize, f: f64) -> f64 {
+        let n = self.weights.len();
+        let stage = stage.min(n.saturating_sub(1));
+        let f = if f.is_finite() {
+            f.clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let total: f64 = self.weights.iter().sum();
+        if total <= 0.0 || !total.is_finite() {
+            return self.last;
+        }
+        let before: f64 = self.weights[..stage].iter().sum();
+        let own = self.weights.get(stage).copied().unwrap_or(0.0);
+        let at_end = stage + 1 >= n && f >= 1.0;
+        let x = if at_end {
+            1.0
+        } else {
+            ((before + own * f) / total).min(1.0 - f64::EPSILON)
+        };
+        self.last = self.last.max(x);
+        self.last
     }
 }
 
@@ -113,18 +248,28 @@ pub fn run_job(
             let (Some(params), Some(plan)) = (r.arm(), r.simulation.as_ref()) else {
                 return Err(TuiError::NothingToSimulate);
             };
+            // A prescribed motion has no linear counterpart (the linear model refuses it).
+            let prescribed = matches!(plan.input, crate::sim::Input::Prescribed(_));
+            let with_linear = *overlay && !prescribed;
+            // Progress counts both runs, weighted by their steps (the same output grid):
+            // 100 % only at the end of the last one.
+            let steps = crate::sim::plan::Grid::intervals(plan.t_end, plan.dt);
+            let weights = if with_linear {
+                vec![steps, steps]
+            } else {
+                vec![steps]
+            };
+            let mut stages = Stages::new(&weights);
             // Every row is kept for the plot: the scenario's limits.rows bounds them.
             let main = crate::sim::simulate_within(
                 params,
                 &r.control,
                 plan,
                 &r.limits,
-                &mut *progress,
+                &mut |f| progress(stages.fraction(0, f)),
                 cancel,
             )?;
-            // A prescribed motion has no linear counterpart (the linear model refuses it).
-            let prescribed = matches!(plan.input, crate::sim::Input::Prescribed(_));
-            let linear = if *overlay && !prescribed {
+            let linear = if with_linear {
                 let lin = crate::sim::SimOptions {
                     model: Some(crate::sim::Model::Linear),
                     integrator: Some(crate::sim::Integrator::Exact),
@@ -136,7 +281,7 @@ pub fn run_job(
                     &r.control,
                     &plan,
                     &r.limits,
-                    &mut |_| {},
+                    &mut |f| progress(stages.fraction(1, f)),
                     cancel,
                 )?)
             } else {

@@ -1,6 +1,7 @@
 //! Commands that change the scenario: `set`, `design`, `formulation`, `shift`. Each is one
 //! [`transition`]: validated, recomputed, undoable, and nothing changes on error.
 
+use super::jobs::needs_arm;
 use super::{Outcome, apply_sets, number, transition};
 use crate::scenario::{BaseKind, FormulationSpec, Method, Preset};
 use crate::tui::app::{App, Pane};
@@ -31,6 +32,8 @@ pub fn design(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
         usage: DESIGN_USAGE,
     };
     let method = *args.first().ok_or(usage.clone())?;
+    needs_arm(app, "design")?;
+    let given = app.scenario.control.clone();
     let mut sets = vec![format!("control.method=\"{method}\"")];
     match (method, args) {
         ("grg" | "rigid-diagonal", [_, w, z]) => {
@@ -66,11 +69,14 @@ pub fn design(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
     }
     apply_sets(app, &sets)?;
     app.focus = Pane::Poles;
-    Ok(Outcome::Done(format!("designed {}", args.join(" "))))
+    Ok(Outcome::Done(
+        design_note(app, given.as_ref()).unwrap_or_else(|| format!("designed {}", args.join(" "))),
+    ))
 }
 
 /// `formulation PRESET`.
 pub fn formulation(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
+    needs_arm(app, "formulation")?;
     let preset = match args {
         ["maizza-neto-1974"] => Preset::MaizzaNeto1974,
         ["consistent"] => Preset::Consistent,
@@ -96,6 +102,7 @@ pub fn formulation(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
 /// `shift RE IM RE2 IM2`: a Simon-Mitter shift of the pair near RE+IMj to RE2+IM2j, from
 /// the scenario's design as the base.
 pub fn shift(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
+    needs_arm(app, "shift")?;
     let nums: Vec<f64> = args
         .iter()
         .map(|a| number("", a))
@@ -132,5 +139,26 @@ pub fn shift(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
         Ok(s)
     })?;
     app.focus = Pane::Poles;
-    Ok(Outcome::Done(format!("shifted {fr}+{fi}j to {tr}+{ti}j")))
+    let warned = design_note(app, None)
+        .map(|n| {
+            n.split_once("; warning")
+                .map(|(_, w)| format!("; warning{w}"))
+        })
+        .unwrap_or_default()
+        .unwrap_or_default();
+    Ok(Outcome::Done(format!(
+        "shifted {fr}+{fi}j to {tr}+{ti}j{warned}"
+    )))
+}
+
+/// What the design now applied used by default and left in the loop
+/// ([`crate::design::defaults::DesignNote`]), from the resolved scenario and its poles;
+/// `given` is the `[control]` table before the command filled anything in. `None` when
+/// the design could not be resolved (the command's own message stands).
+fn design_note(app: &App, given: Option<&crate::scenario::ControlSpec>) -> Option<String> {
+    let r = app.scenario.resolved().ok()?;
+    let a = app.results.as_ref().ok()?;
+    let note =
+        crate::design::defaults::DesignNote::of(&r.control, given, &a.open, a.closed.as_deref());
+    Some(format!("designed {}", note.message()))
 }

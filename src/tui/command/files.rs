@@ -115,8 +115,8 @@ pub fn start_new(app: &mut App) -> Result<(), TuiError> {
 /// replaces it meanwhile (Esc cancels the job).
 fn not_busy(app: &App) -> Result<(), TuiError> {
     match &app.busy {
-        Some((label, _)) => Err(TuiError::Busy {
-            label: label.clone(),
+        Some(b) => Err(TuiError::Busy {
+            label: b.label.clone(),
         }),
         None => Ok(()),
     }
@@ -136,6 +136,8 @@ fn replace(
     // Undo must not bring the other file's values back under this file's name.
     app.undo.clear();
     app.redo.clear();
+    // Jobs: a late result of the old scenario is dropped (update/jobs.rs).
+    app.loads += 1;
     app.sim = None;
     app.locus = None;
     Ok(())

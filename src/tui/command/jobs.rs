@@ -14,6 +14,7 @@ pub fn sweep(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
             usage: "KEY A B N",
         });
     };
+    needs_arm(app, "sweep")?;
     let a = number("A", a)?;
     let b = number("B", b)?;
     let n: usize = n.parse().map_err(|_| TuiError::NotAWholeNumber {
@@ -45,6 +46,7 @@ pub fn sweep(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
 /// `simulate [nonlinear]`: the scenario's `[simulation]`, the linear model overlaid unless
 /// `nonlinear`.
 pub fn simulate(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
+    needs_arm(app, "simulate")?;
     if app.scenario.simulation.is_none() {
         return Err(TuiError::NoSimulation);
     }
@@ -54,4 +56,13 @@ pub fn simulate(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
         scenario: app.scenario.clone(),
         overlay,
     })))
+}
+
+/// A command that works on the arm: refused with its name on a beam scenario (instead of
+/// the error a key of `[arm]` or `[control]` would give deep inside).
+pub fn needs_arm(app: &App, command: &'static str) -> Result<(), TuiError> {
+    if app.scenario.arm.is_none() && app.scenario.beam.is_some() {
+        return Err(TuiError::NeedsArm { command });
+    }
+    Ok(())
 }

@@ -5,13 +5,14 @@
 
 mod input;
 mod jobs;
+mod log;
 mod navigate;
 
 use super::action::Action;
-use super::app::{App, Mode};
+use super::app::{App, Mode, Pane};
 use super::command::{self, Outcome};
 use super::error::TuiError;
-use super::worker::Job;
+use super::worker::{Busy, Job};
 
 /// What the caller must do after an update.
 #[derive(Debug, Clone, PartialEq)]
@@ -34,7 +35,7 @@ pub fn update(app: &mut App, action: Action) -> Effect {
         let job = Job::Beam {
             scenario: app.scenario.clone(),
         };
-        app.busy = Some((job.label(), 0.0));
+        app.busy = Some(Busy::new(job.label(), app.loads));
         return Effect::Start(Box::new(job));
     }
     effect
@@ -47,6 +48,8 @@ fn apply(app: &mut App, action: Action) -> Effect {
         Action::Interrupt => return input::interrupt(app),
         Action::Reply(r) => input::reply(app, r),
         Action::Help => input::help(app),
+        // Jobs, log: Esc closes the open log entry first.
+        Action::Cancel if app.log_open && app.focus == Pane::Log => log::close(app),
         Action::Cancel => return input::cancel(app),
         Action::NextPane | Action::PrevPane | Action::FocusPane(_) => navigate::pane(app, &action),
         Action::Up | Action::Down if matches!(app.mode, Mode::Command { .. }) => {
@@ -57,6 +60,8 @@ fn apply(app: &mut App, action: Action) -> Effect {
         }
         Action::Left | Action::Right => navigate::horizontal(app, action == Action::Left),
         Action::ToggleLoop => navigate::toggle_loop(app),
+        // Jobs, log: Enter on a log line shows it whole.
+        Action::Enter if app.mode == Mode::Normal && app.focus == Pane::Log => log::toggle(app),
         Action::Enter => return input::enter(app),
         Action::Char(c) => input::type_char(app, Some(c)),
         Action::Backspace => input::type_char(app, None),
@@ -89,12 +94,12 @@ fn run(app: &mut App, line: &str) -> Effect {
             return Effect::Snapshot(name);
         }
         Ok(Outcome::Start(job)) => {
-            if let Some((label, _)) = &app.busy {
-                let label = label.clone();
+            if let Some(b) = &app.busy {
+                let label = b.label.clone();
                 app.record(line, Err(TuiError::Busy { label }));
                 return Effect::None;
             }
-            app.busy = Some((job.label(), 0.0));
+            app.busy = Some(Busy::new(job.label(), app.loads));
             app.status = format!("{}: started (Esc cancels)", job.label());
             app.history_pos = None;
             return Effect::Start(job);
