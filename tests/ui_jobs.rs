@@ -181,8 +181,8 @@ fn design_lqr_reports_its_default_weights_and_the_slow_dominant_pole() {
     assert!(slow.magnitude < 0.1 * first_flexible);
     assert!(
         s.contains(&format!(
-            "warning: the dominant pole {:.6} (|lambda| {:.4}) is slower than a tenth of the \
-             open-loop first flexible frequency {:.4}",
+            "warning: the dominant pole {:.4} (|lambda| {:.4} rad/s) is slower than a tenth \
+             of the open-loop first flexible frequency {:.4} rad/s",
             slow.re, slow.magnitude, first_flexible
         )),
         "{s}"
@@ -193,14 +193,11 @@ fn design_lqr_reports_its_default_weights_and_the_slow_dominant_pole() {
         .filter(|p| p.im >= 0.0 && p.damping.unwrap_or(0.0) < 0.01)
         .collect();
     assert!(
-        s.contains(&format!(
-            "{} closed-loop pole(s) left undamped",
-            undamped.len()
-        )),
+        s.contains(&format!("{} pole(s) left undamped", undamped.len())),
         "{s}"
     );
     for p in undamped {
-        assert!(s.contains(&format!("{:.6}±{:.6}j", p.re, p.im)), "{s}");
+        assert!(s.contains(&format!("{:.4}+-{:.4}j", p.re, p.im)), "{s}");
     }
     // The status is a note (not red), and the log keeps it whole.
     assert!(!s.starts_with("error"));
@@ -211,7 +208,7 @@ fn design_lqr_reports_its_default_weights_and_the_slow_dominant_pole() {
 }
 
 /// `:design simon-mitter` on Fig. 5.1: base none, no shifts, the split of the rigid-body
-/// poles to ±0.5j and ±1j, and the undamped poles it leaves.
+/// poles to +-0.5j and +-1j, and the undamped poles it leaves.
 #[test]
 fn design_simon_mitter_says_which_shifts_it_used() {
     let mut app = open("fig5_1.toml");
@@ -221,9 +218,11 @@ fn design_simon_mitter_says_which_shifts_it_used() {
         s.starts_with("designed simon-mitter with default base = none, no shifts"),
         "{s}"
     );
-    assert!(s.contains("split to ±0.5j, ±1j"), "{s}");
-    assert!(s.contains("left undamped"), "{s}");
-    assert!(s.contains("0.000000±0.500000j (zeta 0.0000)"), "{s}");
+    assert!(s.contains("split to +-0.5j, +-1j rad/s"), "{s}");
+    assert!(s.contains("6 pole(s) left undamped"), "{s}");
+    assert!(s.contains("0.0000+-0.5000j (zeta 0.0000)"), "{s}");
+    assert!(!s.contains("-0.0000"), "{s}");
+    assert!(s.is_ascii(), "{s}");
     assert!(!s.contains("-0.000000"), "{s}");
 }
 

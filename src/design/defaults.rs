@@ -9,7 +9,6 @@
 use super::{ControllerSpec, ShiftBase, simon_mitter};
 use crate::linalg::C64;
 use crate::scenario::ControlSpec;
-use std::fmt;
 
 /// Closed-loop poles with ζ = −re/|λ| below this are reported as (almost) undamped.
 pub const UNDAMPED_ZETA: f64 = 0.01;
@@ -91,7 +90,7 @@ pub fn pole_warnings(open: &[C64], closed: &[C64]) -> Vec<PoleWarning> {
 }
 
 /// `x` with a rounding residue below half the last printed digit (`decimals`) shown as 0
-/// (not `-0.000000`).
+/// (not `-0.0000`).
 fn clean(x: f64, decimals: i32) -> f64 {
     if x.abs() < 0.5 * 10f64.powi(-decimals) {
         0.0
@@ -100,36 +99,28 @@ fn clean(x: f64, decimals: i32) -> f64 {
     }
 }
 
-/// A pole as `-1.108879+0.450749j` (6 decimals).
-fn pole(z: C64) -> String {
+/// A pole in ASCII, 4 decimals: `-1.0003`, `-31.7276+-10635.9431j` (a conjugate pair).
+pub fn pole_text(z: C64) -> String {
     if z.im == 0.0 {
-        format!("{:.6}", clean(z.re, 6))
+        format!("{:.4}", clean(z.re, 4))
     } else {
-        format!("{:.6}{:+.6}j", clean(z.re, 6), z.im)
+        format!("{:.4}+-{:.4}j", clean(z.re, 4), z.im.abs())
     }
 }
 
-impl fmt::Display for PoleWarning {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl PoleWarning {
+    /// The warning in words (ASCII), frequencies in `unit` (`rad/s`, `w_d`).
+    pub fn text(&self, unit: &str) -> String {
         match self {
             PoleWarning::Undamped { poles } => {
                 let shown: Vec<String> = poles
                     .iter()
                     .take(4)
-                    .map(|z| {
-                        let pm = if z.im > 0.0 { "±" } else { "" };
-                        let p = if z.im > 0.0 {
-                            format!("{:.6}{pm}{:.6}j", clean(z.re, 6), z.im)
-                        } else {
-                            pole(*z)
-                        };
-                        format!("{p} (zeta {:.4})", clean(damping(*z), 4))
-                    })
+                    .map(|z| format!("{} (zeta {:.4})", pole_text(*z), clean(damping(*z), 4)))
                     .collect();
                 let more = poles.len().saturating_sub(4);
-                write!(
-                    f,
-                    "{} closed-loop pole(s) left undamped (zeta < {UNDAMPED_ZETA}): {}{}",
+                format!(
+                    "{} pole(s) left undamped (zeta < {UNDAMPED_ZETA}): {}{} {unit}",
                     poles.len(),
                     shown.join(", "),
                     if more > 0 {
@@ -142,11 +133,10 @@ impl fmt::Display for PoleWarning {
             PoleWarning::Slow {
                 pole: z,
                 first_flexible,
-            } => write!(
-                f,
-                "the dominant pole {} (|lambda| {:.4}) is slower than a tenth of the open-loop \
-                 first flexible frequency {:.4}",
-                pole(*z),
+            } => format!(
+                "the dominant pole {} (|lambda| {:.4} {unit}) is slower than a tenth of the \
+                 open-loop first flexible frequency {:.4} {unit}",
+                pole_text(*z),
                 z.norm(),
                 first_flexible
             ),
@@ -167,16 +157,20 @@ pub struct DesignNote {
     pub added: Option<String>,
     /// Warnings about the closed loop.
     pub warnings: Vec<PoleWarning>,
+    /// The unit of the poles and frequencies (`rad/s`, `w_d`).
+    pub unit: &'static str,
 }
 
 impl DesignNote {
     /// The note of a resolved design `spec` whose scenario said `given` (the `[control]`
-    /// table as written, before any default), with its open and closed loops.
+    /// table as written, before any default), with its open and closed loops (poles in
+    /// `unit`).
     pub fn of(
         spec: &ControllerSpec,
         given: Option<&ControlSpec>,
         open: &[C64],
         closed: Option<&[C64]>,
+        unit: &'static str,
     ) -> DesignNote {
         let mut defaults = Vec::new();
         let mut keys = Vec::new();
@@ -204,8 +198,8 @@ impl DesignNote {
                 if matches!(base, ShiftBase::None) && simon_mitter::has_repeated(open) {
                     let [w1, w2] = simon_mitter::DEFAULT_SPLIT;
                     added = Some(format!(
-                        "the repeated rigid-body poles were split to ±{w1}j, ±{w2}j by a rigid \
-                         stiffness feedback (simon_mitter::DEFAULT_SPLIT)"
+                        "the repeated rigid-body poles were first split to +-{w1}j, +-{w2}j \
+                         {unit} (rigid stiffness feedback, simon_mitter::DEFAULT_SPLIT)"
                     ));
                 }
             }
@@ -226,10 +220,11 @@ impl DesignNote {
             keys,
             added,
             warnings: closed.map(|c| pole_warnings(open, c)).unwrap_or_default(),
+            unit,
         }
     }
 
-    /// One line: `lqr with default Q = I (12 x 12), R = I (2 x 2) (set control.q /
+    /// One line (ASCII): `lqr with default Q = I (12 x 12), R = I (2 x 2) (set control.q /
     /// control.r to choose); warning: ...`.
     pub fn message(&self) -> String {
         let mut s = self.method.to_string();
@@ -244,7 +239,7 @@ impl DesignNote {
             s.push_str(&format!("; {a}"));
         }
         for w in &self.warnings {
-            s.push_str(&format!("; warning: {w}"));
+            s.push_str(&format!("; warning: {}", w.text(self.unit)));
         }
         s
     }
@@ -310,6 +305,15 @@ mod tests {
                     first_flexible: 10.0
                 }
             ]
+        );
+        assert_eq!(
+            w[0].text("rad/s"),
+            "1 pole(s) left undamped (zeta < 0.01): -0.0500+-10.0000j (zeta 0.0050) rad/s"
+        );
+        assert_eq!(
+            w[1].text("w_d"),
+            "the dominant pole -0.5000 (|lambda| 0.5000 w_d) is slower than a tenth of the \
+             open-loop first flexible frequency 10.0000 w_d"
         );
         // At 1.5 the slowest pole is no longer slow (1.5 > 0.1 × 10).
         let mut faster = closed;

@@ -158,7 +158,17 @@ pub fn shift(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
 fn design_note(app: &App, given: Option<&crate::scenario::ControlSpec>) -> Option<String> {
     let r = app.scenario.resolved().ok()?;
     let a = app.results.as_ref().ok()?;
-    let note =
-        crate::design::defaults::DesignNote::of(&r.control, given, &a.open, a.closed.as_deref());
+    let unit = if app.scenario.units == crate::units::UnitSystem::Nondimensional {
+        "w_d"
+    } else {
+        "rad/s"
+    };
+    let note = crate::design::defaults::DesignNote::of(
+        &r.control,
+        given,
+        &a.open,
+        a.closed.as_deref(),
+        unit,
+    );
     Some(format!("designed {}", note.message()))
 }
