@@ -237,6 +237,10 @@ fn arm_commands_on_a_beam_say_they_need_an_arm() {
         ("design grg 4 0.7", "design"),
         ("shift -1 1 -2 2", "shift"),
         ("formulation consistent", "formulation"),
+        ("loop closed", "loop"),
+        ("export gains /nonexistent/g.csv", "export gains"),
+        ("export plots /nonexistent/p.csv", "export plots"),
+        ("set arm.gravity 9.8", "set arm.gravity"),
     ] {
         let before = app.scenario.clone();
         let e = update(&mut app, Action::Run(line.into()));
@@ -249,6 +253,28 @@ fn arm_commands_on_a_beam_say_they_need_an_arm() {
             app.status
         );
         assert_eq!(app.scenario, before);
+    }
+}
+
+/// And a beam command on an arm scenario says it needs a beam.
+#[test]
+fn beam_commands_on_an_arm_say_they_need_a_beam() {
+    let mut app = open("fig5_1.toml");
+    for (line, command) in [
+        ("export beam /nonexistent/b.csv", "export beam"),
+        (
+            "set beam.elements[0].length 2",
+            "set beam.elements[0].length",
+        ),
+    ] {
+        let _ = update(&mut app, Action::Run(line.into()));
+        assert!(
+            app.status.starts_with(&format!(
+                "error: {command} needs a beam scenario (this is an arm"
+            )),
+            "{line}: {}",
+            app.status
+        );
     }
 }
 

@@ -197,8 +197,17 @@ pub enum TuiError {
          Beam pane (9); :load an arm scenario such as scenarios/example3.toml)"
     )]
     NeedsArm {
+        /// The command (`sweep`, `export gains`, `set arm.gravity`).
+        command: String,
+    },
+    /// A command for a beam (`export beam`, `set beam.*`) on an arm scenario.
+    #[error(
+        "{command} needs a beam scenario (this is an arm: :load a beam scenario such as \
+         scenarios/girvin_tapb3.toml)"
+    )]
+    NeedsBeam {
         /// The command.
-        command: &'static str,
+        command: String,
     },
 }
 

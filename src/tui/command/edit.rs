@@ -1,7 +1,7 @@
 //! Commands that change the scenario: `set`, `design`, `formulation`, `shift`. Each is one
 //! [`transition`]: validated, recomputed, undoable, and nothing changes on error.
 
-use super::jobs::needs_arm;
+use super::jobs::{needs_arm, needs_beam};
 use super::{Outcome, apply_sets, number, transition};
 use crate::scenario::{BaseKind, FormulationSpec, Method, Preset};
 use crate::tui::app::{App, Pane};
@@ -19,6 +19,13 @@ pub fn set(app: &mut App, rest: &str) -> Result<Outcome, TuiError> {
             command: "set",
             usage: "KEY VALUE",
         })?;
+    // An [arm] key on a beam (or a [beam] key on an arm) says so, by its key.
+    let section = key.trim().split(['.', '[']).next().unwrap_or("");
+    match section {
+        "arm" => needs_arm(app, format!("set {}", key.trim()))?,
+        "beam" => needs_beam(app, format!("set {}", key.trim()))?,
+        _ => {}
+    }
     let set = format!("{}={}", key.trim(), value.trim());
     apply_sets(app, std::slice::from_ref(&set))?;
     Ok(Outcome::Done(format!("{} = {}", key.trim(), value.trim())))

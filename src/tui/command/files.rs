@@ -20,6 +20,12 @@ pub fn export(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
     let pane = Pane::named(table).ok_or_else(|| TuiError::NoTable {
         name: table.to_string(),
     })?;
+    // Jobs/defaults: a table of the other kind of scenario says so.
+    match pane {
+        Pane::Parameters | Pane::Log => {}
+        Pane::Beam => super::jobs::needs_beam(app, format!("export {table}"))?,
+        _ => super::jobs::needs_arm(app, format!("export {table}"))?,
+    }
     let t = app.table(pane).ok_or_else(|| TuiError::EmptyTable {
         name: table.to_string(),
     })?;

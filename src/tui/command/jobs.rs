@@ -60,9 +60,21 @@ pub fn simulate(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
 
 /// A command that works on the arm: refused with its name on a beam scenario (instead of
 /// the error a key of `[arm]` or `[control]` would give deep inside).
-pub fn needs_arm(app: &App, command: &'static str) -> Result<(), TuiError> {
+pub fn needs_arm(app: &App, command: impl Into<String>) -> Result<(), TuiError> {
     if app.scenario.arm.is_none() && app.scenario.beam.is_some() {
-        return Err(TuiError::NeedsArm { command });
+        return Err(TuiError::NeedsArm {
+            command: command.into(),
+        });
+    }
+    Ok(())
+}
+
+/// A command that works on the beam: refused with its name on an arm scenario.
+pub fn needs_beam(app: &App, command: impl Into<String>) -> Result<(), TuiError> {
+    if app.scenario.beam.is_none() && app.scenario.arm.is_some() {
+        return Err(TuiError::NeedsBeam {
+            command: command.into(),
+        });
     }
     Ok(())
 }

@@ -11,6 +11,7 @@ pub const PANE_NAMES: &str =
 
 /// `loop open|closed`.
 pub fn show_loop(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
+    super::jobs::needs_arm(app, "loop")?;
     app.show_loop = match args {
         ["open"] => Loop::Open,
         ["closed"] if app.closed_table.is_some() => Loop::Closed,
