@@ -6,6 +6,9 @@
 
 use serde_json::{Map, Value};
 
+mod fit;
+pub use fit::{fit_width, fmt_fit};
+
 /// A table holding NaN or an infinite number, which no command prints.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error(
