@@ -152,8 +152,8 @@ pub struct App {
     pub worker_beam_above: usize,
     /// The last simulation and how it is viewed.
     pub sim: Option<SimView>,
-    /// The job running on the worker thread: label and fraction done.
-    pub busy: Option<(String, f64)>,
+    /// The job running on the worker thread: label, fraction done, start, load counter.
+    pub busy: Option<super::worker::Busy>,
     /// The running job was asked to stop (Esc or Ctrl-C); a further Ctrl-C quits.
     pub cancel_requested: bool,
     /// Which loop the Poles pane shows.
@@ -197,6 +197,11 @@ pub struct App {
     pub running_from: Option<super::provenance::Provenance>,
     /// The embedded example the scenario was opened from by name (it has no file).
     pub example: Option<String>,
+    /// How many times another scenario replaced this one (`:load`, `:new`): a job's result
+    /// for an earlier count is dropped ([`super::worker::Busy::generation`]).
+    pub loads: u64,
+    /// The Log pane shows its selected entry whole (Enter opens, Esc closes).
+    pub log_open: bool,
 }
 
 impl App {
@@ -288,6 +293,8 @@ impl App {
             stale: Default::default(),
             running_from: None,
             example: None,
+            loads: 0,
+            log_open: false,
         };
         let opened = match &app.path {
             Some(p) => format!("open {}", p.display()),

@@ -22,6 +22,12 @@ pub fn export(app: &mut App, args: &[&str]) -> Result<Outcome, TuiError> {
     let pane = Pane::named(table).ok_or_else(|| TuiError::NoTable {
         name: table.to_string(),
     })?;
+    // Jobs/defaults: a table of the other kind of scenario says so.
+    match pane {
+        Pane::Parameters | Pane::Log => {}
+        Pane::Beam => super::jobs::needs_beam(app, format!("export {table}"))?,
+        _ => super::jobs::needs_arm(app, format!("export {table}"))?,
+    }
     let t = app.table(pane).ok_or_else(|| TuiError::EmptyTable {
         name: table.to_string(),
     })?;
@@ -176,8 +182,8 @@ pub fn start_new(app: &mut App) -> Result<(), TuiError> {
 /// replaces it meanwhile (Esc cancels the job).
 fn not_busy(app: &App) -> Result<(), TuiError> {
     match &app.busy {
-        Some((label, _)) => Err(TuiError::Busy {
-            label: label.clone(),
+        Some(b) => Err(TuiError::Busy {
+            label: b.label.clone(),
         }),
         None => Ok(()),
     }
@@ -197,6 +203,8 @@ fn replace(
     // Undo must not bring the other file's values back under this file's name.
     app.undo.clear();
     app.redo.clear();
+    // Jobs: a late result of the old scenario is dropped (update/jobs.rs).
+    app.loads += 1;
     app.sim = None;
     app.locus = None;
     Ok(())

@@ -6,6 +6,7 @@
 mod help;
 mod input;
 mod jobs;
+mod log;
 mod navigate;
 
 use super::action::Action;
@@ -13,7 +14,7 @@ use super::app::{App, Mode, Pane};
 use super::command::{self, Outcome};
 use super::error::TuiError;
 use super::line_edit::Edit;
-use super::worker::{Job, JobOutput};
+use super::worker::{Busy, Job, JobOutput};
 
 /// What the caller must do after an update.
 #[derive(Debug, Clone, PartialEq)]
@@ -36,7 +37,7 @@ pub fn update(app: &mut App, action: Action) -> Effect {
         let job = Job::Beam {
             scenario: app.scenario.clone(),
         };
-        app.busy = Some((job.label(), 0.0));
+        app.busy = Some(Busy::new(job.label(), app.loads));
         Effect::Start(Box::new(job))
     } else {
         effect
@@ -74,6 +75,8 @@ fn apply(app: &mut App, action: Action) -> Effect {
         Action::Interrupt => return input::interrupt(app),
         Action::Reply(r) => input::reply(app, r),
         Action::Help => input::help(app),
+        // Jobs, log: Esc closes the open log entry first.
+        Action::Cancel if app.log_open && app.focus == Pane::Log => log::close(app),
         Action::Cancel => return input::cancel(app),
         Action::NextPane | Action::PrevPane | Action::FocusPane(_) => navigate::pane(app, &action),
         Action::Up | Action::Down if matches!(app.mode, Mode::Command { .. }) => {
@@ -84,6 +87,8 @@ fn apply(app: &mut App, action: Action) -> Effect {
         }
         Action::Left | Action::Right => navigate::horizontal(app, action == Action::Left),
         Action::ToggleLoop => navigate::toggle_loop(app),
+        // Jobs, log: Enter on a log line shows it whole.
+        Action::Enter if app.mode == Mode::Normal && app.focus == Pane::Log => log::toggle(app),
         Action::Enter => return input::enter(app),
         Action::Char(c) => input::type_char(app, c),
         Action::Backspace => input::edit(app, Edit::Backspace),
@@ -132,12 +137,12 @@ fn run(app: &mut App, line: &str) -> Effect {
             return Effect::Snapshot(name);
         }
         Ok(Outcome::Start(job)) => {
-            if let Some((label, _)) = &app.busy {
-                let label = label.clone();
+            if let Some(b) = &app.busy {
+                let label = b.label.clone();
                 app.record(line, Err(TuiError::Busy { label }));
                 return Effect::None;
             }
-            app.busy = Some((job.label(), 0.0));
+            app.busy = Some(Busy::new(job.label(), app.loads));
             app.status = format!("{}: started (Esc cancels)", job.label());
             app.history_pos = None;
             return Effect::Start(job);
