@@ -178,7 +178,11 @@ fn cli_commands_take_an_embedded_example_by_name_anywhere() {
         .current_dir(&dir)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let mut w: Vec<f64> = v["poles"]
         .as_array()

@@ -115,7 +115,9 @@ pub enum TuiError {
     #[error("searching the beam on the worker...")]
     BeamSearching,
     /// `simulate` without `[simulation]`.
-    #[error("the scenario has no [simulation] section (see scenarios/fig5_1.toml)")]
+    #[error(
+        "the scenario has no [simulation] section (:load fig5_1 has one; :examples lists the shipped scenarios)"
+    )]
     NoSimulation,
     /// A simulation job on a scenario without an arm and a simulation.
     #[error("the scenario has no [arm] with a [simulation] section")]
@@ -195,7 +197,7 @@ pub enum TuiError {
     /// scenario.
     #[error(
         "{command} needs an arm scenario (this is a beam: its poles and zeros are in the \
-         Beam pane (9); :load an arm scenario such as scenarios/example3.toml)"
+         Beam pane (9); :load an arm scenario such as example3)"
     )]
     NeedsArm {
         /// The command (`sweep`, `export gains`, `set arm.gravity`).
@@ -204,7 +206,7 @@ pub enum TuiError {
     /// A command for a beam (`export beam`, `set beam.*`) on an arm scenario.
     #[error(
         "{command} needs a beam scenario (this is an arm: :load a beam scenario such as \
-         scenarios/girvin_tapb3.toml)"
+         girvin_tapb3)"
     )]
     NeedsBeam {
         /// The command.

@@ -38,8 +38,18 @@ pub fn render(app: &App, f: &mut Frame, area: Rect, focused: bool) {
     ];
     let sel = app.selected(Pane::Parameters);
     // The editor's width: what the key (at most 30) and unit columns leave of the pane.
-    let key_w = app.fields.iter().map(|x| x.key.chars().count()).max().unwrap_or(0);
-    let unit_w = app.fields.iter().map(|x| x.unit.chars().count()).max().unwrap_or(0);
+    let key_w = app
+        .fields
+        .iter()
+        .map(|x| x.key.chars().count())
+        .max()
+        .unwrap_or(0);
+    let unit_w = app
+        .fields
+        .iter()
+        .map(|x| x.unit.chars().count())
+        .max()
+        .unwrap_or(0);
     let value_w = (area.width as usize)
         .saturating_sub(2 + key_w.min(30) + unit_w + 2)
         .max(8);
