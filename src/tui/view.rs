@@ -225,46 +225,7 @@ fn status_lines(app: &App, width: usize) -> Vec<Line<'static>> {
         .collect()
 }
 
-/// Greedy word wrap to `width` columns (a word longer than a line is split); at least one
-/// (possibly empty) line.
-pub fn wrap(text: &str, width: usize) -> Vec<String> {
-    let width = width.max(1);
-    let mut out = vec![String::new()];
-    for word in text.split(' ') {
-        let mut word: Vec<char> = word.chars().collect();
-        loop {
-            let cur = out.last().map_or(0, |l| l.chars().count());
-            let need = if cur == 0 { 0 } else { 1 };
-            if cur + need + word.len() <= width {
-                if let Some(l) = out.last_mut() {
-                    if need == 1 {
-                        l.push(' ');
-                    }
-                    l.extend(word.iter());
-                }
-                break;
-            }
-            if cur > 0 {
-                out.push(String::new());
-                continue;
-            }
-            // A word longer than a whole line: split it.
-            let rest = word.split_off(width.min(word.len()));
-            if let Some(l) = out.last_mut() {
-                l.extend(word.iter());
-            }
-            out.push(String::new());
-            word = rest;
-            if word.is_empty() {
-                break;
-            }
-        }
-    }
-    if out.len() > 1 && out.last().is_some_and(|l| l.is_empty()) {
-        out.pop();
-    }
-    out
-}
+pub use super::panes::chrome::wrap;
 
 fn render_title(app: &App, f: &mut Frame, area: Rect) {
     let s = &app.scenario;

@@ -85,3 +85,41 @@ pub fn fit(text: &str, width: usize) -> String {
     out.push_str("..");
     out
 }
+
+/// `text` in lines of at most `width` characters, broken at spaces where it can be
+/// (a word longer than the width is cut into pieces; a newline starts a new line); never
+/// empty. The one word wrap of the workbench: status area, help, Log.
+pub fn wrap(text: &str, width: usize) -> Vec<String> {
+    let width = width.max(1);
+    let mut lines = Vec::new();
+    for para in text.split('\n') {
+        let mut line = String::new();
+        let mut len = 0;
+        for word in para.split(' ') {
+            let mut word: Vec<char> = word.chars().collect();
+            // Pieces of a word that does not fit on a line of its own.
+            while word.len() > width {
+                if len > 0 {
+                    lines.push(std::mem::take(&mut line));
+                    len = 0;
+                }
+                let rest = word.split_off(width);
+                lines.push(word.into_iter().collect());
+                word = rest;
+            }
+            let wl = word.len();
+            if len > 0 && len + 1 + wl > width {
+                lines.push(std::mem::take(&mut line));
+                len = 0;
+            }
+            if len > 0 {
+                line.push(' ');
+                len += 1;
+            }
+            line.extend(word);
+            len += wl;
+        }
+        lines.push(line);
+    }
+    lines
+}

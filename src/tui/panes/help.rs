@@ -14,36 +14,7 @@ use ratatui::widgets::{Clear, Paragraph};
 /// Width of the key column.
 const KEY_W: usize = 18;
 
-/// `text` broken at spaces into lines of at most `width` characters (a longer word is
-/// cut); at least one line.
-pub fn wrap(text: &str, width: usize) -> Vec<String> {
-    let width = width.max(1);
-    let mut out: Vec<String> = Vec::new();
-    let mut cur = String::new();
-    for word in text.split(' ') {
-        let mut word: String = word.to_string();
-        while word.chars().count() > width {
-            if !cur.is_empty() {
-                out.push(std::mem::take(&mut cur));
-            }
-            let head: String = word.chars().take(width).collect();
-            word = word.chars().skip(width).collect();
-            out.push(head);
-        }
-        let extra = usize::from(!cur.is_empty());
-        if cur.chars().count() + extra + word.chars().count() > width && !cur.is_empty() {
-            out.push(std::mem::take(&mut cur));
-        }
-        if !cur.is_empty() {
-            cur.push(' ');
-        }
-        cur.push_str(&word);
-    }
-    if !cur.is_empty() || out.is_empty() {
-        out.push(cur);
-    }
-    out
-}
+pub use super::chrome::wrap;
 
 /// The rows of one entry at `text_w` columns for its description.
 fn entry_rows(e: &HelpEntry, text_w: usize, bold: Style) -> Vec<Line<'static>> {
@@ -124,25 +95,4 @@ pub fn render(app: &App, f: &mut Frame, area: Rect) {
         .title_bottom(Line::from(position).right_aligned());
     f.render_widget(Clear, r);
     f.render_widget(Paragraph::new(lines).block(b), r);
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn wrap_keeps_every_word_within_the_width() {
-        let t = "quit, asks if unsaved (s/d/c); Ctrl-C first stops a job";
-        for w in 1..60 {
-            let lines = wrap(t, w);
-            assert!(
-                lines.iter().all(|l| l.chars().count() <= w),
-                "{w}: {lines:?}"
-            );
-            let joined: String = lines.concat().split_whitespace().collect();
-            let orig: String = t.split_whitespace().collect();
-            assert_eq!(joined, orig, "{w}");
-        }
-        assert_eq!(wrap("", 5), vec![String::new()]);
-    }
 }
