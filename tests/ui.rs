@@ -211,7 +211,8 @@ fn verdict_strip_says_stable_and_unstable_at_80x24() {
 }
 
 /// A root locus made before an edit says it is stale, naming the key that changed; undoing
-/// the edit makes it current again (the scenario equals the one it came from).
+/// the edit makes it current again (the scenario equals the one it came from), which its
+/// border says too.
 #[test]
 fn a_result_from_an_earlier_state_is_marked_stale() {
     use flexarm::tui::app::Pane;
@@ -223,7 +224,9 @@ fn a_result_from_an_earlier_state_is_marked_stale() {
     snap("stale_locus_80x24", &s);
     assert!(s.contains("stale: arm.theta2 changed since"), "{s}");
     key(&mut app, KeyCode::Char('u'));
-    assert!(!screen(&app, 80, 24).contains("stale:"));
+    let s = screen(&app, 80, 24);
+    assert!(!s.contains("stale:"), "{s}");
+    assert!(s.contains("of untitled, current"), "{s}");
 }
 
 /// `--ascii`: every pane, the help and the verdict strip are pure ASCII at 80x24 and 120x40.

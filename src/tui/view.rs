@@ -105,6 +105,24 @@ fn draw(app: &App, f: &mut Frame) {
 fn pane(app: &App, f: &mut Frame, p: Pane, area: Rect) {
     panes::render(p, app, f, area, app.focus == p);
     let Some(note) = &app.stale[p.index()] else {
+        // A job's result of the current state says so on its bottom border (left).
+        if let Some(from) = &app.made_from[p.index()]
+            && area.height >= 2
+            && area.width >= 24
+        {
+            let text = format!(
+                " of {}, current ",
+                fit(&from.file, (area.width as usize) / 3)
+            );
+            let r = Rect {
+                x: area.x + 1,
+                y: area.y + area.height - 1,
+                width: (text.chars().count() as u16).min(area.width.saturating_sub(2)),
+                height: 1,
+            };
+            let style = app_style(app, Style::new().fg(Color::DarkGray));
+            f.render_widget(Paragraph::new(Span::styled(text, style)), r);
+        }
         return;
     };
     let room = (area.width as usize).saturating_sub(6);
