@@ -8,7 +8,7 @@ use std::io::{Read, Write};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-fn wait_for(parser: &Arc<Mutex<vt100::Parser>>, what: &str, timeout: Duration) -> bool {
+fn wait_for(parser: &Screen, what: &str, timeout: Duration) -> bool {
     let start = Instant::now();
     while start.elapsed() < timeout {
         if parser.lock().unwrap().screen().contents().contains(what) {
@@ -19,10 +19,22 @@ fn wait_for(parser: &Arc<Mutex<vt100::Parser>>, what: &str, timeout: Duration) -
     false
 }
 
-#[test]
-fn workbench_in_a_pty_draws_takes_keys_and_restores_the_terminal() {
-    let pty = native_pty_system();
-    let pair = pty
+type Screen = Arc<Mutex<vt100::Parser>>;
+
+/// The binary with `args` in an 80x24 pseudo-terminal from the package root: the child,
+/// its screen (a vt100 emulator fed by a reader thread), the raw bytes it wrote, the writer
+/// to send keys, and the master end (kept alive while the test runs).
+#[allow(clippy::type_complexity)]
+fn spawn(
+    args: &[&str],
+) -> (
+    Box<dyn portable_pty::Child + Send + Sync>,
+    Screen,
+    Arc<Mutex<Vec<u8>>>,
+    Box<dyn Write + Send>,
+    Box<dyn portable_pty::MasterPty + Send>,
+) {
+    let pair = native_pty_system()
         .openpty(PtySize {
             rows: 24,
             cols: 80,
@@ -33,7 +45,8 @@ fn workbench_in_a_pty_draws_takes_keys_and_restores_the_terminal() {
     let mut cmd = CommandBuilder::new(env!("CARGO_BIN_EXE_flexarm"));
     cmd.cwd(env!("CARGO_MANIFEST_DIR"));
     cmd.env("TERM", "xterm-256color");
-    let mut child = pair.slave.spawn_command(cmd).expect("spawn");
+    cmd.args(args);
+    let child = pair.slave.spawn_command(cmd).expect("spawn");
     drop(pair.slave);
     let parser = Arc::new(Mutex::new(vt100::Parser::new(24, 80, 0)));
     let mut reader = pair.master.try_clone_reader().expect("reader");
@@ -50,7 +63,25 @@ fn workbench_in_a_pty_draws_takes_keys_and_restores_the_terminal() {
             raw2.lock().unwrap().extend_from_slice(&buf[..n]);
         }
     });
-    let mut writer = pair.master.take_writer().expect("writer");
+    let writer = pair.master.take_writer().expect("writer");
+    (child, parser, raw, writer, pair.master)
+}
+
+/// Wait (at most 10 s) for the child to exit; its status.
+fn wait_exit(child: &mut (dyn portable_pty::Child + Send + Sync)) -> portable_pty::ExitStatus {
+    let start = Instant::now();
+    loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            return s;
+        }
+        assert!(start.elapsed() < Duration::from_secs(10), "did not quit");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+#[test]
+fn workbench_in_a_pty_draws_takes_keys_and_restores_the_terminal() {
+    let (mut child, parser, raw, mut writer, _master) = spawn(&[]);
     // Wait generously: the first start under a loaded CI machine can be slow.
     assert!(
         wait_for(&parser, "1 Parameters", Duration::from_secs(30)),
@@ -78,14 +109,7 @@ fn workbench_in_a_pty_draws_takes_keys_and_restores_the_terminal() {
         Duration::from_secs(10)
     ));
     writer.write_all(b"?q").unwrap();
-    let start = Instant::now();
-    let status = loop {
-        if let Some(s) = child.try_wait().unwrap() {
-            break s;
-        }
-        assert!(start.elapsed() < Duration::from_secs(10), "did not quit");
-        std::thread::sleep(Duration::from_millis(20));
-    };
+    let status = wait_exit(&mut *child);
     assert!(status.success());
     std::thread::sleep(Duration::from_millis(200));
     let screen = parser.lock().unwrap();
@@ -107,34 +131,8 @@ fn workbench_in_a_pty_draws_takes_keys_and_restores_the_terminal() {
 /// the shoulder's angle gain to +16 is positive position feedback (a real RHP pole).
 #[test]
 fn the_verdict_is_on_the_first_screen_and_follows_an_edit() {
-    let pty = native_pty_system();
-    let pair = pty
-        .openpty(PtySize {
-            rows: 24,
-            cols: 80,
-            pixel_width: 0,
-            pixel_height: 0,
-        })
-        .expect("openpty");
-    let mut cmd = CommandBuilder::new(env!("CARGO_BIN_EXE_flexarm"));
-    cmd.cwd(env!("CARGO_MANIFEST_DIR"));
-    cmd.env("TERM", "xterm-256color");
-    cmd.arg("tests/fixtures/edge/workbench_joint_pd.toml");
-    let mut child = pair.slave.spawn_command(cmd).expect("spawn");
-    drop(pair.slave);
-    let parser = Arc::new(Mutex::new(vt100::Parser::new(24, 80, 0)));
-    let mut reader = pair.master.try_clone_reader().expect("reader");
-    let p2 = parser.clone();
-    std::thread::spawn(move || {
-        let mut buf = [0u8; 4096];
-        while let Ok(n) = reader.read(&mut buf) {
-            if n == 0 {
-                break;
-            }
-            p2.lock().unwrap().process(&buf[..n]);
-        }
-    });
-    let mut writer = pair.master.take_writer().expect("writer");
+    let (mut child, parser, _raw, mut writer, _master) =
+        spawn(&["tests/fixtures/edge/workbench_joint_pd.toml"]);
     assert!(
         wait_for(&parser, "stable | closed loop", Duration::from_secs(30)),
         "no verdict on the first screen:\n{}",
@@ -156,13 +154,6 @@ fn the_verdict_is_on_the_first_screen_and_follows_an_edit() {
         Duration::from_secs(10)
     ));
     writer.write_all(b"d").unwrap();
-    let start = Instant::now();
-    let status = loop {
-        if let Some(s) = child.try_wait().unwrap() {
-            break s;
-        }
-        assert!(start.elapsed() < Duration::from_secs(10), "did not quit");
-        std::thread::sleep(Duration::from_millis(20));
-    };
+    let status = wait_exit(&mut *child);
     assert!(status.success());
 }
